@@ -1,0 +1,10 @@
+file(GLOB SPHEREMORPH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(spheremorph-cli ${SPHEREMORPH_CLI_SOURCES})
+target_link_libraries(spheremorph-cli PRIVATE spheremorph_core)
+target_include_directories(spheremorph-cli PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(spheremorph-cli PROPERTIES AUTOMOC OFF)
+
+if(TARGET spheremorph_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui_main.cpp)
+  add_executable(spheremorph gui_main.cpp)
+  target_link_libraries(spheremorph PRIVATE spheremorph_ui)
+endif()

@@ -1,0 +1,153 @@
+// `spheremorph-cli info`: load a mesh, validate it, optionally repair it, print the report.
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+
+#include "core/common/json.h"
+#include "core/common/status.h"
+#include "core/io/load_mesh.h"
+#include "core/io/save_mesh.h"
+#include "core/mesh/repair.h"
+#include "core/mesh/validate.h"
+
+#include <cstdio>
+#include <optional>
+
+namespace spheremorph::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: spheremorph-cli info MESH [--repair] [--keep-largest] [-o REPAIRED] [--json FILE]\n"
+    "\n"
+    "Validates MESH for morphing: vertices, faces, components, holes, non-manifold edges and\n"
+    "vertices, duplicate and degenerate faces, orientation, Euler characteristic and genus.\n"
+    "  --repair         weld coincident vertices, drop degenerate/duplicate faces, orient outward,\n"
+    "                   fill holes (each change is listed); the report is of the repaired mesh\n"
+    "  --keep-largest   with --repair: keep only the largest component\n"
+    "  -o FILE          with --repair: write the repaired mesh (.obj, .ply, .off, .gltf, .glb)\n"
+    "  --json FILE      also write the report as JSON\n"
+    "Exit codes: 0 closed genus-0 (morphable), 1 usage, 2 unreadable or not morphable.\n";
+
+core::Json reportJson(const core::ValidationReport& r) {
+  core::Json j = core::Json::object();
+  j.set("vertices", r.vertices)
+      .set("faces", r.faces)
+      .set("edges", r.edges)
+      .set("components", r.components)
+      .set("boundary_edges", r.boundaryEdges)
+      .set("boundary_loops", r.boundaryLoops)
+      .set("nonmanifold_edges", r.nonManifoldEdges)
+      .set("nonmanifold_vertices", r.nonManifoldVertices)
+      .set("duplicate_faces", r.duplicateFaces)
+      .set("degenerate_faces", r.degenerateFaces)
+      .set("unreferenced_vertices", r.unreferencedVertices)
+      .set("invalid_coordinates", r.invalidCoordinates)
+      .set("consistently_oriented", r.consistentlyOriented)
+      .set("outward", r.outward)
+      .set("euler", r.euler)
+      .set("genus", r.genus >= 0 ? core::Json(r.genus) : core::Json())
+      .set("closed", r.closed)
+      .set("manifold", r.manifold)
+      .set("genus0", r.genus0);
+  core::Json problems = core::Json::array();
+  for (const auto& p : r.problems) problems.push(p);
+  j.set("problems", problems);
+  return j;
+}
+
+void printReport(const std::string& name, const core::ValidationReport& r) {
+  std::printf("%s\n", name.c_str());
+  std::printf("  vertices %d, faces %d, edges %d, components %d\n", r.vertices, r.faces, r.edges, r.components);
+  std::printf("  boundary loops %d (%d edges), non-manifold edges %d, non-manifold vertices %d\n", r.boundaryLoops,
+              r.boundaryEdges, r.nonManifoldEdges, r.nonManifoldVertices);
+  std::printf("  duplicate faces %d, degenerate faces %d, unused vertices %d, invalid coordinates %d\n",
+              r.duplicateFaces, r.degenerateFaces, r.unreferencedVertices, r.invalidCoordinates);
+  std::printf("  oriented %s, outward %s, Euler characteristic %d, genus %s\n", r.consistentlyOriented ? "yes" : "no",
+              r.outward ? "yes" : "no", r.euler, r.genus >= 0 ? std::to_string(r.genus).c_str() : "undefined");
+}
+
+} // namespace
+
+int runInfo(const std::vector<std::string>& argv) {
+  std::optional<Args> parsed;
+  try {
+    parsed.emplace(argv, std::set<std::string>{"--repair", "--keep-largest"}, std::set<std::string>{"--json", "-o"});
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "spheremorph-cli info: %s\n\n%s", e.what(), kHelp);
+    return kUsage;
+  }
+  const Args& args = *parsed;
+  if (args.help()) {
+    std::printf("%s", kHelp);
+    return kOk;
+  }
+  if (args.positional().size() != 1) {
+    std::fprintf(stderr, "spheremorph-cli info: expected exactly one MESH\n\n%s", kHelp);
+    return kUsage;
+  }
+  if ((args.value("-o") || args.flag("--keep-largest")) && !args.flag("--repair")) {
+    std::fprintf(stderr, "spheremorph-cli info: -o and --keep-largest need --repair\n\n%s", kHelp);
+    return kUsage;
+  }
+  const std::string path = args.positional()[0];
+  core::LoadResult loaded;
+  try {
+    loaded = core::loadMesh(path);
+  } catch (const core::Error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  }
+  const std::string& name = loaded.mesh.name;
+  for (const auto& note : loaded.notes) std::printf("%s: note: %s\n", name.c_str(), note.c_str());
+
+  core::Json json = core::Json::object();
+  json.set("file", path).set("format", loaded.format);
+  core::Json notes = core::Json::array();
+  for (const auto& n : loaded.notes) notes.push(n);
+  json.set("notes", notes);
+
+  core::Mesh mesh = loaded.mesh;
+  core::Json repairs = core::Json::array();
+  if (args.flag("--repair")) {
+    const core::ValidationReport before = core::validateMesh(mesh);
+    core::RepairOptions options;
+    options.keepLargestComponent = args.flag("--keep-largest");
+    core::RepairResult repaired = core::repairMesh(mesh, options);
+    for (const auto& r : repaired.repairs) {
+      std::printf("%s: repaired: %s\n", name.c_str(), r.c_str());
+      repairs.push(r);
+    }
+    if (repaired.repairs.empty()) std::printf("%s: nothing to repair\n", name.c_str());
+    json.set("before_repair", reportJson(before));
+    mesh = std::move(repaired.mesh);
+  }
+  const core::ValidationReport report = core::validateMesh(mesh);
+  printReport(name, report);
+  core::Json out = reportJson(report);
+  for (const auto& [k, v] : json.asObject()) out.set(k, v);
+  out.set("repairs", repairs);
+  const std::string problem = core::morphabilityProblem(report);
+  out.set("morphable", problem.empty());
+
+  int code = kOk;
+  if (problem.empty()) {
+    std::printf("%s: closed genus-0 surface, ready to morph\n", name.c_str());
+  } else {
+    std::fprintf(stderr, "%s: %s%s\n", name.c_str(), problem.c_str(),
+                 args.flag("--repair") ? "" : " (try --repair)");
+    code = kBadInput;
+  }
+  try {
+    if (auto o = args.value("-o")) {
+      core::saveMesh(mesh, *o);
+      std::printf("%s: wrote %s\n", name.c_str(), o->c_str());
+    }
+    if (auto j = args.value("--json")) core::writeFileAtomically(*j, out.dump());
+  } catch (const core::Error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kFailed;
+  }
+  return code;
+}
+
+} // namespace spheremorph::cli

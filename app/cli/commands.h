@@ -1,0 +1,21 @@
+#pragma once
+// The subcommands of spheremorph-cli; each returns the process exit code.
+#include <string>
+#include <vector>
+
+namespace spheremorph::cli {
+
+// Exit codes shared by every subcommand (stable contract, see README).
+enum ExitCode : int { kOk = 0, kUsage = 1, kBadInput = 2, kFailed = 3, kCancelled = 4 };
+
+// A subcommand: name, one-line summary, entry point taking the arguments after the name.
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+// `info MESH [--repair] [--json FILE]`: the validation report.
+int runInfo(const std::vector<std::string>& args);
+
+} // namespace spheremorph::cli

@@ -1,0 +1,54 @@
+// spheremorph-cli: the headless tool. Dispatches to one subcommand per file in app/cli/.
+#include "app/cli/commands.h"
+
+#include "core/common/status.h"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <iterator>
+
+using namespace spheremorph::cli;
+
+namespace {
+
+// Add new subcommands here (one entry each).
+const Command kCommands[] = {
+    {"info", "validate a mesh and print its report (optionally repaired)", runInfo},
+};
+
+void printUsage(std::FILE* out) {
+  std::fprintf(out, "usage: spheremorph-cli COMMAND [OPTIONS]\n\ncommands:\n");
+  for (const auto& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(out, "\nRun 'spheremorph-cli COMMAND --help' for a command's options.\n"
+                    "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printUsage(stderr);
+    return kUsage;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    printUsage(stdout);
+    return kOk;
+  }
+  for (const auto& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) != 0) continue;
+    std::vector<std::string> args(argv + 2, argv + argc);
+    try {
+      return c.run(args);
+    } catch (const spheremorph::core::Error& e) {
+      std::fprintf(stderr, "spheremorph-cli %s: %s\n", c.name, e.what());
+      return static_cast<int>(e.status());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "spheremorph-cli %s: internal error: %s\n", c.name, e.what());
+      return kFailed;
+    }
+  }
+  std::fprintf(stderr, "spheremorph-cli: unknown command '%s'\n\n", argv[1]);
+  printUsage(stderr);
+  return kUsage;
+}

@@ -1,0 +1,179 @@
+#include "core/io/gltf_writer.h"
+
+#include "core/common/json.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+namespace spheremorph::core {
+
+namespace {
+
+std::string base64(const std::string& in) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned n = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += table[(n >> 6) & 63];
+    out += table[n & 63];
+  }
+  if (i < in.size()) {
+    unsigned n = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) n |= static_cast<unsigned char>(in[i + 1]) << 8;
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += i + 1 < in.size() ? table[(n >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+class Builder {
+public:
+  // Appends float data (rows x cols) as an accessor; returns its index.
+  template <typename Matrix>
+  int addFloats(const Matrix& m, int cols, const char* type, bool minMax) {
+    align();
+    const std::size_t offset = buffer_.size();
+    Eigen::VectorXd lo = Eigen::VectorXd::Constant(cols, 1e300), hi = Eigen::VectorXd::Constant(cols, -1e300);
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (int c = 0; c < cols; ++c) {
+        const float f = static_cast<float>(m(r, c));
+        lo(c) = std::min(lo(c), double(f));
+        hi(c) = std::max(hi(c), double(f));
+        append(&f, sizeof f);
+      }
+    Json acc = Json::object();
+    acc.set("bufferView", addView(offset, buffer_.size() - offset, 34962))
+        .set("componentType", 5126)
+        .set("count", static_cast<long long>(m.rows()))
+        .set("type", type);
+    if (minMax && m.rows() > 0) {
+      Json mn = Json::array(), mx = Json::array();
+      for (int c = 0; c < cols; ++c) {
+        mn.push(lo(c));
+        mx.push(hi(c));
+      }
+      acc.set("min", mn).set("max", mx);
+    }
+    accessors_.push(acc);
+    return static_cast<int>(accessors_.asArray().size()) - 1;
+  }
+  int addIndices(const MatX3i& F) {
+    align();
+    const std::size_t offset = buffer_.size();
+    for (Eigen::Index r = 0; r < F.rows(); ++r)
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t i = static_cast<std::uint32_t>(F(r, c));
+        append(&i, sizeof i);
+      }
+    Json acc = Json::object();
+    acc.set("bufferView", addView(offset, buffer_.size() - offset, 34963))
+        .set("componentType", 5125)
+        .set("count", static_cast<long long>(F.rows() * 3))
+        .set("type", "SCALAR");
+    accessors_.push(acc);
+    return static_cast<int>(accessors_.asArray().size()) - 1;
+  }
+  std::string& buffer() { return buffer_; }
+  Json& views() { return views_; }
+  Json& accessors() { return accessors_; }
+
+private:
+  void align() {
+    while (buffer_.size() % 4) buffer_ += '\0';
+  }
+  void append(const void* p, std::size_t n) { buffer_.append(static_cast<const char*>(p), n); }
+  int addView(std::size_t offset, std::size_t length, int target) {
+    Json v = Json::object();
+    v.set("buffer", 0).set("byteOffset", static_cast<long long>(offset)).set("byteLength", static_cast<long long>(length)).set("target", target);
+    views_.push(v);
+    return static_cast<int>(views_.asArray().size()) - 1;
+  }
+  std::string buffer_;
+  Json views_ = Json::array();
+  Json accessors_ = Json::array();
+};
+
+} // namespace
+
+std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary) {
+  Builder b;
+  Json attributes = Json::object();
+  attributes.set("POSITION", b.addFloats(mesh.V, 3, "VEC3", true));
+  const MatX3d N = mesh.hasNormals() ? mesh.N : vertexNormals(mesh.V, mesh.F);
+  attributes.set("NORMAL", b.addFloats(N, 3, "VEC3", false));
+  if (mesh.hasUV()) {
+    MatX2d uv = mesh.UV;
+    uv.col(1) = (1.0 - uv.col(1).array()).matrix();  // glTF's v axis points down
+    attributes.set("TEXCOORD_0", b.addFloats(uv, 2, "VEC2", false));
+  }
+  Json primitive = Json::object();
+  primitive.set("attributes", attributes).set("indices", b.addIndices(mesh.F)).set("mode", 4);
+  Json meshJson = Json::object();
+  if (!targets.empty()) {
+    Json targetList = Json::array(), weights = Json::array(), names = Json::array();
+    for (const auto& t : targets) {
+      Json tj = Json::object();
+      tj.set("POSITION", b.addFloats(t.positionDelta, 3, "VEC3", true));
+      if (t.normalDelta.rows() == t.positionDelta.rows() && t.normalDelta.rows() > 0)
+        tj.set("NORMAL", b.addFloats(t.normalDelta, 3, "VEC3", false));
+      targetList.push(tj);
+      weights.push(0.0);
+      names.push(t.name);
+    }
+    primitive.set("targets", targetList);
+    meshJson.set("weights", weights);
+    meshJson.set("extras", Json::object().set("targetNames", names));
+  }
+  meshJson.set("name", mesh.name.empty() ? std::string("mesh") : mesh.name);
+
+  Json material = Json::object();
+  const Eigen::Vector3d diffuse = mesh.materials.empty() ? Eigen::Vector3d(0.8, 0.8, 0.8) : mesh.materials.front().diffuse;
+  material.set("pbrMetallicRoughness", Json::object()
+                                           .set("baseColorFactor", Json::array().push(diffuse.x()).push(diffuse.y()).push(diffuse.z()).push(1.0))
+                                           .set("metallicFactor", 0.0)
+                                           .set("roughnessFactor", 0.8));
+  primitive.set("material", 0);
+  meshJson.set("primitives", Json::array().push(primitive));
+
+  while (b.buffer().size() % 4) b.buffer() += '\0';
+  Json bufferJson = Json::object();
+  bufferJson.set("byteLength", static_cast<long long>(b.buffer().size()));
+  if (!binary) bufferJson.set("uri", "data:application/octet-stream;base64," + base64(b.buffer()));
+
+  Json doc = Json::object();
+  doc.set("asset", Json::object().set("version", "2.0").set("generator", "Spheremorph"))
+      .set("scene", 0)
+      .set("scenes", Json::array().push(Json::object().set("nodes", Json::array().push(0))))
+      .set("nodes", Json::array().push(Json::object().set("mesh", 0)))
+      .set("meshes", Json::array().push(meshJson))
+      .set("materials", Json::array().push(material))
+      .set("buffers", Json::array().push(bufferJson))
+      .set("bufferViews", b.views())
+      .set("accessors", b.accessors());
+  std::string json = doc.dump(binary ? 0 : 2);
+  if (!binary) return json;
+
+  while (json.size() % 4) json += ' ';
+  std::string out;
+  auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(0x46546C67);  // "glTF"
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + b.buffer().size()));
+  u32(static_cast<std::uint32_t>(json.size()));
+  u32(0x4E4F534A);  // "JSON"
+  out += json;
+  u32(static_cast<std::uint32_t>(b.buffer().size()));
+  u32(0x004E4942);  // "BIN\0"
+  out += b.buffer();
+  return out;
+}
+
+} // namespace spheremorph::core

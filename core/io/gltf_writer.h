@@ -1,0 +1,21 @@
+#pragma once
+// glTF 2.0 writing (one mesh, optional morph targets), used by saveMesh and the morph export.
+#include "core/mesh/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace spheremorph::core {
+
+// A glTF morph target: per-vertex displacements from the base mesh (#V x 3; normals optional).
+struct GltfMorphTarget {
+  std::string name;
+  MatX3d positionDelta;  // #V x 3
+  MatX3d normalDelta;    // #V x 3 or empty
+};
+
+// Serialises `mesh` (positions, normals, UVs when present, indices) with `targets` as a glTF 2.0
+// document. binary=false gives .gltf JSON with an embedded base64 buffer, true gives .glb bytes.
+std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary);
+
+} // namespace spheremorph::core

@@ -1,0 +1,152 @@
+#include "core/io/save_mesh.h"
+
+#include "core/common/status.h"
+#include "core/io/gltf_writer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace spheremorph::core {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomically(const std::string& path, const std::string& bytes) {
+  const fs::path target(path);
+  std::random_device rd;
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(Status::Failed, "cannot write " + path + " (is the folder writable?)");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw Error(Status::Failed, "writing " + path + " failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(Status::Failed, "cannot replace " + path + ": " + ec.message());
+  }
+}
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string encodeObj(const Mesh& m, const std::string& mtlName) {
+  std::string out = "# written by Spheremorph\n";
+  if (!mtlName.empty()) out += "mtllib " + mtlName + "\n";
+  out.reserve(static_cast<std::size_t>(m.V.rows()) * 60 + static_cast<std::size_t>(m.F.rows()) * 30);
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    out += "v " + fmt(m.V(i, 0)) + " " + fmt(m.V(i, 1)) + " " + fmt(m.V(i, 2)) + "\n";
+  const bool uv = m.hasUV(), n = m.hasNormals();
+  if (uv)
+    for (Eigen::Index i = 0; i < m.UV.rows(); ++i) out += "vt " + fmt(m.UV(i, 0)) + " " + fmt(m.UV(i, 1)) + "\n";
+  if (n)
+    for (Eigen::Index i = 0; i < m.N.rows(); ++i)
+      out += "vn " + fmt(m.N(i, 0)) + " " + fmt(m.N(i, 1)) + " " + fmt(m.N(i, 2)) + "\n";
+  const bool mats = !mtlName.empty() && m.faceMaterial.size() == m.F.rows();
+  int current = -1;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    if (mats && m.faceMaterial(f) != current) {
+      current = m.faceMaterial(f);
+      if (current >= 0 && current < static_cast<int>(m.materials.size()))
+        out += "usemtl " + (m.materials[static_cast<std::size_t>(current)].name.empty()
+                                ? "material" + std::to_string(current)
+                                : m.materials[static_cast<std::size_t>(current)].name) + "\n";
+    }
+    out += "f";
+    for (int k = 0; k < 3; ++k) {
+      const std::string i = std::to_string(m.F(f, k) + 1);
+      out += " " + i;
+      if (uv && n) out += "/" + i + "/" + i;
+      else if (uv) out += "/" + i;
+      else if (n) out += "//" + i;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string encodeMtl(const Mesh& m) {
+  std::string out = "# written by Spheremorph\n";
+  for (std::size_t i = 0; i < m.materials.size(); ++i) {
+    const Material& mat = m.materials[i];
+    out += "newmtl " + (mat.name.empty() ? "material" + std::to_string(i) : mat.name) + "\n";
+    out += "Kd " + fmt(mat.diffuse.x()) + " " + fmt(mat.diffuse.y()) + " " + fmt(mat.diffuse.z()) + "\n";
+    if (!mat.diffuseTexture.empty()) out += "map_Kd " + mat.diffuseTexture + "\n";
+    if (!mat.normalMap.empty()) out += "map_Bump " + mat.normalMap + "\n";
+  }
+  return out;
+}
+
+std::string encodePly(const Mesh& m) {
+  const bool n = m.hasNormals(), uv = m.hasUV();
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by Spheremorph\n";
+  out += "element vertex " + std::to_string(m.V.rows()) + "\n";
+  out += "property double x\nproperty double y\nproperty double z\n";
+  if (n) out += "property float nx\nproperty float ny\nproperty float nz\n";
+  if (uv) out += "property float u\nproperty float v\n";
+  out += "element face " + std::to_string(m.F.rows()) + "\n";
+  out += "property list uchar int vertex_indices\nend_header\n";
+  auto put = [&](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+    for (int c = 0; c < 3; ++c) put(m.V(i, c));
+    if (n)
+      for (int c = 0; c < 3; ++c) put(static_cast<float>(m.N(i, c)));
+    if (uv)
+      for (int c = 0; c < 2; ++c) put(static_cast<float>(m.UV(i, c)));
+  }
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    put(static_cast<unsigned char>(3));
+    for (int c = 0; c < 3; ++c) put(static_cast<int>(m.F(f, c)));
+  }
+  return out;
+}
+
+std::string encodeOff(const Mesh& m) {
+  std::string out = "OFF\n" + std::to_string(m.V.rows()) + " " + std::to_string(m.F.rows()) + " 0\n";
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    out += fmt(m.V(i, 0)) + " " + fmt(m.V(i, 1)) + " " + fmt(m.V(i, 2)) + "\n";
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    out += "3 " + std::to_string(m.F(f, 0)) + " " + std::to_string(m.F(f, 1)) + " " + std::to_string(m.F(f, 2)) + "\n";
+  return out;
+}
+
+} // namespace
+
+void saveMesh(const Mesh& mesh, const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".obj") {
+    std::string mtl;
+    if (!mesh.materials.empty()) {
+      mtl = fs::path(path).stem().string() + ".mtl";
+      writeFileAtomically((fs::path(path).parent_path() / mtl).string(), encodeMtl(mesh));
+    }
+    writeFileAtomically(path, encodeObj(mesh, mtl));
+  } else if (ext == ".ply") {
+    writeFileAtomically(path, encodePly(mesh));
+  } else if (ext == ".off") {
+    writeFileAtomically(path, encodeOff(mesh));
+  } else if (ext == ".gltf" || ext == ".glb") {
+    writeFileAtomically(path, encodeGltf(mesh, {}, ext == ".glb"));
+  } else {
+    throw Error(Status::Failed, "cannot write '" + path + "': unknown extension (use .obj, .ply, .off, .gltf or .glb)");
+  }
+}
+
+} // namespace spheremorph::core

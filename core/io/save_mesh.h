@@ -1,0 +1,18 @@
+#pragma once
+// Writing triangle meshes (OBJ with MTL, PLY, glTF 2.0), always atomically.
+#include "core/mesh/mesh.h"
+
+#include <string>
+
+namespace spheremorph::core {
+
+// Writes `mesh` to `path`, choosing the format by extension: .obj (with .mtl when the mesh has
+// materials), .ply (binary little-endian), .gltf (embedded buffer) or .glb, .off.
+// The file is written under a temporary name and renamed, so a failure never leaves half a file.
+// Throws Error(Failed, ...) when the file cannot be written or the extension is unknown.
+void saveMesh(const Mesh& mesh, const std::string& path);
+
+// Writes `bytes` to `path` through a temporary file in the same folder and an atomic rename.
+void writeFileAtomically(const std::string& path, const std::string& bytes);
+
+} // namespace spheremorph::core

@@ -1,0 +1,101 @@
+#include "core/mesh/connectivity.h"
+
+#include "core/common/status.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+
+namespace spheremorph::core {
+
+namespace {
+std::uint64_t edgeKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+} // namespace
+
+Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
+  Connectivity c;
+  c.F = F;
+  const int nh = static_cast<int>(F.rows()) * 3;
+  c.twin.assign(nh, -1);
+  c.edgeOf.assign(nh, -1);
+  c.outgoing.assign(vertexCount, -1);
+
+  std::unordered_map<std::uint64_t, int> directed;
+  directed.reserve(static_cast<std::size_t>(nh) * 2);
+  for (int h = 0; h < nh; ++h) {
+    const int a = c.from(h), b = c.to(h);
+    if (a < 0 || b < 0 || a >= vertexCount || b >= vertexCount)
+      throw Error(Status::BadInput, "a face refers to a vertex that does not exist");
+    if (!directed.emplace(edgeKey(a, b), h).second)
+      throw Error(Status::BadInput,
+                  "an edge is used twice in the same direction (non-manifold edge or inconsistent orientation)");
+  }
+  for (int h = 0; h < nh; ++h) {
+    auto it = directed.find(edgeKey(c.to(h), c.from(h)));
+    if (it != directed.end()) c.twin[h] = it->second;
+  }
+  for (int h = 0; h < nh; ++h) {
+    if (c.edgeOf[h] >= 0) continue;
+    const int e = static_cast<int>(c.edgeHalfEdge.size());
+    c.edgeHalfEdge.push_back(h);
+    c.edgeOf[h] = e;
+    if (c.twin[h] >= 0) c.edgeOf[c.twin[h]] = e;
+  }
+  // One outgoing half-edge per vertex; prefer one with no twin of its previous (boundary start)
+  // so that a ccw walk covers the whole fan.
+  for (int h = 0; h < nh; ++h) {
+    const int v = c.from(h);
+    if (c.outgoing[v] < 0) c.outgoing[v] = h;
+    if (c.twin[Connectivity::prev(h)] < 0) {
+      c.outgoing[v] = h;  // fan start: cw neighbour missing
+    }
+  }
+  // Manifold vertex check: the fan walked from outgoing[v] must reach every face around v.
+  std::vector<int> degree(vertexCount, 0);
+  for (int h = 0; h < nh; ++h) ++degree[c.from(h)];
+  for (int v = 0; v < vertexCount; ++v) {
+    if (c.outgoing[v] < 0) continue;
+    int count = 0;
+    int h = c.outgoing[v];
+    do {
+      ++count;
+      h = c.rotateCcw(h);
+    } while (h >= 0 && h != c.outgoing[v] && count <= degree[v]);
+    if (count != degree[v])
+      throw Error(Status::BadInput, "vertex " + std::to_string(v) +
+                                        " is non-manifold (its faces form more than one fan)");
+  }
+  return c;
+}
+
+std::vector<int> Connectivity::outgoingHalfEdges(int v) const {
+  std::vector<int> out;
+  const int start = outgoing[v];
+  if (start < 0) return out;
+  int h = start;
+  do {
+    out.push_back(h);
+    h = rotateCcw(h);
+  } while (h >= 0 && h != start);
+  return out;
+}
+
+std::vector<int> Connectivity::oneRing(int v) const {
+  std::vector<int> ring;
+  const int start = outgoing[v];
+  if (start < 0) return ring;
+  int h = start;
+  int last = start;
+  do {
+    ring.push_back(to(h));
+    last = h;
+    h = rotateCcw(h);
+  } while (h >= 0 && h != start);
+  if (h < 0) ring.push_back(from(prev(last)));  // open fan: add the last spoke
+  return ring;
+}
+
+} // namespace spheremorph::core

@@ -1,0 +1,44 @@
+# Every tests/test_*.cpp is one QtTest executable over core; every tests/gui_test_*.cpp is one
+# over the UI and runs under xvfb-run (QOpenGLWidget needs a real X server; Mesa gives GL 4.5).
+file(GLOB SPHEREMORPH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(spheremorph_test_support STATIC ${SPHEREMORPH_TEST_SUPPORT})
+target_include_directories(spheremorph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spheremorph_test_support PUBLIC spheremorph_core Qt6::Test)
+target_compile_definitions(spheremorph_test_support PUBLIC
+  SPHEREMORPH_DATA_DIR="${SPHEREMORPH_DATA_DIR}"
+  SPHEREMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_program(XVFB_RUN xvfb-run)
+
+file(GLOB SPHEREMORPH_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${SPHEREMORPH_CORE_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE spheremorph_test_support)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+set(SPHEREMORPH_GUI_TESTS)
+if(TARGET spheremorph_ui)
+  file(GLOB SPHEREMORPH_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui_test_*.cpp)
+endif()
+foreach(src ${SPHEREMORPH_GUI_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE spheremorph_test_support spheremorph_ui Qt6::Test)
+  if(XVFB_RUN)
+    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${name}>)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endforeach()
+
+# core must not see Qt: this object library includes a Qt header with core's usage requirements
+# only, and the test passes when building it fails.
+add_library(core_qt_probe OBJECT EXCLUDE_FROM_ALL core_qt_probe.cpp)
+target_link_libraries(core_qt_probe PRIVATE spheremorph_core)
+add_test(NAME core_has_no_qt
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_qt_probe)
+set_tests_properties(core_has_no_qt PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,10 @@
+# spheremorph_ui: Qt Widgets and the QOpenGLWidget viewer over spheremorph_core.
+file(GLOB SPHEREMORPH_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+if(NOT SPHEREMORPH_UI_SOURCES)
+  return()
+endif()
+add_library(spheremorph_ui STATIC ${SPHEREMORPH_UI_SOURCES})
+target_include_directories(spheremorph_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spheremorph_ui PUBLIC spheremorph_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
+file(GLOB SPHEREMORPH_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+qt_add_resources(spheremorph_ui spheremorph_shaders PREFIX "/" BASE ${PROJECT_SOURCE_DIR} FILES ${SPHEREMORPH_SHADERS})
