@@ -1,0 +1,81 @@
+// Benchmark of the spherical mapping stage (issue 3): maps the 14 closed genus-0 CGAL sample
+// meshes and prints faces, initial map and time, solver sweeps and time, total time, the exact
+// certificate and the area-ratio percentiles.
+// Usage: bench_spheremap [--init laplace|thermal|progressive] [--solver tailored|ipopt|brechbuhler|none]
+//                        [--threads N] [--json FILE] [MESH ...]   (names like cow, or paths)
+#include "core/common/json.h"
+#include "core/io/load_mesh.h"
+#include "core/sphere/sphere_map.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace spheremorph::core;
+
+int main(int argc, char** argv) {
+  SphereMapOptions options;
+  std::vector<std::string> meshes;
+  std::string jsonPath;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(1);
+      }
+      return argv[++i];
+    };
+    if (a == "--init") {
+      if (!parseInitialMapMethod(value(), options.init)) return 1;
+    } else if (a == "--solver") {
+      if (!parseSphereSolver(value(), options.solver)) return 1;
+    } else if (a == "--threads") {
+      options.threads = std::stoi(value());
+    } else if (a == "--max-iterations") {
+      options.maxIterations = std::stoi(value());
+    } else if (a == "--json") {
+      jsonPath = value();
+    } else {
+      meshes.push_back(a);
+    }
+  }
+  if (meshes.empty())
+    meshes = {"cactus", "hand", "blobby", "triceratops", "cow", "dino", "homer", "bull", "camel", "bear", "man",
+              "diplodocus", "armadillo", "bunny00"};
+  std::printf("%-12s %7s %-12s %8s %6s %8s %8s %7s %4s %4s %9s %8s %8s %10s\n", "mesh", "faces", "init", "init_s",
+              "sweeps", "opt_s", "total_s", "flipped", "deg", "fb", "min_det", "ratio_p1", "ratio_p99", "objective");
+  double total = 0;
+  int valid = 0;
+  Json all = Json::array();
+  for (const auto& m : meshes) {
+    std::string path = m;
+    if (path.find('/') == std::string::npos) path = std::string(SPHEREMORPH_DATA_DIR) + "/" + m + (m.find('.') == std::string::npos ? ".off" : "");
+    Mesh mesh;
+    try {
+      mesh = loadMesh(path).mesh;
+    } catch (const std::exception& e) {
+      std::printf("%-12s load failed: %s\n", m.c_str(), e.what());
+      continue;
+    }
+    if (mesh.name.empty()) mesh.name = m;
+    const SphereMapResult r = computeSphereMap(mesh, options);
+    total += r.totalSeconds;
+    const bool ok = r.status == Status::Ok && r.flipped == 0 && r.degenerate == 0;
+    valid += ok ? 1 : 0;
+    std::printf("%-12s %7d %-12s %8.2f %6d %8.2f %8.2f %7d %4d %4s %9.2e %8.3f %8.3f %10.3f%s\n", m.c_str(),
+                mesh.faceCount(), initialMapName(r.initUsed), r.initSeconds, r.iterations, r.optimizeSeconds,
+                r.totalSeconds, r.flipped, r.degenerate, r.fallbackUsed ? "yes" : "no", r.minDet, r.areaRatioP01,
+                r.areaRatioP99, r.objective, ok ? "" : ("  FAILED: " + r.message).c_str());
+    std::fflush(stdout);
+    Json j = sphereMapReportJson(r, mesh);
+    j.set("mesh", m);
+    all.push(j);
+  }
+  std::printf("total %.2f s, %d of %zu certified fold-free\n", total, valid, meshes.size());
+  if (!jsonPath.empty()) std::ofstream(jsonPath) << all.dump(2) << "\n";
+  return valid == static_cast<int>(meshes.size()) ? 0 : 3;
+}

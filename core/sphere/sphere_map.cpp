@@ -1,0 +1,278 @@
+#include "core/sphere/sphere_map.h"
+
+#include "core/mesh/connectivity.h"
+#include "core/sphere/certify.h"
+#include "core/sphere/initial_maps.h"
+#include "core/sphere/ipopt_sphere.h"
+#include "core/sphere/progressive_embedding.h"
+#include "core/sphere/sphere_cache.h"
+#include "core/sphere/sphere_geometry.h"
+#include "core/sphere/vertex_barrier.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace spheremorph::core {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One-line reason why `mesh` cannot be mapped, or "".
+std::string meshProblem(const Mesh& mesh) {
+  const std::string name = mesh.name.empty() ? "the mesh" : mesh.name;
+  const int nV = mesh.vertexCount(), nF = mesh.faceCount();
+  if (nV < 4 || nF < 4) return name + ": too small to map onto a sphere (needs at least a tetrahedron)";
+  if (!mesh.V.allFinite()) return name + ": has non-finite vertex coordinates";
+  if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= nV) return name + ": a face refers to a vertex that does not exist";
+  Connectivity c;
+  try {
+    c = buildConnectivity(mesh.F, nV);
+  } catch (const Error& e) {
+    return name + ": " + e.what();
+  }
+  for (int t : c.twin)
+    if (t < 0) return name + ": the surface has a boundary (it is not closed); repair it first";
+  for (int o : c.outgoing)
+    if (o < 0) return name + ": has vertices that no face uses; repair it first";
+  const int euler = nV - c.edgeCount() + nF;
+  if (euler != 2) {
+    std::ostringstream os;
+    os << name << ": Euler characteristic " << euler << " (genus " << (2 - euler) / 2
+       << "); only closed genus-0 surfaces can be mapped to a sphere";
+    return os.str();
+  }
+  for (int f = 0; f < nF; ++f)
+    if (mesh.F(f, 0) == mesh.F(f, 1) || mesh.F(f, 1) == mesh.F(f, 2) || mesh.F(f, 0) == mesh.F(f, 2))
+      return name + ": has a face that uses a vertex twice";
+  return "";
+}
+
+std::string cacheSalt(const SphereMapOptions& o) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "spheremap-v1|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
+     << o.maxIterations << '|' << o.initIterations;
+  return os.str();
+}
+
+void fillCertificate(SphereMapResult& r, const Mesh& mesh, const MatX3d& P) {
+  const SphereCertificate cert = certifySphereMap(r.sphere, mesh.F);
+  r.flipped = cert.flipped;
+  r.degenerate = cert.degenerate;
+  r.minDet = cert.minDet;
+  r.objective = sphereObjective(r.sphere, P);
+  areaRatioPercentiles(r.sphere, mesh.V, mesh.F, r.areaRatioP01, r.areaRatioP99);
+  if (!cert.valid()) {
+    std::ostringstream os;
+    os << "the spherical map failed certification: " << cert.flipped << " flipped, " << cert.degenerate
+       << " degenerate triangles, covering degree " << cert.degree;
+    r.status = Status::Failed;
+    r.message = os.str();
+    r.sphere.resize(0, 3);
+  }
+}
+
+} // namespace
+
+SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& options, Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SphereMapResult r;
+  r.initRequested = r.initUsed = options.init;
+  r.solver = options.solver;
+  const int nF = mesh.faceCount();
+  r.epsilon = options.epsilon >= 0 ? options.epsilon : automaticEpsilon(nF);
+  if (const std::string problem = meshProblem(mesh); !problem.empty()) {
+    r.status = Status::BadInput;
+    r.message = problem;
+    return r;
+  }
+  const MatX3d P = normalisedTargets(mesh.V, mesh.F);
+  const std::string name = mesh.name.empty() ? "mesh" : mesh.name;
+
+  std::string cachePath;
+  if (!options.cacheDir.empty()) {
+    cachePath = sphereCachePath(options.cacheDir, sphereCacheKey(mesh.V, mesh.F, cacheSalt(options)));
+    MatX3d cached;
+    if (loadCachedSphere(cachePath, mesh.vertexCount(), nF, cached) && certifySphereMap(cached, mesh.F).valid()) {
+      r.sphere = std::move(cached);
+      r.fromCache = true;
+      fillCertificate(r, mesh, P);
+      r.initialObjective = r.objective;
+      r.message = name + ": spherical map read from the cache";
+      logTo(options.log, LogLevel::Info, r.message + " (" + cachePath + ")");
+      r.totalSeconds = secondsSince(t0);
+      return r;
+    }
+  }
+
+  // 1. Initial map (thesis §2.2.1), with detection of its failures and a constructed fallback.
+  SubProgress initProgress(progress, 0.0, 0.3);
+  MatX3d X;
+  auto tInit = std::chrono::steady_clock::now();
+  if (options.init == InitialMapMethod::Laplace || options.init == InitialMapMethod::Thermal) {
+    InitialMap m = options.init == InitialMapMethod::Laplace
+                       ? laplaceInitialMap(mesh.F, P, options.initIterations, initProgress)
+                       : thermalInitialMap(mesh.F, mesh.V, options.initIterations, initProgress);
+    r.initIterations = m.iterations;
+    if (m.cancelled) {
+      r.status = Status::Cancelled;
+      r.message = "cancelled";
+      return r;
+    }
+    if (m.ok && certifySphereMap(m.X, mesh.F).valid()) {
+      X = std::move(m.X);
+    } else {
+      r.fallbackUsed = true;
+      r.fallbackReason = m.ok ? "the initial map failed the exact certificate" : m.message;
+      logTo(options.log, LogLevel::Warning,
+            name + ": " + initialMapName(options.init) + " initial map rejected (" + r.fallbackReason +
+                "); using the progressive embedding, fold-free by construction");
+    }
+  }
+  if (X.rows() == 0) {
+    ProgressiveEmbedding pe = progressiveEmbedding(mesh.F, mesh.vertexCount(), P, r.epsilon, initProgress);
+    if (pe.cancelled) {
+      r.status = Status::Cancelled;
+      r.message = "cancelled";
+      return r;
+    }
+    if (!pe.ok) {
+      r.status = Status::Failed;
+      r.message = name + ": " + pe.message;
+      return r;
+    }
+    r.initUsed = InitialMapMethod::Progressive;
+    r.initIterations = pe.levels;
+    X = std::move(pe.X);
+  }
+  r.initSeconds = secondsSince(tInit);
+  r.initialObjective = sphereObjective(X, P);
+
+  // 2. Optimisation (thesis §2.2.2).
+  SubProgress optProgress(progress, 0.3, 1.0);
+  const auto tOpt = std::chrono::steady_clock::now();
+  switch (options.solver) {
+  case SphereSolver::Tailored: {
+    BarrierSettings s;
+    s.epsilon = r.epsilon;
+    s.maxSweeps = options.maxIterations;
+    s.threads = options.threads;
+    const BarrierStats st = optimizeBarrier(X, mesh.F, P, s, optProgress);
+    r.iterations = st.sweeps;
+    if (st.cancelled) {
+      r.status = Status::Cancelled;
+      r.message = "cancelled";
+      return r;
+    }
+    break;
+  }
+  case SphereSolver::Ipopt:
+  case SphereSolver::Brechbuhler: {
+    const IpoptSphereResult ir = options.solver == SphereSolver::Ipopt
+                                     ? ipoptThesisMap(X, mesh.F, P, r.epsilon, options.maxIterations, optProgress)
+                                     : ipoptBrechbuhlerMap(X, mesh.F, P, r.epsilon, options.maxIterations, optProgress);
+    r.iterations = ir.iterations;
+    r.converged = ir.converged;
+    if (ir.cancelled) {
+      r.status = Status::Cancelled;
+      r.message = "cancelled";
+      return r;
+    }
+    if (!ir.converged) logTo(options.log, LogLevel::Warning, name + ": Ipopt: " + ir.message);
+    X = ir.X;
+    break;
+  }
+  case SphereSolver::None: break;
+  }
+  r.optimizeSeconds = secondsSince(tOpt);
+  normaliseRows(X);
+  r.sphere = std::move(X);
+
+  // 3. Exact certificate.
+  fillCertificate(r, mesh, P);
+  r.totalSeconds = secondsSince(t0);
+  if (r.status != Status::Ok) {
+    r.message = name + ": " + r.message;
+    return r;
+  }
+  std::ostringstream os;
+  os << name << ": fold-free spherical map (" << initialMapName(r.initUsed) << " start, "
+     << sphereSolverName(r.solver) << ", objective " << r.objective << ")";
+  r.message = os.str();
+  if (!cachePath.empty() && !storeCachedSphere(cachePath, r.sphere, nF))
+    logTo(options.log, LogLevel::Warning, name + ": could not write the cache file " + cachePath);
+  progress.report(1.0, "spherical map done");
+  return r;
+}
+
+Json sphereMapReportJson(const SphereMapResult& r, const Mesh& mesh) {
+  Json j = Json::object();
+  j.set("status", statusName(r.status));
+  j.set("message", r.message);
+  j.set("vertices", mesh.vertexCount());
+  j.set("faces", mesh.faceCount());
+  j.set("init", initialMapName(r.initUsed));
+  j.set("init_requested", initialMapName(r.initRequested));
+  j.set("init_fallback", r.fallbackUsed);
+  if (r.fallbackUsed) j.set("init_fallback_reason", r.fallbackReason);
+  j.set("init_seconds", r.initSeconds);
+  j.set("init_iterations", r.initIterations);
+  j.set("initial_objective", r.initialObjective);
+  j.set("solver", sphereSolverName(r.solver));
+  j.set("optimize_seconds", r.optimizeSeconds);
+  j.set("iterations", r.iterations);
+  j.set("converged", r.converged);
+  j.set("epsilon", r.epsilon);
+  j.set("objective", r.objective);
+  j.set("flipped", r.flipped);
+  j.set("degenerate", r.degenerate);
+  j.set("min_det", r.minDet);
+  j.set("area_ratio_p01", r.areaRatioP01);
+  j.set("area_ratio_p99", r.areaRatioP99);
+  j.set("from_cache", r.fromCache);
+  j.set("total_seconds", r.totalSeconds);
+  return j;
+}
+
+const char* initialMapName(InitialMapMethod m) {
+  switch (m) {
+  case InitialMapMethod::Laplace: return "laplace";
+  case InitialMapMethod::Thermal: return "thermal";
+  case InitialMapMethod::Progressive: return "progressive";
+  }
+  return "?";
+}
+
+const char* sphereSolverName(SphereSolver s) {
+  switch (s) {
+  case SphereSolver::Tailored: return "tailored";
+  case SphereSolver::Ipopt: return "ipopt";
+  case SphereSolver::Brechbuhler: return "brechbuhler";
+  case SphereSolver::None: return "none";
+  }
+  return "?";
+}
+
+bool parseInitialMapMethod(const std::string& n, InitialMapMethod& out) {
+  for (auto m : {InitialMapMethod::Laplace, InitialMapMethod::Thermal, InitialMapMethod::Progressive})
+    if (n == initialMapName(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+bool parseSphereSolver(const std::string& n, SphereSolver& out) {
+  for (auto s : {SphereSolver::Tailored, SphereSolver::Ipopt, SphereSolver::Brechbuhler, SphereSolver::None})
+    if (n == sphereSolverName(s)) {
+      out = s;
+      return true;
+    }
+  return false;
+}
+
+} // namespace spheremorph::core

@@ -1,0 +1,88 @@
+#pragma once
+// Stage 1 of the pipeline (thesis §2.2): a fold-free map of a closed genus-0 mesh onto the unit
+// sphere, optimised for morphing.
+#include "core/common/json.h"
+#include "core/common/log.h"
+#include "core/common/progress.h"
+#include "core/common/status.h"
+#include "core/mesh/mesh.h"
+
+#include <string>
+
+namespace spheremorph::core {
+
+// The initial map the optimisation starts from (thesis §2.2.1). Laplace and Thermal are the
+// thesis's methods; both detect their failures and then fall back to Progressive, which is
+// fold-free by construction.
+enum class InitialMapMethod { Laplace, Thermal, Progressive };
+
+// The optimiser of the map (thesis §2.2.2).
+enum class SphereSolver {
+  Tailored,     // barrier method of eq. 2.4–2.6 with Gauss–Seidel Newton sweeps (fast, default)
+  Ipopt,        // eq. 2.4–2.6 solved by Ipopt with exact sparse first and second derivatives
+  Brechbuhler,  // eq. 2.1–2.3 (equal areas, orientation for the angle bounds, edge cosines) by Ipopt
+  None,         // keep the initial map
+};
+
+// Settings of computeSphereMap().
+struct SphereMapOptions {
+  InitialMapMethod init = InitialMapMethod::Laplace;
+  SphereSolver solver = SphereSolver::Tailored;
+  double epsilon = -1;       // orientation margin of eq. 2.5 on det[a b c]; < 0: 0.1·4π/#F
+  int maxIterations = 400;   // Tailored: Gauss–Seidel sweeps; Ipopt: iterations
+  int initIterations = 2000; // Laplacian smoothing iterations before the start counts as failed
+  int threads = 2;           // worker threads of the tailored solver
+  std::string cacheDir;      // folder for cached maps; empty: no cache
+  LogSink log;
+};
+
+// A spherical map and how it was obtained.
+struct SphereMapResult {
+  Status status = Status::Ok;
+  std::string message;       // what went wrong, or a short summary
+  MatX3d sphere;             // #V x 3 unit vectors, same vertex order as the mesh
+
+  InitialMapMethod initRequested = InitialMapMethod::Laplace;
+  InitialMapMethod initUsed = InitialMapMethod::Laplace;  // Progressive after a fallback
+  bool fallbackUsed = false;
+  std::string fallbackReason;  // why the requested initial map was rejected
+  double initSeconds = 0;
+  int initIterations = 0;      // smoothing iterations (Laplace/Thermal) or level sweeps (Progressive)
+
+  SphereSolver solver = SphereSolver::Tailored;
+  double optimizeSeconds = 0;
+  int iterations = 0;          // sweeps (Tailored) or Ipopt iterations
+  bool converged = true;       // Ipopt: whether it reported success
+  double epsilon = 0;          // the margin requested
+  double objective = 0;        // Σ P·map(P) (eq. 2.6), P centred at the solid's centre of mass, |P| <= 1
+  double initialObjective = 0; // the same for the initial map
+
+  int flipped = 0;             // exact certificate (must be 0)
+  int degenerate = 0;          // exact certificate (must be 0)
+  double minDet = 0;           // smallest det[a b c]
+  double areaRatioP01 = 0;     // 1st percentile of (sphere area share) / (model area share)
+  double areaRatioP99 = 0;     // 99th percentile of the same
+  bool fromCache = false;
+  double totalSeconds = 0;
+};
+
+// Maps a closed genus-0 mesh onto the unit sphere without fold-overs (thesis §2.2): an initial
+// map, the optimisation of eq. 2.4–2.6, and an exact certificate. A map that fails the certificate
+// is reported as Status::Failed, never returned as a result.
+SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& options,
+                                 Progress& progress = nullProgress());
+
+// The report of a map (keys: vertices, faces, init, init_seconds, init_iterations, solver,
+// optimize_seconds, iterations, objective, flipped, degenerate, min_det, area_ratio_p01,
+// area_ratio_p99, and more).
+Json sphereMapReportJson(const SphereMapResult& result, const Mesh& mesh);
+
+// Names used on the command line and in reports ("laplace", "thermal", "progressive";
+// "tailored", "ipopt", "brechbuhler", "none").
+const char* initialMapName(InitialMapMethod method);
+const char* sphereSolverName(SphereSolver solver);
+// Parses those names; returns false for an unknown one.
+bool parseInitialMapMethod(const std::string& name, InitialMapMethod& out);
+bool parseSphereSolver(const std::string& name, SphereSolver& out);
+
+} // namespace spheremorph::core

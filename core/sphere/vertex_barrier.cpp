@@ -1,0 +1,154 @@
+#include "core/sphere/vertex_barrier.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <vector>
+
+namespace spheremorph::core {
+
+namespace {
+
+double localValue(const Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, int count,
+                  double mu, double eps) {
+  double v = p.dot(x);
+  for (int k = 0; k < count; ++k) {
+    const double s = n[k].dot(x) - eps;
+    if (!(s > 0)) return -std::numeric_limits<double>::infinity();
+    v += mu * std::log(s);
+  }
+  return v;
+}
+
+} // namespace
+
+double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, int count,
+                     double mu, double eps, int maxNewton) {
+  double f = localValue(x, p, n, count, mu, eps);
+  if (!std::isfinite(f)) return 0.0;
+  double gained = 0.0;
+  for (int it = 0; it < maxNewton; ++it) {
+    Eigen::Vector3d g = p;
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < count; ++k) {
+      const double s = n[k].dot(x) - eps;
+      const Eigen::Vector3d q = n[k] / s;
+      g += mu * q;
+      H.noalias() -= mu * q * q.transpose();
+    }
+    // Tangent basis at x.
+    Eigen::Vector3d t1 = std::abs(x.x()) < 0.9 ? Eigen::Vector3d::UnitX().cross(x) : Eigen::Vector3d::UnitY().cross(x);
+    t1.normalize();
+    const Eigen::Vector3d t2 = x.cross(t1);
+    const double lambda = x.dot(g);  // multiplier of |x|² = 1
+    const Eigen::Vector2d gr(t1.dot(g), t2.dot(g));
+    Eigen::Matrix2d A;
+    const Eigen::Vector3d Ht1 = H * t1, Ht2 = H * t2;
+    A << t1.dot(Ht1), t1.dot(Ht2), t2.dot(Ht1), t2.dot(Ht2);
+    // Riemannian Hessian of the maximisation; the barrier part is negative semidefinite and the
+    // curvature term −λI is negative whenever the vertex is pulled outward, so this is a Newton step.
+    const double shift = std::max(lambda, 1e-3 * std::abs(A.trace()) + 1e-12);
+    A.diagonal().array() -= shift;
+    const Eigen::Vector2d d2 = -A.ldlt().solve(gr);
+    if (!d2.allFinite()) break;
+    const double slope = gr.dot(d2);
+    if (!(slope > 1e-22)) break;
+    Eigen::Vector3d step = t1 * d2.x() + t2 * d2.y();
+    const double len = step.norm();
+    if (len > 0.5) step *= 0.5 / len;
+    double alpha = 1.0;
+    bool accepted = false;
+    Eigen::Vector3d y;
+    double fy = 0;
+    for (int ls = 0; ls < 40; ++ls, alpha *= 0.5) {
+      y = (x + alpha * step).normalized();
+      fy = localValue(y, p, n, count, mu, eps);
+      if (fy >= f + 1e-4 * alpha * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) break;
+    gained += fy - f;
+    x = y;
+    f = fy;
+    if (alpha * len < 1e-10) break;
+  }
+  return gained;
+}
+
+double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::vector<int>>& colours,
+                    const MatX3d& P, double mu, double eps, int threads, const Progress& progress) {
+  auto work = [&](const std::vector<int>& group, std::size_t begin, std::size_t end, double& gain) {
+    std::vector<Eigen::Vector3d> n;
+    for (std::size_t i = begin; i < end; ++i) {
+      const int v = group[i];
+      const int k0 = stars.start[v], k1 = stars.start[v + 1];
+      n.resize(k1 - k0);
+      for (int k = k0; k < k1; ++k) n[k - k0] = rowOf(X, stars.b[k]).cross(rowOf(X, stars.c[k]));
+      Eigen::Vector3d x = rowOf(X, v);
+      gain += improveVertex(x, rowOf(P, v), n.data(), k1 - k0, mu, eps, 3);
+      X.row(v) = x.transpose();
+    }
+  };
+  double total = 0.0;
+  for (const auto& group : colours) {
+    if (progress.cancelled()) break;
+    const std::size_t m = group.size();
+    if (threads <= 1 || m < 2000) {
+      work(group, 0, m, total);
+      continue;
+    }
+    const int nt = std::min<int>(threads, 8);
+    std::vector<double> gains(nt, 0.0);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < nt; ++t)
+      pool.emplace_back([&, t] { work(group, m * t / nt, m * (t + 1) / nt, gains[t]); });
+    work(group, 0, m / nt, gains[0]);
+    for (auto& th : pool) th.join();
+    for (double gv : gains) total += gv;
+  }
+  return total;
+}
+
+BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const BarrierSettings& s,
+                             Progress& progress) {
+  BarrierStats stats;
+  const int nV = static_cast<int>(X.rows());
+  const int nF = static_cast<int>(F.rows());
+  const double eps = s.epsilon >= 0 ? std::max(s.epsilon, kMinSafeDet) : automaticEpsilon(nF);
+  const double h = std::sqrt(8.0 * M_PI / std::max(1, nF));
+  const VertexStars stars = buildVertexStars(F, nV);
+  const auto colours = colourVertices(stars, nV);
+  double mu = s.muStart * h;
+  const double muEnd = s.muEnd * h;
+  double epsEff = 0;
+  const int stagesPlanned = 1 + static_cast<int>(std::ceil(std::log(s.muStart / s.muEnd) / std::log(1.0 / s.muFactor)));
+  for (int stage = 0; stage < stagesPlanned && stats.sweeps < s.maxSweeps; ++stage) {
+    ++stats.stages;
+    for (int k = 0; k < s.sweepsPerStage && stats.sweeps < s.maxSweeps; ++k) {
+      if (progress.cancelled()) {
+        stats.cancelled = true;
+        return stats;
+      }
+      // Phase one lives inside the barrier: while some face is below the margin, the enforced
+      // margin is half the smallest determinant and only ever grows.
+      const double minDet = minFaceDet(X, F);
+      epsEff = minDet > eps ? eps : std::max(epsEff, 0.5 * minDet);
+      const double gain = barrierSweep(X, stars, colours, P, mu, epsEff, s.threads, progress);
+      ++stats.sweeps;
+      progress.report(std::min(0.99, (stage + static_cast<double>(k) / s.sweepsPerStage) / stagesPlanned),
+                      "optimising the map");
+      if (gain < s.tolerance * nV && epsEff >= eps) break;
+    }
+    mu = std::max(muEnd, mu * s.muFactor);
+  }
+  stats.epsilonUsed = std::min(eps, minFaceDet(X, F));
+  stats.objective = sphereObjective(X, P);
+  return stats;
+}
+
+} // namespace spheremorph::core

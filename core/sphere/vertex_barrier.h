@@ -1,0 +1,52 @@
+#pragma once
+// The tailored optimiser of the thesis objective (eq. 2.4–2.6): a log-barrier method on the
+// product of spheres, solved by Gauss–Seidel sweeps of exact 2-D Newton steps per vertex with a
+// line search that never leaves the feasible set.
+#include "core/common/progress.h"
+#include "core/mesh/mesh.h"
+#include "core/sphere/sphere_geometry.h"
+
+#include <Eigen/Core>
+
+namespace spheremorph::core {
+
+// Maximises p·x + mu Σ_k log(n_k·x − eps) over unit vectors x, starting from a strictly feasible
+// x (n_k·x > eps for all k), with at most maxNewton Riemannian Newton steps (each with a
+// backtracking, feasibility-keeping line search). With the neighbours fixed, n_k = X_b × X_c, so
+// n_k·x is the face's triple product: this is one vertex's block of the barrier problem.
+// Returns the increase of the local objective (0 when x did not move).
+double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, int count,
+                     double mu, double eps, int maxNewton);
+
+// Settings of the fine-level barrier optimisation.
+struct BarrierSettings {
+  double epsilon = -1;       // margin ε of eq. 2.5 (<0: automaticEpsilon)
+  double muStart = 0.05;     // first barrier weight, in units of the mean edge length h
+  double muEnd = 0.001;      // last barrier weight, in units of h
+  double muFactor = 0.25;    // barrier reduction per stage
+  int maxSweeps = 400;       // total Gauss–Seidel sweeps over all vertices
+  int sweepsPerStage = 40;   // at most this many sweeps per barrier weight
+  double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
+  int threads = 2;           // worker threads for colour-parallel sweeps
+};
+
+// What optimizeBarrier() did.
+struct BarrierStats {
+  int sweeps = 0;            // Gauss–Seidel sweeps over all vertices
+  int stages = 0;            // barrier weights used
+  double epsilonUsed = 0;    // the margin finally enforced (below ε only when a face could not grow)
+  double objective = 0;      // Σ P·X at the end
+  bool cancelled = false;
+};
+
+// Improves a fold-free map X (#V x 3 unit rows) of faces F towards max Σ P·X subject to
+// det[X_a X_b X_c] ≥ ε; every iterate stays fold-free.
+BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const BarrierSettings& settings,
+                             Progress& progress);
+
+// One Gauss–Seidel sweep (colour-parallel) over `vertices` grouped by colour, with barrier mu and
+// margin eps; returns the total gain of the local objectives.
+double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::vector<int>>& colours,
+                    const MatX3d& P, double mu, double eps, int threads, const Progress& progress);
+
+} // namespace spheremorph::core
