@@ -1,0 +1,14 @@
+#pragma once
+// The morph itself (thesis §2.3): linear interpolation between the merged mesh's two embeddings.
+#include "core/merge/merged_mesh.h"
+#include "core/mesh/mesh.h"
+
+namespace spheremorph::core {
+
+// The CPU reference of the morph at t in [0, 1]: V(t) = (1-t)·VA + t·VB, normals interpolated and
+// renormalised, texture coordinates and tangents interpolated (a model without them contributes
+// the other's), materials and texture of A before t = 0.5 and of B from then on. The GPU shader
+// must agree with this.
+Mesh interpolateMorph(const MergedMesh& merged, double t);
+
+} // namespace spheremorph::core
