@@ -2,8 +2,8 @@
 # over the UI and runs under xvfb-run (QOpenGLWidget needs a real X server; Mesa gives GL 4.5).
 file(GLOB SPHEREMORPH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(spheremorph_test_support STATIC ${SPHEREMORPH_TEST_SUPPORT})
-target_include_directories(spheremorph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(spheremorph_test_support PUBLIC spheremorph_core Qt6::Test)
+target_include_directories(spheremorph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(spheremorph_test_support PUBLIC spheremorph_core Qt6::Test Qt6::Gui)
 target_compile_definitions(spheremorph_test_support PUBLIC
   SPHEREMORPH_DATA_DIR="${SPHEREMORPH_DATA_DIR}"
   SPHEREMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -15,6 +15,9 @@ foreach(src ${SPHEREMORPH_CORE_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE spheremorph_test_support)
+  # Tests that drive the command-line tool find it here.
+  target_compile_definitions(${name} PRIVATE SPHEREMORPH_CLI="$<TARGET_FILE:spheremorph-cli>")
+  add_dependencies(${name} spheremorph-cli)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()

@@ -147,6 +147,7 @@ LoadResult loadMesh(const std::string& path, const LoadOptions& options) {
     PolygonSoup soup;
     if (format == "off") soup = readOff(path);
     else if (format == "ply") soup = readPly(path);
+    else if (format == "obj") soup = readObj(path);
     else if (format == "wrl" || format == "vrml") soup = readVrml(path);
     else soup = readWithAssimp(path, options.weldSeams);
 

@@ -24,6 +24,8 @@ PolygonSoup readOff(const std::string& path);
 PolygonSoup readPly(const std::string& path);
 // Reads the IndexedFaceSet geometry of a VRML 1.0/2.0 (.wrl) file.
 PolygonSoup readVrml(const std::string& path);
+// Reads a Wavefront OBJ file with its MTL materials, keeping the file's vertex order.
+PolygonSoup readObj(const std::string& path);
 // Reads any format Assimp knows (OBJ+MTL, 3DS, STL, glTF/GLB, ...).
 PolygonSoup readWithAssimp(const std::string& path, bool weldSeams);
 

@@ -3,8 +3,10 @@
 #include "core/common/status.h"
 #include "core/io/polygon_soup.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <iterator>
 
 namespace spheremorph::core {
 
@@ -156,8 +158,15 @@ PolygonSoup readVrml(const std::string& path) {
       previous.clear();
       continue;
     }
+    if (t == "]") continue;  // end of a node list such as children [ ... ]
     if (t == "[") {
       const std::string field = previous;
+      static const char* numeric[] = {"point", "coordIndex", "texCoordIndex", "vector", "normalIndex",
+                                      "color", "colorIndex", "materialIndex"};
+      if (std::find(std::begin(numeric), std::end(numeric), field) == std::end(numeric)) {
+        previous.clear();  // a list of nodes or strings: its contents are read as usual
+        continue;
+      }
       const std::string node = stack.empty() ? std::string() : stack.back();
       std::vector<double> values = readNumberList(tok, field.empty() ? "value" : field.c_str());
       if (field == "point" && (node == "Coordinate" || node == "Coordinate3")) {
