@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <unordered_set>
 
 namespace spheremorph::core {
 
@@ -28,6 +29,18 @@ std::string meshProblem(const Mesh& mesh) {
   if (nV < 4 || nF < 4) return name + ": too small to map onto a sphere (needs at least a tetrahedron)";
   if (!mesh.V.allFinite()) return name + ": has non-finite vertex coordinates";
   if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= nV) return name + ": a face refers to a vertex that does not exist";
+  {
+    // Boundary edges first: a directed edge whose reverse is missing.
+    std::unordered_set<std::uint64_t> directed;
+    directed.reserve(static_cast<std::size_t>(3 * nF));
+    auto key = [](int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
+    for (int f = 0; f < nF; ++f)
+      for (int k = 0; k < 3; ++k) directed.insert(key(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
+    for (int f = 0; f < nF; ++f)
+      for (int k = 0; k < 3; ++k)
+        if (!directed.count(key(mesh.F(f, (k + 1) % 3), mesh.F(f, k))))
+          return name + ": the surface has a boundary (it is not closed) or inconsistent orientation; repair it first";
+  }
   Connectivity c;
   try {
     c = buildConnectivity(mesh.F, nV);
