@@ -18,4 +18,7 @@ struct Command {
 // `info MESH [--repair] [--json FILE]`: the validation report.
 int runInfo(const std::vector<std::string>& args);
 
+// `spheremap MESH -o OUT [--init ..] [--solver ..] [--epsilon E] [--json FILE]`: fold-free spherical map.
+int runSpheremap(const std::vector<std::string>& args);
+
 } // namespace spheremorph::cli

@@ -15,6 +15,7 @@ namespace {
 // Add new subcommands here (one entry each).
 const Command kCommands[] = {
     {"info", "validate a mesh and print its report (optionally repaired)", runInfo},
+    {"spheremap", "map a closed genus-0 mesh onto the unit sphere without fold-overs", runSpheremap},
 };
 
 void printUsage(std::FILE* out) {
