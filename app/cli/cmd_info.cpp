@@ -133,8 +133,10 @@ int runInfo(const std::vector<std::string>& argv) {
   if (problem.empty()) {
     std::printf("%s: closed genus-0 surface, ready to morph\n", name.c_str());
   } else {
-    std::fprintf(stderr, "%s: %s%s\n", name.c_str(), problem.c_str(),
-                 args.flag("--repair") ? "" : " (try --repair)");
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), problem.c_str());
+    for (const auto& p : report.problems)
+      if (p != problem) std::fprintf(stderr, "%s: also: %s\n", name.c_str(), p.c_str());
+    if (!args.flag("--repair")) std::fprintf(stderr, "%s: 'info --repair' fixes what can be fixed\n", name.c_str());
     code = kBadInput;
   }
   try {

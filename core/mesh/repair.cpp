@@ -79,6 +79,8 @@ std::vector<int> faceComponents(const Mesh& m) {
   return comp;
 }
 
+std::string counted(int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
 void flipFace(Mesh& m, Eigen::Index f) { std::swap(m.F(f, 1), m.F(f, 2)); }
 
 // Orients faces consistently by a breadth-first walk across two-face edges. Returns the number
@@ -231,10 +233,25 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
   auto& log = out.repairs;
 
   if (options.weldVertices && m.V.rows() > 0) {
+    // Only vertices on open edges are welded: two coincident vertices inside a closed surface
+    // are distinct points of it (welding them would pinch the surface into a non-manifold vertex).
+    std::unordered_map<std::uint64_t, int> edgeUse;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+        ++edgeUse[edgeKey(std::min(a, b), std::max(a, b))];
+      }
+    std::vector<char> onBoundary(static_cast<std::size_t>(m.V.rows()), 0);
+    for (const auto& [k, n] : edgeUse)
+      if (n == 1) onBoundary[k >> 32] = onBoundary[k & 0xffffffffu] = 1;
     std::map<std::array<double, 3>, int> unique;
     std::vector<int> remap(static_cast<std::size_t>(m.V.rows()));
     int count = 0;
     for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+      if (!onBoundary[static_cast<std::size_t>(i)]) {
+        remap[static_cast<std::size_t>(i)] = count++;
+        continue;
+      }
       const std::array<double, 3> key{m.V(i, 0), m.V(i, 1), m.V(i, 2)};
       auto [it, inserted] = unique.emplace(key, count);
       if (inserted) ++count;
@@ -243,7 +260,7 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
     const int merged = static_cast<int>(m.V.rows()) - count;
     if (merged > 0) {
       remapVertices(m, remap, count);
-      log.push_back("welded " + std::to_string(merged) + " coincident vertices");
+      log.push_back("welded " + counted(merged, "coincident vertex", "coincident vertices"));
     }
   }
   if (options.dropDegenerate) {
@@ -263,7 +280,7 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
     }
     if (dropped) {
       filterFaces(m, keep);
-      log.push_back("dropped " + std::to_string(dropped) + " degenerate faces");
+      log.push_back("dropped " + counted(dropped, "degenerate face", "degenerate faces"));
     }
   }
   if (options.dropDuplicates) {
@@ -280,7 +297,7 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
     }
     if (dropped) {
       filterFaces(m, keep);
-      log.push_back("dropped " + std::to_string(dropped) + " duplicate faces");
+      log.push_back("dropped " + counted(dropped, "duplicate face", "duplicate faces"));
     }
   }
   if (options.keepLargestComponent && m.F.rows() > 0) {
@@ -306,20 +323,20 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
     const int dropped = static_cast<int>(m.V.rows()) - count;
     if (dropped) {
       remapVertices(m, remap, count);
-      log.push_back("dropped " + std::to_string(dropped) + " unused vertices");
+      log.push_back("dropped " + counted(dropped, "unused vertex", "unused vertices"));
     }
   }
   if (options.orientOutward) {
     const int flipped = orientConsistently(m);
-    if (flipped > 0) log.push_back("flipped " + std::to_string(flipped) + " faces to orient the surface consistently");
+    if (flipped > 0) log.push_back("flipped " + counted(flipped, "face", "faces") + " to orient the surface consistently");
     if (flipped < 0) log.push_back("could not orient the faces consistently (the surface is not orientable)");
   }
   if (options.fillHoles && m.F.rows() > 0) {
     const HoleFill fill = fillHoles(m, progress);
     if (fill.holes)
-      log.push_back("filled " + std::to_string(fill.holes) + " holes with " + std::to_string(fill.addedFaces) + " faces and " +
-                    std::to_string(fill.addedVertices) + " new vertices (refined and faired)");
-    if (fill.failed) log.push_back("could not fill " + std::to_string(fill.failed) + " holes");
+      log.push_back("filled " + counted(fill.holes, "hole", "holes") + " with " + counted(fill.addedFaces, "face", "faces") + " and " +
+                    counted(fill.addedVertices, "new vertex", "new vertices") + " (refined and faired)");
+    if (fill.failed) log.push_back("could not fill " + counted(fill.failed, "hole", "holes"));
   }
   if (options.orientOutward && m.F.rows() > 0) {
     const auto comp = faceComponents(m);

@@ -10,7 +10,7 @@ namespace spheremorph::core {
 
 // Which repairs repairMesh() may apply.
 struct RepairOptions {
-  bool weldVertices = true;        // merge vertices at exactly the same position
+  bool weldVertices = true;        // merge vertices on open edges at exactly the same position
   bool dropDegenerate = true;      // drop faces using a vertex twice or with zero area
   bool dropDuplicates = true;      // drop faces repeating an earlier face's vertex set
   bool dropUnreferenced = true;    // drop vertices no face uses

@@ -170,11 +170,13 @@ ValidationReport validateMesh(const Mesh& mesh) {
     r.genus = (2 - r.euler) / 2;
   if (r.closed && r.manifold && r.consistentlyOriented && r.invalidCoordinates == 0)
     r.outward = signedVolume(V, F) > 0;
-  r.genus0 = r.closed && r.manifold && r.consistentlyOriented && r.components == 1 && r.genus == 0 &&
+  r.genus0 = usedVertices >= 4 && r.closed && r.manifold && r.consistentlyOriented && r.components == 1 && r.genus == 0 &&
              r.invalidCoordinates == 0 && r.degenerateFaces == 0 && r.duplicateFaces == 0;
 
   // Problems, most serious first.
   auto& p = r.problems;
+  if (usedVertices < 4)
+    p.push_back("the mesh has only " + plural(usedVertices, "vertex", "vertices") + "; a closed surface needs at least 4");
   if (r.invalidCoordinates) p.push_back(plural(r.invalidCoordinates, "vertex has", "vertices have") + " NaN or infinite coordinates");
   if (r.nonManifoldEdges) p.push_back(plural(r.nonManifoldEdges, "edge is", "edges are") + " shared by more than two faces (non-manifold)");
   if (r.nonManifoldVertices) p.push_back(plural(r.nonManifoldVertices, "vertex joins", "vertices join") + " separate fans of faces (non-manifold)");
