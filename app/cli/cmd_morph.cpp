@@ -1,0 +1,230 @@
+// `spheremorph-cli morph`: morph model A into model B (thesis §2.3): map both onto the sphere,
+// merge the two topologies, and export the frames.
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+
+#include "core/common/json.h"
+#include "core/common/progress.h"
+#include "core/common/status.h"
+#include "core/export/morph_export.h"
+#include "core/io/load_mesh.h"
+#include "core/io/save_mesh.h"
+#include "core/merge/merge_maps.h"
+#include "core/mesh/validate.h"
+#include "core/sphere/sphere_map.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <unistd.h>
+
+namespace spheremorph::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf] [--features none]\n"
+    "                             [--cache DIR] [--json FILE]\n"
+    "\n"
+    "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
+    "mesh that is both A and B, and writes the morph to DIR.\n"
+    "  --frames    number of frames N >= 2; frame 0 is A, frame N-1 is B\n"
+    "  --out       output folder (created if missing)\n"
+    "  --format    obj (default) or ply: DIR/frame_0000.obj ... one file per frame with the same\n"
+    "              connectivity; gltf: one file DIR/morph.gltf with B as a morph target\n"
+    "  --features  none (default): plain overlay of the two sphere maps\n"
+    "  --cache     reuse / store sphere maps in DIR\n"
+    "  --json      write the report (merged_vertices, merged_faces, intersections, timings,\n"
+    "              spheremap_a, spheremap_b, b_transform, a_vertex_to_merged, b_vertex_to_merged)\n"
+    "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
+
+core::FlagProgress* gCancel = nullptr;
+void onSignal(int) {
+  if (gCancel) gCancel->cancel();
+}
+
+// Cancellable progress drawing a one-line bar on stderr when it is a terminal.
+class BarProgress : public core::FlagProgress {
+public:
+  explicit BarProgress(bool draw) : draw_(draw) {}
+  void report(double fraction, std::string_view stage) override {
+    if (!draw_) return;
+    std::fprintf(stderr, "\r%3d%% %-40.40s", static_cast<int>(fraction * 100 + 0.5), std::string(stage).c_str());
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (draw_) std::fprintf(stderr, "\r%50s\r", "");
+  }
+
+private:
+  bool draw_;
+};
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+core::Json intArray(const std::vector<int>& v) {
+  core::Json a = core::Json::array();
+  for (int x : v) a.push(x);
+  return a;
+}
+
+} // namespace
+
+int runMorph(const std::vector<std::string>& argv) {
+  std::optional<Args> parsed;
+  try {
+    parsed.emplace(argv, std::set<std::string>{},
+                   std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache"});
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "spheremorph-cli morph: %s\n\n%s", e.what(), kHelp);
+    return kUsage;
+  }
+  const Args& args = *parsed;
+  if (args.help()) {
+    std::printf("%s", kHelp);
+    return kOk;
+  }
+  auto usage = [&](const std::string& why) {
+    std::fprintf(stderr, "spheremorph-cli morph: %s\n\n%s", why.c_str(), kHelp);
+    return kUsage;
+  };
+  if (args.positional().size() != 2) return usage("expected two models A and B");
+  if (!args.value("--out")) return usage("--out DIR is required");
+  if (!args.value("--frames")) return usage("--frames N is required");
+  int frames = 0;
+  try {
+    const double n = args.number("--frames", 0);
+    if (n != static_cast<int>(n) || n < 2) return usage("--frames must be a whole number >= 2");
+    frames = static_cast<int>(n);
+  } catch (const UsageError& e) {
+    return usage(e.what());
+  }
+  const std::string format = args.value("--format").value_or("obj");
+  if (format != "obj" && format != "ply" && format != "gltf") return usage("unknown --format '" + format + "' (obj, ply or gltf)");
+  const std::string features = args.value("--features").value_or("none");
+  if (features != "none")
+    return usage("--features '" + features + "' is not available yet; only --features none is supported");
+  const std::string outDir = *args.value("--out");
+  const std::string pathA = args.positional()[0], pathB = args.positional()[1];
+
+  core::Json report = core::Json::object();
+  report.set("a", pathA).set("b", pathB).set("frames", frames).set("format", format).set("features", features);
+  core::Json timings = core::Json::object();
+  auto finish = [&](int code, const std::string& message) {
+    report.set("status", core::statusName(static_cast<core::Status>(code))).set("message", message);
+    report.set("timings", timings);
+    if (code != kOk) std::fprintf(stderr, "%s\n", message.c_str());
+    if (auto j = args.value("--json")) {
+      try {
+        core::writeFileAtomically(*j, report.dump());
+      } catch (const core::Error& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return code == kOk ? static_cast<int>(kFailed) : code;
+      }
+    }
+    return code;
+  };
+
+  // Load and validate both models.
+  auto t = Clock::now();
+  core::Mesh a, b;
+  try {
+    a = core::loadMesh(pathA).mesh;
+    b = core::loadMesh(pathB).mesh;
+  } catch (const core::Error& e) {
+    return finish(static_cast<int>(e.status()), e.what());
+  }
+  timings.set("load", since(t));
+  for (const core::Mesh* m : {&a, &b}) {
+    const std::string problem = core::morphabilityProblem(core::validateMesh(*m));
+    if (!problem.empty())
+      return finish(kBadInput, m->name + ": " + problem + " (try 'spheremorph-cli info --repair')");
+  }
+
+  BarProgress progress(isatty(STDERR_FILENO) != 0);
+  gCancel = &progress;
+  auto previous = std::signal(SIGINT, onSignal);
+  struct Restore {
+    decltype(previous) p;
+    BarProgress& bar;
+    ~Restore() {
+      std::signal(SIGINT, p);
+      gCancel = nullptr;
+      bar.finish();
+    }
+  } restore{previous, progress};
+
+  // Sphere maps (thesis §2.2).
+  core::SphereMapOptions sphereOptions;
+  if (auto c = args.value("--cache")) sphereOptions.cacheDir = *c;
+  core::SphereMapResult maps[2];
+  const char* keys[2] = {"spheremap_a", "spheremap_b"};
+  for (int i = 0; i < 2; ++i) {
+    t = Clock::now();
+    core::SubProgress sub(progress, 0.4 * i, 0.4 * (i + 1));
+    maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, sub);
+    timings.set(keys[i], since(t));
+    report.set(keys[i], core::sphereMapReportJson(maps[i], i ? b : a));
+    if (maps[i].status != core::Status::Ok)
+      return finish(static_cast<int>(maps[i].status), (i ? b : a).name + ": " + maps[i].message);
+  }
+
+  // Merged topology (thesis §2.3).
+  t = Clock::now();
+  core::SubProgress mergeProgress(progress, 0.8, 0.9);
+  const core::MergeResult merged = core::mergeSphereMaps(a, maps[0].sphere, b, maps[1].sphere, {}, mergeProgress);
+  timings.set("merge", since(t));
+  if (merged.status != core::Status::Ok) return finish(static_cast<int>(merged.status), merged.message);
+  const core::MergedMesh& m = merged.merged;
+  const core::MergeStats& s = merged.stats;
+  report.set("merged_vertices", m.vertexCount())
+      .set("merged_faces", m.faceCount())
+      .set("intersections", m.intersections)
+      .set("shared_vertices", s.sharedVertices)
+      .set("a_vertices_on_b_edges", s.aVerticesOnBEdges)
+      .set("b_vertices_on_a_edges", s.bVerticesOnAEdges)
+      .set("shared_edge_pieces", s.sharedEdgePieces)
+      .set("sphere_degenerate_faces", s.sphereDegenerateFaces);
+  core::Json transform = core::Json::array();
+  for (int r = 0; r < 4; ++r) {
+    core::Json rowJ = core::Json::array();
+    for (int c = 0; c < 4; ++c) rowJ.push(r == c ? 1.0 : 0.0);
+    transform.push(rowJ);
+  }
+  report.set("b_transform", transform);
+
+  // Export.
+  t = Clock::now();
+  core::Json files = core::Json::array();
+  try {
+    if (format == "gltf") {
+      std::filesystem::create_directories(outDir);
+      const std::string path = (std::filesystem::path(outDir) / "morph.gltf").string();
+      core::writeGltfMorph(m, path);
+      files.push(path);
+    } else {
+      core::SubProgress exportProgress(progress, 0.9, 1.0);
+      const core::FrameExportResult written = core::writeMeshFrames(
+          m, frames, outDir, format == "ply" ? core::FrameFormat::Ply : core::FrameFormat::Obj, exportProgress);
+      for (const auto& f : written.files) files.push(f);
+      if (written.status == core::Status::Cancelled) return finish(kCancelled, "cancelled while writing frames");
+    }
+  } catch (const std::filesystem::filesystem_error& e) {
+    return finish(kFailed, std::string("cannot create ") + outDir + ": " + e.what());
+  } catch (const core::Error& e) {
+    return finish(static_cast<int>(e.status()), e.what());
+  }
+  timings.set("export", since(t));
+  report.set("files", files);
+  report.set("a_vertex_to_merged", intArray(m.aVertexToMerged));
+  report.set("b_vertex_to_merged", intArray(m.bVertexToMerged));
+  std::printf("%s + %s: %d merged vertices, %d merged faces, %d intersections; wrote %zu file(s) to %s\n",
+              a.name.c_str(), b.name.c_str(), m.vertexCount(), m.faceCount(), m.intersections,
+              files.asArray().size(), outDir.c_str());
+  return finish(kOk, "ok");
+}
+
+} // namespace spheremorph::cli

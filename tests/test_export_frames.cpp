@@ -1,0 +1,166 @@
+// Exporting a morph: OBJ/PLY frame sequences and a glTF 2.0 file with B as a morph target.
+#include "core/common/json.h"
+#include "core/export/morph_export.h"
+#include "core/io/load_mesh.h"
+#include "core/merge/merge_maps.h"
+#include "core/merge/sphere_samples.h"
+#include "core/mesh/primitives.h"
+#include "support/test_support.h"
+
+#include <QtTest>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+using namespace spheremorph::core;
+namespace fs = std::filesystem;
+
+namespace {
+
+MergedMesh sampleMerged() {
+  Mesh a = makeIcosphere(2);
+  const MatX3d sa = a.V;
+  a.V.col(0) *= 1.5;  // an ellipsoid
+  const Mesh b = makeRandomSphereHull(180, 11);
+  MergeResult r = mergeSphereMaps(a, sa, b, b.V, {});
+  if (r.status != Status::Ok) qFatal("merge failed: %s", r.message.c_str());
+  return r.merged;
+}
+
+std::string decodeBase64(const std::string& s) {
+  auto val = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    return c == '+' ? 62 : (c == '/' ? 63 : -1);
+  };
+  std::string out;
+  unsigned buf = 0;
+  int bits = 0;
+  for (char c : s) {
+    const int v = val(c);
+    if (v < 0) break;
+    buf = (buf << 6) | static_cast<unsigned>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>((buf >> bits) & 0xFF);
+    }
+  }
+  return out;
+}
+
+std::string readFile(const std::string& path) {
+  QFile f(QString::fromStdString(path));
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return f.readAll().toStdString();
+}
+
+// Reads a float accessor of a glTF document into a #count x cols matrix.
+Eigen::MatrixXd floatAccessor(const Json& doc, const std::string& buffer, int index, int cols) {
+  const Json& acc = doc.at("accessors").asArray()[index];
+  const Json& view = doc.at("bufferViews").asArray()[static_cast<int>(acc.at("bufferView").asNumber())];
+  const int count = static_cast<int>(acc.at("count").asNumber());
+  const std::size_t offset = static_cast<std::size_t>(view.at("byteOffset").asNumber());
+  Eigen::MatrixXd out(count, cols);
+  for (int i = 0; i < count; ++i)
+    for (int c = 0; c < cols; ++c) {
+      float f;
+      std::memcpy(&f, buffer.data() + offset + 4 * (static_cast<std::size_t>(i) * cols + c), 4);
+      out(i, c) = f;
+    }
+  return out;
+}
+
+bool noTemporaries(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) return false;
+  return true;
+}
+
+} // namespace
+
+class TestExportFrames : public QObject {
+  Q_OBJECT
+private slots:
+  void objFramesRoundTrip() { frames(FrameFormat::Obj); }
+  void plyFramesRoundTrip() { frames(FrameFormat::Ply); }
+
+  void gltfHoldsBAsMorphTarget() {
+    const MergedMesh m = sampleMerged();
+    const std::string dir = spheremorph::test::makeTempDir("export-gltf");
+    const std::string path = dir + "/morph.gltf";
+    writeGltfMorph(m, path);
+    QVERIFY(noTemporaries(dir));
+    const Json doc = Json::parse(readFile(path));
+    QCOMPARE(doc.at("asset").at("version").asString(), std::string("2.0"));
+    const std::string uri = doc.at("buffers").asArray()[0].at("uri").asString();
+    const std::string prefix = "data:application/octet-stream;base64,";
+    QVERIFY(uri.rfind(prefix, 0) == 0);
+    const std::string buffer = decodeBase64(uri.substr(prefix.size()));
+    QCOMPARE(double(buffer.size()), doc.at("buffers").asArray()[0].at("byteLength").asNumber());
+    const Json& prim = doc.at("meshes").asArray()[0].at("primitives").asArray()[0];
+    const int posIndex = static_cast<int>(prim.at("attributes").at("POSITION").asNumber());
+    const int targetIndex = static_cast<int>(prim.at("targets").asArray()[0].at("POSITION").asNumber());
+    const Eigen::MatrixXd base = floatAccessor(doc, buffer, posIndex, 3);
+    const Eigen::MatrixXd delta = floatAccessor(doc, buffer, targetIndex, 3);
+    QCOMPARE(base.rows(), Eigen::Index(m.vertexCount()));
+    const double tol = 1e-6 * boundingBoxDiagonal(m.VB);
+    QVERIFY((base - Eigen::MatrixXd(m.VA)).cwiseAbs().maxCoeff() < tol);
+    QVERIFY((base + delta - Eigen::MatrixXd(m.VB)).cwiseAbs().maxCoeff() < tol);
+    // POSITION accessors need min/max.
+    QVERIFY(doc.at("accessors").asArray()[targetIndex].find("min") != nullptr);
+    const Json& idx = doc.at("accessors").asArray()[static_cast<int>(prim.at("indices").asNumber())];
+    QCOMPARE(idx.at("count").asNumber(), double(3 * m.faceCount()));
+  }
+
+  void rejectsTooFewFramesAndBadFolders() {
+    const MergedMesh m = sampleMerged();
+    bool threw = false;
+    try {
+      writeMeshFrames(m, 1, spheremorph::test::makeTempDir("export-one"), FrameFormat::Obj);
+    } catch (const Error& e) {
+      threw = e.status() == Status::BadInput;
+    }
+    QVERIFY(threw);
+    threw = false;
+    const std::string dir = spheremorph::test::makeTempDir("export-file");
+    const std::string notADir = dir + "/plain-file";
+    { std::ofstream(notADir) << "x"; }
+    try {
+      writeMeshFrames(m, 2, notADir, FrameFormat::Ply);
+    } catch (const Error& e) {
+      threw = e.status() == Status::Failed;
+    }
+    QVERIFY(threw);
+  }
+
+private:
+  void frames(FrameFormat format) {
+    const MergedMesh m = sampleMerged();
+    const std::string dir = spheremorph::test::makeTempDir("export-frames");
+    const FrameExportResult r = writeMeshFrames(m, 4, dir, format);
+    QCOMPARE(r.status, Status::Ok);
+    QCOMPARE(int(r.files.size()), 4);
+    QCOMPARE(fs::path(r.files[0]).filename().string(), frameFileName(0, format));
+    QVERIFY(fs::path(r.files[3]).filename().string() == (format == FrameFormat::Obj ? "frame_0003.obj" : "frame_0003.ply"));
+    QVERIFY(noTemporaries(dir));
+    LoadOptions lo;
+    lo.weldSeams = false;
+    const double diag = boundingBoxDiagonal(m.VA);
+    for (int i = 0; i < 4; ++i) {
+      const Mesh f = loadMesh(r.files[i], lo).mesh;
+      QCOMPARE(f.vertexCount(), m.vertexCount());
+      QVERIFY(f.F == m.F);
+      const double t = i / 3.0;
+      const MatX3d expected = (1 - t) * m.VA + t * m.VB;
+      // OBJ keeps 17 digits; binary PLY stores what the writer chose (float or double).
+      QVERIFY((f.V - expected).cwiseAbs().maxCoeff() <= 1e-6 * diag);
+      if (i == 0 && format == FrameFormat::Obj) QVERIFY((f.V - m.VA).cwiseAbs().maxCoeff() <= 1e-15 * diag);
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(TestExportFrames)
+#include "test_export_frames.moc"
