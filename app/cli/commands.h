@@ -21,4 +21,7 @@ int runInfo(const std::vector<std::string>& args);
 // `spheremap MESH -o OUT [--init ..] [--solver ..] [--epsilon E] [--json FILE]`: fold-free spherical map.
 int runSpheremap(const std::vector<std::string>& args);
 
+// `morph A B --frames N --out DIR [--format obj|ply|gltf] [--features none] [--json FILE]`: the morph.
+int runMorph(const std::vector<std::string>& args);
+
 } // namespace spheremorph::cli
