@@ -131,6 +131,33 @@ private slots:
           r.merged.faceCount(), r.merged.intersections, r.stats.sphereDegenerateFaces);
   }
 
+  void checkRejectsBrokenMeshes() {
+    const Mesh o = makeOctahedron();
+    QCOMPARE(mergedMeshProblem(o.F, 6), std::string());
+    MatX3i open = o.F.topRows(7);
+    QVERIFY(mergedMeshProblem(open, 6).find("not closed") != std::string::npos);
+    MatX3i flipped = o.F;
+    std::swap(flipped(0, 1), flipped(0, 2));
+    QVERIFY(mergedMeshProblem(flipped, 6).find("oriented") != std::string::npos);
+    MatX3i twice(16, 3);
+    twice << o.F, (o.F.array() + 6).matrix();
+    QVERIFY(mergedMeshProblem(twice, 12).find("2 components") != std::string::npos);
+    MatX3i pinched = twice;  // glue the two octahedra at one vertex
+    for (Eigen::Index f = 8; f < 16; ++f)
+      for (int k = 0; k < 3; ++k)
+        if (pinched(f, k) == 6) pinched(f, k) = 0;
+        else if (pinched(f, k) == 11) pinched(f, k) = 6;
+    QVERIFY(mergedMeshProblem(pinched, 11).find("several fans") != std::string::npos);
+    MatX3i degenerate = o.F;
+    degenerate(0, 1) = degenerate(0, 0);
+    QVERIFY(mergedMeshProblem(degenerate, 6).find("degenerate") != std::string::npos);
+    const Mesh torus = makeVoxelTorus(1);
+    QVERIFY(mergedMeshProblem(torus.F, torus.vertexCount()).find("Euler characteristic 0") != std::string::npos);
+    MatX3i fin(o.F.rows() + 1, 3);  // a third face on edge 0-2
+    fin << o.F, 0, 2, 5;
+    QVERIFY(!mergedMeshProblem(fin, 6).empty());
+  }
+
   void invalidMapIsRejected() {
     const Mesh a = makeIcosphere(1);
     MatX3d S = a.V;

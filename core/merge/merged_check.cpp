@@ -1,50 +1,93 @@
 #include "core/merge/merged_check.h"
 
-#include "core/common/status.h"
-#include "core/mesh/connectivity.h"
-
 #include <algorithm>
 #include <numeric>
 #include <vector>
 
 namespace spheremorph::core {
 
+// Independent of the construction: half-edges are matched by bucketing them on their smaller
+// vertex (a counting sort, linear time), then fans, components and the Euler characteristic.
 std::string mergedMeshProblem(const MatX3i& F, int vertexCount) {
   const int nf = static_cast<int>(F.rows());
+  const int nh = 3 * nf;
   if (nf == 0) return "the merged mesh has no faces";
-  std::vector<char> used(vertexCount, 0);
+  auto from = [&](int h) { return F(h / 3, h % 3); };
+  auto to = [&](int h) { return F(h / 3, (h % 3 + 1) % 3); };
+  std::vector<int> degree(vertexCount, 0);
   int degenerate = 0;
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       const int v = F(f, k);
       if (v < 0 || v >= vertexCount) return "merged face " + std::to_string(f) + " refers to a missing vertex";
-      used[v] = 1;
+      ++degree[v];
     }
     if (F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 2) == F(f, 0)) ++degenerate;
   }
   if (degenerate) return std::to_string(degenerate) + " merged faces are degenerate (a repeated vertex)";
-  const int unused = vertexCount - static_cast<int>(std::count(used.begin(), used.end(), 1));
+  const int unused = static_cast<int>(std::count(degree.begin(), degree.end(), 0));
   if (unused) return std::to_string(unused) + " merged vertices belong to no face";
-  Connectivity c;
-  try {
-    c = buildConnectivity(F, vertexCount);
-  } catch (const Error& e) {
-    return std::string("the merged mesh is not manifold: ") + e.what();
+
+  // Bucket half-edges by their smaller endpoint.
+  std::vector<int> start(vertexCount + 1, 0);
+  for (int h = 0; h < nh; ++h) ++start[std::min(from(h), to(h)) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> bucket(nh), fill(start.begin(), start.end() - 1);
+  for (int h = 0; h < nh; ++h) bucket[fill[std::min(from(h), to(h))]++] = h;
+  std::vector<int> twin(nh, -1);
+  int boundary = 0, nonManifold = 0, misoriented = 0;
+  long long edges = 0;
+  for (int v = 0; v < vertexCount; ++v) {
+    for (int i = start[v]; i < start[v + 1]; ++i) {
+      const int h = bucket[i];
+      if (twin[h] >= 0) continue;
+      const int other = std::max(from(h), to(h));
+      int count = 1, match = -1;
+      for (int j = i + 1; j < start[v + 1]; ++j) {
+        const int k = bucket[j];
+        if (std::max(from(k), to(k)) != other) continue;
+        ++count;
+        if (from(k) == to(h) && match < 0) match = k;
+        else if (from(k) == from(h)) ++misoriented;
+      }
+      if (count > 2) ++nonManifold;
+      if (count == 1) ++boundary;
+      if (match >= 0) {
+        twin[h] = match;
+        twin[match] = h;
+        ++edges;
+      } else if (count >= 2) {
+        twin[h] = h;  // mark as handled
+      }
+    }
   }
-  const int boundary = static_cast<int>(std::count(c.twin.begin(), c.twin.end(), -1));
+  if (nonManifold) return "the merged mesh is not manifold (" + std::to_string(nonManifold) + " edges with more than two faces)";
+  if (misoriented) return "the merged mesh is not consistently oriented (" + std::to_string(misoriented) + " edges)";
   if (boundary) return "the merged mesh is not closed (" + std::to_string(boundary) + " boundary edges)";
-  // Components through shared edges.
+  // Every vertex's faces form one fan.
+  std::vector<int> outgoing(vertexCount, -1);
+  for (int h = 0; h < nh; ++h) outgoing[from(h)] = h;
+  int fans = 0;
+  for (int v = 0; v < vertexCount; ++v) {
+    int h = outgoing[v], steps = 0;
+    do {
+      h = twin[3 * (h / 3) + (h % 3 + 2) % 3];  // the next half-edge leaving v counter-clockwise
+      ++steps;
+    } while (h != outgoing[v] && steps <= degree[v]);
+    if (steps != degree[v]) ++fans;
+  }
+  if (fans) return "the merged mesh is not manifold (" + std::to_string(fans) + " vertices with several fans)";
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  for (int h = 0; h < 3 * nf; ++h) parent[find(h / 3)] = find(c.twin[h] / 3);
+  for (int h = 0; h < nh; ++h) parent[find(h / 3)] = find(twin[h] / 3);
   int components = 0;
   for (int f = 0; f < nf; ++f) components += find(f) == f;
   if (components != 1) return "the merged mesh has " + std::to_string(components) + " components";
-  const long long euler = static_cast<long long>(vertexCount) - c.edgeCount() + nf;
+  const long long euler = static_cast<long long>(vertexCount) - edges + nf;
   if (euler != 2) return "the merged mesh has Euler characteristic " + std::to_string(euler) + " instead of 2";
   return {};
 }
