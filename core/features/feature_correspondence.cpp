@@ -1,0 +1,229 @@
+#include "core/features/feature_correspondence.h"
+
+#include <chrono>
+#include <sstream>
+
+namespace spheremorph::core {
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+Json vec3(const Eigen::Vector3d& v) { return Json(Json::Array{Json(v.x()), Json(v.y()), Json(v.z())}); }
+
+} // namespace
+
+FeatureAnalysis computeFeatureAnalysis(const Mesh& mesh, const FeatureAnalysisOptions& options, Progress& progress) {
+  FeatureAnalysis a;
+  auto stop = [&](Status s, const std::string& m) {
+    a.status = s;
+    a.message = (mesh.name.empty() ? std::string() : mesh.name + ": ") + m;
+    return a;
+  };
+  auto t = std::chrono::steady_clock::now();
+  SubProgress p1(progress, 0.0, 0.3);
+  a.concavity = computeConcavity(mesh, options.concavity, p1);
+  a.concavitySeconds = since(t);
+  if (a.concavity.status != Status::Ok) return stop(a.concavity.status, a.concavity.message);
+  t = std::chrono::steady_clock::now();
+  SubProgress p2(progress, 0.3, 0.6);
+  a.regions = computeFeatureRegions(mesh, a.concavity, options.regions, p2);
+  a.regionSeconds = since(t);
+  if (a.regions.status != Status::Ok) return stop(a.regions.status, a.regions.message);
+  t = std::chrono::steady_clock::now();
+  SubProgress p3(progress, 0.6, 0.9);
+  a.graph = computeRegionGraph(mesh, a.regions, options.graph, p3);
+  a.graphSeconds = since(t);
+  if (a.graph.status != Status::Ok) return stop(a.graph.status, a.graph.message);
+  t = std::chrono::steady_clock::now();
+  SubProgress p4(progress, 0.9, 1.0);
+  a.points = computeFeaturePoints(mesh, a.concavity, options.points, p4);
+  a.pointSeconds = since(t);
+  if (a.points.status != Status::Ok) return stop(a.points.status, a.points.message);
+  std::ostringstream m;
+  m << a.graph.reduced.nodes.size() << " regions (" << a.regions.regions.size() << " before reduction), "
+    << a.points.points.size() << " feature points";
+  a.message = m.str();
+  return a;
+}
+
+Json featureAnalysisJson(const FeatureAnalysis& a, const Mesh& mesh) {
+  Json j = Json::object();
+  j.set("vertices", mesh.vertexCount()).set("faces", mesh.faceCount());
+  int hull = 0;
+  for (char h : a.concavity.onHull) hull += h;
+  j.set("hull_vertices", hull).set("hull_faces", static_cast<int>(a.concavity.hullF.rows()));
+  j.set("max_concavity", a.concavity.maxIntensity).set("max_concavity_relative",
+                                                        a.concavity.diagonal > 0 ? a.concavity.maxIntensity / a.concavity.diagonal : 0.0);
+  j.set("regions_before_reduction", static_cast<int>(a.regions.regions.size()));
+  Json regions = Json::array();
+  const RegionGraph& g = a.graph.reduced;
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    const RegionNode& n = g.nodes[i];
+    regions.push(Json::object()
+                     .set("id", static_cast<int>(i))
+                     .set("area_fraction", n.areaFraction)
+                     .set("vertex_count", n.vertexCount)
+                     .set("centroid", vec3(n.centroid))
+                     .set("degree", n.degree));
+  }
+  j.set("regions", regions);
+  Json edges = Json::array();
+  for (const RegionEdge& e : g.edges)
+    edges.push(Json::object().set("a", e.a).set("b", e.b).set("geodesic", e.geodesic).set("boundary_length", e.boundaryLength));
+  j.set("region_edges", edges);
+  Json pts = Json::array();
+  for (const FeaturePoint& p : a.points.points) {
+    const int region = p.vertex < static_cast<int>(a.graph.reducedRegions.label.size()) ? a.graph.reducedRegions.label[p.vertex] : -1;
+    pts.push(Json::object()
+                 .set("vertex", p.vertex)
+                 .set("kind", p.kind == FeaturePointKind::Convex ? "convex" : "concave")
+                 .set("intensity", p.intensity)
+                 .set("region", region)
+                 .set("position", vec3(mesh.V.row(p.vertex).transpose())));
+  }
+  j.set("feature_points", pts);
+  j.set("seconds", Json::object()
+                       .set("concavity", a.concavitySeconds)
+                       .set("regions", a.regionSeconds)
+                       .set("graph", a.graphSeconds)
+                       .set("points", a.pointSeconds));
+  return j;
+}
+
+FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Mesh& b,
+                                                         const FeatureCorrespondenceOptions& options, Progress& progress) {
+  FeatureCorrespondenceResult r;
+  auto stop = [&](Status s, const std::string& m) {
+    r.status = s;
+    r.message = m;
+    return r;
+  };
+  for (const FeaturePair& p : options.manualPairs.pairs)
+    if (p.a < 0 || p.a >= a.vertexCount() || p.b < 0 || p.b >= b.vertexCount())
+      return stop(Status::BadInput, "manual pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) +
+                                        ") refers to a vertex that does not exist");
+  SubProgress pa(progress, 0.0, 0.25), pb(progress, 0.25, 0.5);
+  r.analysisA = computeFeatureAnalysis(a, options.analysis, pa);
+  if (r.analysisA.status != Status::Ok) return stop(r.analysisA.status, r.analysisA.message);
+  r.analysisB = computeFeatureAnalysis(b, options.analysis, pb);
+  if (r.analysisB.status != Status::Ok) return stop(r.analysisB.status, r.analysisB.message);
+  logTo(options.log, LogLevel::Info, "features: A " + r.analysisA.message + "; B " + r.analysisB.message);
+
+  const RegionGraph& ga = r.analysisA.graph.reduced;
+  const RegionGraph& gb = r.analysisB.graph.reduced;
+  const FeatureRegions& ra = r.analysisA.graph.reducedRegions;
+  const FeatureRegions& rb = r.analysisB.graph.reducedRegions;
+  auto t = std::chrono::steady_clock::now();
+  RegionMatching matching;
+  if (options.align) {
+    AlignmentOptions ao = options.alignment;
+    if (!ao.log) ao.log = options.log;
+    SubProgress pal(progress, 0.5, 0.95);
+    r.alignment = computeAlignment(a, ga, ra, b, gb, rb, ao, pal);
+    if (r.alignment.status != Status::Ok) return stop(r.alignment.status, r.alignment.message);
+    r.bTransform = r.alignment.transform;
+    matching = r.alignment.matching;
+    logTo(options.log, LogLevel::Info, "features: " + r.alignment.message);
+  } else {
+    matching = computeRegionMatching(ga, gb, Eigen::Matrix4d::Identity(), {}, options.alignment.matching);
+    r.alignment.matching = matching;
+  }
+  const double alignSeconds = since(t);
+  if (progress.cancelled()) return stop(Status::Cancelled, "cancelled");
+
+  t = std::chrono::steady_clock::now();
+  r.pairs = options.manualPairs;
+  for (FeaturePair& p : r.pairs.pairs) p.origin = PairOrigin::Manual;
+  int autoCount = 0;
+  if (options.autoPairs) {
+    const FeaturePairs autos = computeFeaturePointPairs(a, r.analysisA.points, ra, b, r.analysisB.points, rb, matching,
+                                                        r.bTransform, options.pairing);
+    for (const FeaturePair& p : autos.pairs) {
+      // A vertex already given a manual partner keeps it.
+      bool taken = false;
+      for (const FeaturePair& m : options.manualPairs.pairs) taken = taken || m.a == p.a || m.b == p.b;
+      if (taken) continue;
+      r.pairs.pairs.push_back(p);
+      ++autoCount;
+    }
+  }
+  const double pairSeconds = since(t);
+
+  int matched = 0;
+  for (int m : matching.matchOfB) matched += m >= 0;
+  Json transform = Json::array();
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) transform.push(r.bTransform(i, k));
+  r.report = Json::object();
+  r.report.set("regions", Json::object().set("a", static_cast<int>(ga.nodes.size())).set("b", static_cast<int>(gb.nodes.size())));
+  r.report.set("regions_full", Json::object()
+                                   .set("a", static_cast<int>(r.analysisA.regions.regions.size()))
+                                   .set("b", static_cast<int>(r.analysisB.regions.regions.size())));
+  r.report.set("matched_regions", matched).set("unmatched_regions_a", matching.unmatchedA).set("unmatched_regions_b", matching.unmatchedB);
+  r.report.set("feature_points", Json::object()
+                                     .set("a", static_cast<int>(r.analysisA.points.points.size()))
+                                     .set("b", static_cast<int>(r.analysisB.points.points.size())));
+  r.report.set("pairs", Json::object()
+                            .set("auto", autoCount)
+                            .set("manual", static_cast<int>(options.manualPairs.pairs.size()))
+                            .set("enabled", r.pairs.enabledCount()));
+  r.report.set("alignment", Json::object()
+                                .set("enabled", options.align)
+                                .set("transform", transform)
+                                .set("scale", r.alignment.scale)
+                                .set("rms_distance", r.alignment.rmsDistance)
+                                .set("hypotheses", r.alignment.hypotheses)
+                                .set("chosen_hypothesis", r.alignment.chosenHypothesis)
+                                .set("from_region_centroids", r.alignment.fromRegionCentroids));
+  r.report.set("seconds", Json::object()
+                              .set("concavity", r.analysisA.concavitySeconds + r.analysisB.concavitySeconds)
+                              .set("regions", r.analysisA.regionSeconds + r.analysisB.regionSeconds)
+                              .set("graph", r.analysisA.graphSeconds + r.analysisB.graphSeconds)
+                              .set("points", r.analysisA.pointSeconds + r.analysisB.pointSeconds)
+                              .set("alignment", alignSeconds)
+                              .set("pairing", pairSeconds));
+  std::ostringstream m;
+  m << ga.nodes.size() << " and " << gb.nodes.size() << " regions, " << matched << " matched (" << matching.unmatchedB
+    << " of B unmatched), " << r.pairs.pairs.size() << " pairs (" << autoCount << " automatic)";
+  r.message = m.str();
+  progress.report(1.0, "feature correspondence");
+  return r;
+}
+
+FeatureMapResult computeFeatureCorrespondenceMap(const MatX3i& FB, const MatX3d& sphereA, const MatX3d& sphereB,
+                                                 const FeaturePairs& pairs, const FeatureCorrespondenceOptions& options,
+                                                 Progress& progress) {
+  FeatureMapOptions mo = options.map;
+  mo.epsilonDeg = options.epsilonDeg;
+  if (!mo.log) mo.log = options.log;
+  return computeFeatureMap(FB, sphereB, sphereA, pairs, mo, progress);
+}
+
+Json featureMapReportJson(const FeatureMapResult& r, const FeaturePairs& pairs, double epsilonDeg) {
+  Json unreachable = Json::array();
+  for (int i : r.unreachable) {
+    const FeaturePair& p = pairs.pairs[i];
+    unreachable.push(Json::object().set("a", p.a).set("b", p.b).set("name", p.name).set("angle_deg", r.afterDeg[i]));
+  }
+  return Json::object()
+      .set("status", statusName(r.status))
+      .set("epsilon_deg", epsilonDeg)
+      .set("pairs_used", r.pairsUsed)
+      .set("mean_angle_before_deg", r.meanBeforeDeg)
+      .set("max_angle_before_deg", r.maxBeforeDeg)
+      .set("mean_angle_after_deg", r.meanAfterDeg)
+      .set("max_angle_after_deg", r.maxAfterDeg)
+      .set("iterations", r.iterations)
+      .set("converged", r.converged)
+      .set("flipped", r.flipped)
+      .set("degenerate", r.degenerate)
+      .set("max_edge_change_deg", r.maxEdgeChangeDeg)
+      .set("unreachable_manual_pairs", unreachable)
+      .set("seconds", r.seconds)
+      .set("message", r.message);
+}
+
+} // namespace spheremorph::core
