@@ -1,0 +1,43 @@
+// spheremorph: the desktop application (and `--screenshot` for tests and the README).
+#include "ui/command_line.h"
+#include "ui/main_window.h"
+#include "ui/screenshot_runner.h"
+#include "ui/app_setup.h"
+
+#include <QApplication>
+#include <QTimer>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  spheremorph::ui::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  spheremorph::ui::setApplicationIdentity();
+
+  spheremorph::ui::GuiOptions options;
+  QString error, help;
+  if (!spheremorph::ui::parseGuiOptions(app.arguments(), options, error, help)) {
+    if (!help.isEmpty()) {
+      std::fputs(qPrintable(help + QLatin1Char('\n')), stdout);
+      return 0;
+    }
+    std::fprintf(stderr, "spheremorph: %s\n", qPrintable(error));
+    return 1;
+  }
+  spheremorph::ui::installTranslations(app, options.language);
+
+  spheremorph::ui::MainWindow window;
+  if (!options.screenshot.isEmpty()) {
+    auto* runner = new spheremorph::ui::ScreenshotRunner(window, options, &window);
+    QObject::connect(runner, &spheremorph::ui::ScreenshotRunner::finished, &app, [](int code, const QString& message) {
+      std::fprintf(code == 0 ? stdout : stderr, "spheremorph: %s\n", qPrintable(message));
+      QCoreApplication::exit(code);
+    });
+    window.show();
+    QTimer::singleShot(0, runner, &spheremorph::ui::ScreenshotRunner::start);
+    return app.exec();
+  }
+  window.show();
+  if (!options.view.isEmpty()) window.setView(*spheremorph::ui::viewFromKey(options.view));
+  window.openModels(options.models);
+  return app.exec();
+}

@@ -1,0 +1,113 @@
+#include "ui/gl_layers.h"
+
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+
+namespace spheremorph::ui {
+
+namespace {
+
+QOpenGLExtraFunctions& gl() { return *QOpenGLContext::currentContext()->extraFunctions(); }
+
+} // namespace
+
+GpuSurface::GpuSurface(const SurfaceData& data) {
+  transform_ = data.transform;
+  flat_ = data.flat;
+  const std::size_t n = data.positions.size() / 3;
+  // Interleave position, normal, colour (9 floats per vertex).
+  std::vector<float> interleaved(9 * n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      interleaved[9 * i + k] = data.positions[3 * i + k];
+      interleaved[9 * i + 3 + k] = i * 3 + k < data.normals.size() ? data.normals[3 * i + k] : 0.0f;
+      interleaved[9 * i + 6 + k] = i * 3 + k < data.colors.size() ? data.colors[3 * i + k] : 0.8f;
+    }
+  }
+  vao_.create();
+  vao_.bind();
+  vertices_.create();
+  vertices_.bind();
+  vertices_.setUsagePattern(QOpenGLBuffer::StaticDraw);
+  vertices_.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
+  auto& f = gl();
+  const GLsizei stride = 9 * sizeof(float);
+  for (GLuint a = 0; a < 3; ++a) {
+    f.glEnableVertexAttribArray(a);
+    f.glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(3 * a * sizeof(float))));
+  }
+  indices_.create();
+  indices_.bind();
+  indices_.setUsagePattern(QOpenGLBuffer::StaticDraw);
+  indices_.allocate(data.indices.data(), static_cast<int>(data.indices.size() * sizeof(quint32)));
+  indexCount_ = static_cast<int>(data.indices.size());
+  vao_.release();
+}
+
+void GpuSurface::draw(QOpenGLShaderProgram& program, const DrawContext& ctx) {
+  const QMatrix4x4 modelView = ctx.view * transform_;
+  program.setUniformValue("uModelView", modelView);
+  program.setUniformValue("uProjection", ctx.projection);
+  program.setUniformValue("uNormalMatrix", modelView.normalMatrix());
+  program.setUniformValue("uFlat", flat_);
+  vao_.bind();
+  gl().glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+  vao_.release();
+}
+
+GpuPrimitives::GpuPrimitives(const std::vector<float>& positions, const std::vector<float>& colors, bool lines,
+                             float size, bool onTop, const QMatrix4x4& transform)
+    : lines_(lines), size_(size), onTop_(onTop) {
+  transform_ = transform;
+  const std::size_t n = positions.size() / 3;
+  std::vector<float> interleaved(6 * n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      interleaved[6 * i + k] = positions[3 * i + k];
+      interleaved[6 * i + 3 + k] = i * 3 + k < colors.size() ? colors[3 * i + k] : 1.0f;
+    }
+  vao_.create();
+  vao_.bind();
+  vertices_.create();
+  vertices_.bind();
+  vertices_.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
+  auto& f = gl();
+  f.glEnableVertexAttribArray(0);
+  f.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  f.glEnableVertexAttribArray(1);
+  f.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+  vao_.release();
+  vertexCount_ = static_cast<int>(n);
+}
+
+void GpuPrimitives::draw(QOpenGLShaderProgram& program, const DrawContext& ctx) {
+  program.setUniformValue("uModelViewProjection", ctx.projection * ctx.view * transform_);
+  if (lines_) {
+    program.setUniformValue("uViewport", QVector2D(static_cast<float>(ctx.viewportPixels.width()), static_cast<float>(ctx.viewportPixels.height())));
+    program.setUniformValue("uWidth", size_);
+  } else {
+    program.setUniformValue("uSize", size_);
+  }
+  auto& f = gl();
+  if (onTop_) f.glDisable(GL_DEPTH_TEST);
+  vao_.bind();
+  f.glDrawArrays(lines_ ? GL_LINES : GL_POINTS, 0, vertexCount_);
+  vao_.release();
+  if (onTop_) f.glEnable(GL_DEPTH_TEST);
+}
+
+std::unique_ptr<QOpenGLShaderProgram> loadProgram(const QString& name, bool withGeometry, QString& error) {
+  auto program = std::make_unique<QOpenGLShaderProgram>();
+  const QString base = QStringLiteral(":/shaders/") + name;
+  bool ok = program->addShaderFromSourceFile(QOpenGLShader::Vertex, base + QStringLiteral(".vert"));
+  if (ok && withGeometry) ok = program->addShaderFromSourceFile(QOpenGLShader::Geometry, base + QStringLiteral(".geom"));
+  ok = ok && program->addShaderFromSourceFile(QOpenGLShader::Fragment, base + QStringLiteral(".frag"));
+  ok = ok && program->link();
+  if (!ok) {
+    error = name + QStringLiteral(": ") + program->log();
+    return nullptr;
+  }
+  return program;
+}
+
+} // namespace spheremorph::ui

@@ -1,0 +1,303 @@
+#include "ui/main_window.h"
+
+#include "core/io/load_mesh.h"
+#include "ui/mesh_viewer.h"
+#include "ui/model_panel.h"
+#include "ui/pipeline_controller.h"
+#include "ui/scene_builder.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace spheremorph::ui {
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+QString meshFileFilter() {
+  QStringList patterns;
+  for (const auto& ext : core::supportedMeshExtensions()) patterns << QStringLiteral("*.") + QString::fromStdString(ext);
+  return MainWindow::tr("Meshes (%1)").arg(patterns.join(QLatin1Char(' '))) + QStringLiteral(";;") + MainWindow::tr("All files (*)");
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("Spheremorph"));
+  setAcceptDrops(true);
+  controller_ = new PipelineController(this);
+  viewer_ = new MeshViewer(this);
+  viewer_->setObjectName(QStringLiteral("viewer"));
+  setCentralWidget(viewer_);
+  createDocks();
+  createActions();
+  createStatusBar();
+
+  connect(controller_, &PipelineController::modelChanged, this, &MainWindow::onModelChanged);
+  connect(controller_, &PipelineController::stageFailed, this, &MainWindow::onStageFailed);
+  connect(controller_, &PipelineController::modelFailed, this, [this](int slot, const QString& message) {
+    panels_[slot & 1]->setError(message);
+    pendingLoad_[slot & 1].clear();
+  });
+  connect(controller_, &PipelineController::stageCancelled, this,
+          [this](const QString& stage) { statusBar()->showMessage(tr("%1: cancelled; the previous result is kept").arg(stage), 8000); });
+  connect(controller_, &PipelineController::stageStarted, this, [this](const QString& stage) {
+    stageLabel_->setText(stage);
+    progress_->setValue(0);
+  });
+  connect(controller_, &PipelineController::progressChanged, this,
+          [this](double fraction, const QString&) { progress_->setValue(static_cast<int>(fraction * 1000.0)); });
+  connect(controller_, &PipelineController::busyChanged, this, [this](bool busy) {
+    progress_->setVisible(busy);
+    cancelButton_->setVisible(busy);
+    stageLabel_->setVisible(busy);
+  });
+  resize(1280, 820);
+  updateViewActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+  auto* dock = new QDockWidget(tr("Models"), this);
+  dock->setObjectName(QStringLiteral("modelsDock"));
+  auto* content = new QWidget;
+  auto* layout = new QVBoxLayout(content);
+  layout->setContentsMargins(0, 0, 0, 0);
+  for (int slot = 0; slot < 2; ++slot) {
+    panels_[slot] = new ModelPanel(slot, content);
+    panels_[slot]->setObjectName(slot == 0 ? QStringLiteral("panelA") : QStringLiteral("panelB"));
+    layout->addWidget(panels_[slot]);
+    connect(panels_[slot], &ModelPanel::openRequested, this, &MainWindow::chooseFile);
+    connect(panels_[slot], &ModelPanel::repairRequested, this,
+            [this](int s, const core::RepairOptions& options) { controller_->repairModel(s, options); });
+  }
+  layout->addStretch();
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(content);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(300);
+  dock->setWidget(scroll);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+}
+
+void MainWindow::createActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  auto* openA = file->addAction(tr("Open model &A…"), this, [this] { chooseFile(0); });
+  openA->setObjectName(QStringLiteral("actionOpenA"));
+  openA->setShortcut(QKeySequence::Open);
+  auto* openB = file->addAction(tr("Open model &B…"), this, [this] { chooseFile(1); });
+  openB->setObjectName(QStringLiteral("actionOpenB"));
+  openB->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  rebuildRecentMenu();
+  file->addSeparator();
+  auto* shot = file->addAction(tr("Save &screenshot…"), this, &MainWindow::chooseScreenshotFile);
+  shot->setObjectName(QStringLiteral("actionScreenshot"));
+  file->addSeparator();
+  auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  viewGroup_ = new QActionGroup(this);
+  int key = 1;
+  for (View v : allViews()) {
+    QAction* a = viewMenu->addAction(viewTitle(v));
+    a->setCheckable(true);
+    a->setObjectName(QStringLiteral("view-") + viewKey(v));
+    if (key <= 9) a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_0 + key)));
+    ++key;
+    viewGroup_->addAction(a);
+    viewActions_[v] = a;
+    connect(a, &QAction::triggered, this, [this, v] { setView(v); });
+  }
+  viewMenu->addSeparator();
+  auto* fit = viewMenu->addAction(tr("&Fit"), viewer_, &MeshViewer::fitView);
+  fit->setShortcut(Qt::Key_F);
+  fit->setObjectName(QStringLiteral("actionFit"));
+  auto* reset = viewMenu->addAction(tr("&Reset camera"), viewer_, &MeshViewer::resetView);
+  reset->setShortcut(Qt::Key_R);
+  reset->setObjectName(QStringLiteral("actionReset"));
+
+  QToolBar* tools = addToolBar(tr("Main"));
+  tools->setObjectName(QStringLiteral("mainToolBar"));
+  tools->addAction(openA);
+  tools->addAction(openB);
+  tools->addSeparator();
+  for (View v : {View::ModelA, View::ModelB, View::SideBySide}) tools->addAction(viewActions_[v]);
+  tools->addSeparator();
+  tools->addAction(fit);
+  tools->addAction(reset);
+  tools->addAction(shot);
+}
+
+void MainWindow::createStatusBar() {
+  stageLabel_ = new QLabel;
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setTextVisible(false);
+  cancelButton_ = new QToolButton;
+  cancelButton_->setText(tr("Cancel"));
+  cancelButton_->setObjectName(QStringLiteral("cancelButton"));
+  connect(cancelButton_, &QToolButton::clicked, controller_, &PipelineController::cancel);
+  statusBar()->addPermanentWidget(stageLabel_);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancelButton_);
+  progress_->setVisible(false);
+  cancelButton_->setVisible(false);
+  stageLabel_->setVisible(false);
+  statusBar()->showMessage(tr("Open two models (File → Open, or drop files on the window)."));
+}
+
+void MainWindow::chooseFile(int slot) {
+  const QString dir = recentFiles().isEmpty() ? QString() : QFileInfo(recentFiles().front()).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, slot == 0 ? tr("Open model A") : tr("Open model B"), dir, meshFileFilter());
+  if (!path.isEmpty()) openModel(slot, path);
+}
+
+void MainWindow::chooseScreenshotFile() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QStringLiteral("spheremorph.png"), tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  if (!saveScreenshot(path)) showError(tr("Save screenshot"), tr("Could not write %1.").arg(path));
+}
+
+void MainWindow::openModel(int slot, const QString& path) {
+  slot &= 1;
+  pendingLoad_[slot] = path;
+  addRecentFile(path);
+  statusBar()->showMessage(tr("Loading %1…").arg(QFileInfo(path).fileName()));
+  controller_->loadModel(slot, path);
+}
+
+void MainWindow::openModels(const QStringList& paths) {
+  for (int i = 0; i < paths.size() && i < 2; ++i) openModel(i, paths[i]);
+}
+
+bool MainWindow::saveScreenshot(const QString& path) {
+  const QImage image = viewer_->grabFramebuffer();
+  return !image.isNull() && image.save(path);
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value(QStringLiteral("recentFiles")).toStringList(); }
+
+void MainWindow::addRecentFile(const QString& path) {
+  QStringList files = recentFiles();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  files.removeAll(abs);
+  files.prepend(abs);
+  while (files.size() > kMaxRecent) files.removeLast();
+  QSettings().setValue(QStringLiteral("recentFiles"), files);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = recentFiles();
+  for (const QString& f : files) {
+    QMenu* sub = recentMenu_->addMenu(QFileInfo(f).fileName());
+    sub->setToolTip(f);
+    sub->addAction(tr("Open as model A"), this, [this, f] { openModel(0, f); });
+    sub->addAction(tr("Open as model B"), this, [this, f] { openModel(1, f); });
+  }
+  recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::setView(View view) {
+  userChoseView_ = true;
+  applyView(view);
+}
+
+void MainWindow::applyView(View view) {
+  view_ = view;
+  if (auto it = viewActions_.find(view); it != viewActions_.end()) it->second->setChecked(true);
+  rebuildScene();
+}
+
+void MainWindow::rebuildScene() {
+  SceneInputs inputs;
+  for (int s = 0; s < 2; ++s) inputs.models[s] = controller_->model(s);
+  buildScene(*viewer_, view_, inputs);
+  viewer_->fitView();
+  emit sceneChanged();
+}
+
+void MainWindow::updateViewActions() {
+  SceneInputs inputs;
+  for (int s = 0; s < 2; ++s) inputs.models[s] = controller_->model(s);
+  for (auto& [v, action] : viewActions_) action->setEnabled(viewAvailable(v, inputs));
+}
+
+void MainWindow::onModelChanged(int slot) {
+  const auto model = controller_->model(slot);
+  panels_[slot]->setModel(model);
+  pendingLoad_[slot].clear();
+  if (model) {
+    const QString name = QFileInfo(model->path).fileName();
+    statusBar()->showMessage(model->report.genus0 ? tr("%1 loaded.").arg(name)
+                                                  : tr("%1 loaded, but it cannot be morphed yet: %2")
+                                                        .arg(name, QString::fromStdString(core::morphabilityProblem(model->report))));
+  }
+  updateViewActions();
+  if (!userChoseView_) {
+    const bool both = controller_->model(0) && controller_->model(1);
+    view_ = both ? View::SideBySide : (controller_->model(0) ? View::ModelA : View::ModelB);
+  }
+  applyView(view_);
+}
+
+void MainWindow::onStageFailed(const QString& stage, const QString& message) {
+  statusBar()->showMessage(tr("%1 failed: %2").arg(stage, message), 15000);
+  showError(stage, message);
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  if (quiet_) return;
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  if (paths.isEmpty()) return;
+  event->acceptProposedAction();
+  if (paths.size() >= 2) {
+    openModels(paths);
+    return;
+  }
+  // One file: the half of the window it was dropped on picks the slot.
+  const bool right = event->position().x() > width() / 2.0;
+  openModel(right ? 1 : 0, paths.front());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  controller_->cancel();
+  QMainWindow::closeEvent(event);
+}
+
+} // namespace spheremorph::ui

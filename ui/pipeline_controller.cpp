@@ -1,0 +1,183 @@
+#include "ui/pipeline_controller.h"
+
+#include "core/common/status.h"
+#include "core/io/load_mesh.h"
+
+#include <QFileInfo>
+#include <QPromise>
+#include <QtConcurrent>
+
+namespace spheremorph::ui {
+
+namespace {
+
+// Adapts core's Progress to the worker's QPromise: reports become progress value and text,
+// cancellation is the future's cancel flag.
+class PromiseProgress : public core::Progress {
+public:
+  explicit PromiseProgress(QPromise<PipelineController::Outcome>& promise) : promise_(promise) {}
+  void report(double fraction, std::string_view stage) override {
+    const int value = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000.0);
+    promise_.setProgressValueAndText(value, QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size())));
+  }
+  [[nodiscard]] bool cancelled() const override { return promise_.isCanceled(); }
+
+private:
+  QPromise<PipelineController::Outcome>& promise_;
+};
+
+} // namespace
+
+bool repairMayHelp(const core::ValidationReport& r) {
+  if (r.genus0 || r.invalidCoordinates > 0 || r.faces == 0) return false;
+  const bool closedManifoldOneComponent = r.closed && r.manifold && r.components == 1 && r.consistentlyOriented;
+  // A closed, manifold, oriented single surface with handles stays a torus whatever we do.
+  if (closedManifoldOneComponent && r.genus > 0) return false;
+  return true;
+}
+
+PipelineController::PipelineController(QObject* parent) : QObject(parent) {}
+
+PipelineController::~PipelineController() {
+  queue_.clear();
+  if (running_) {
+    running_->disconnect(this);
+    running_->future().cancel();
+    running_->waitForFinished();
+  }
+}
+
+std::shared_ptr<const ModelState> PipelineController::model(int slot) const { return models_[slot & 1]; }
+
+void PipelineController::enqueue(const QString& stage, Work work, int modelSlot) {
+  queue_.push_back(Job{stage, std::move(work), modelSlot});
+  startNext();
+}
+
+void PipelineController::startNext() {
+  if (running_ || queue_.empty()) return;
+  Job job = std::move(queue_.front());
+  queue_.pop_front();
+  runningStage_ = job.stage;
+  runningSlot_ = job.modelSlot;
+  running_ = new QFutureWatcher<Outcome>(this);
+  connect(running_, &QFutureWatcher<Outcome>::progressValueChanged, this,
+          [this](int v) { emit progressChanged(v / 1000.0, running_ ? running_->progressText() : QString()); });
+  connect(running_, &QFutureWatcher<Outcome>::finished, this, &PipelineController::onFinished);
+  QFuture<Outcome> future = QtConcurrent::run([work = std::move(job.work)](QPromise<Outcome>& promise) {
+    promise.setProgressRange(0, 1000);
+    PromiseProgress progress(promise);
+    Outcome out;
+    try {
+      out.commit = work(progress);
+    } catch (const core::Error& e) {
+      if (e.status() == core::Status::Cancelled)
+        out.cancelled = true;
+      else
+        out.error = QString::fromStdString(e.what());
+    } catch (const std::exception& e) {
+      out.error = QString::fromStdString(e.what());
+    }
+    if (promise.isCanceled()) out.cancelled = true;
+    promise.addResult(std::move(out));
+  });
+  running_->setFuture(future);
+  emit busyChanged(true);
+  emit stageStarted(runningStage_);
+}
+
+void PipelineController::onFinished() {
+  QFutureWatcher<Outcome>* watcher = running_;
+  const QString stage = runningStage_;
+  const int slot = runningSlot_;
+  running_ = nullptr;
+  runningSlot_ = -1;
+  runningStage_.clear();
+  watcher->deleteLater();
+  const QFuture<Outcome> future = watcher->future();
+  Outcome out;
+  bool cancelled = future.isCanceled();
+  if (!cancelled && future.resultCount() > 0) out = future.result();
+  cancelled = cancelled || out.cancelled;
+  if (cancelled) {
+    emit stageCancelled(stage);
+  } else if (!out.error.isEmpty()) {
+    emit stageFailed(stage, out.error);
+    if (slot >= 0) emit modelFailed(slot, out.error);
+  } else {
+    if (out.commit) out.commit();
+    emit stageFinished(stage);
+  }
+  if (queue_.empty()) {
+    emit busyChanged(false);
+    emit idle();
+  } else {
+    startNext();
+  }
+}
+
+void PipelineController::cancel() {
+  queue_.clear();
+  if (running_) running_->future().cancel();
+}
+
+void PipelineController::setModel(int slot, std::shared_ptr<const ModelState> state) {
+  models_[slot] = std::move(state);
+  ++generation_[slot];
+  emit modelChanged(slot);
+}
+
+void PipelineController::loadModel(int slot, const QString& path) {
+  slot &= 1;
+  const int ticket = ++requests_[slot];
+  enqueue(slot == 0 ? tr("Loading model A") : tr("Loading model B"), [this, slot, path, ticket](core::Progress& progress) -> Commit {
+    progress.report(0.0, "reading");
+    auto state = std::make_shared<ModelState>();
+    state->path = QFileInfo(path).absoluteFilePath();
+    core::LoadResult loaded;
+    try {
+      loaded = core::loadMesh(path.toStdString());
+    } catch (const core::Error& e) {
+      // Messages from the loader name the problem; prefix the file as the CLI does.
+      const std::string what = e.what();
+      const std::string file = QFileInfo(path).fileName().toStdString();
+      throw core::Error(e.status(), what.rfind(file, 0) == 0 ? what : file + ": " + what);
+    }
+    if (progress.cancelled()) throw core::Error(core::Status::Cancelled, "cancelled");
+    progress.report(0.6, "validating");
+    state->format = QString::fromStdString(loaded.format);
+    state->loadNotes = loaded.notes;
+    state->mesh = std::move(loaded.mesh);
+    if (state->mesh.name.empty()) state->mesh.name = QFileInfo(path).fileName().toStdString();
+    state->report = core::validateMesh(state->mesh);
+    progress.report(1.0, "validating");
+    return [this, slot, state, ticket] {
+      if (requests_[slot] != ticket) return;  // a later load or repair of this slot wins
+      setModel(slot, state);
+    };
+  }, slot);
+}
+
+void PipelineController::repairModel(int slot, const core::RepairOptions& options) {
+  slot &= 1;
+  const auto source = models_[slot];
+  if (!source) return;
+  const int ticket = ++requests_[slot];
+  enqueue(slot == 0 ? tr("Repairing model A") : tr("Repairing model B"), [this, slot, source, options, ticket](core::Progress& progress) -> Commit {
+    core::SubProgress repairProgress(progress, 0.0, 0.9);
+    core::RepairResult repaired = core::repairMesh(source->mesh, options, repairProgress);
+    if (progress.cancelled()) throw core::Error(core::Status::Cancelled, "cancelled");
+    auto state = std::make_shared<ModelState>(*source);
+    state->mesh = std::move(repaired.mesh);
+    state->repairs = repaired.repairs;
+    state->repaired = true;
+    state->report = core::validateMesh(state->mesh);
+    progress.report(1.0, "validating");
+    return [this, slot, state, ticket] {
+      if (requests_[slot] != ticket) return;
+      setModel(slot, state);
+    };
+  }, slot);
+}
+
+} // namespace spheremorph::ui

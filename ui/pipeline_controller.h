@@ -1,0 +1,108 @@
+#pragma once
+// The one object that runs pipeline stages off the GUI thread (QtConcurrent + QPromise), holds
+// each stage's result as shared_ptr<const T>, and drops downstream results on upstream edits.
+// Widgets never call core algorithms; they ask the controller and listen to its signals.
+#include "core/common/progress.h"
+#include "core/mesh/mesh.h"
+#include "core/mesh/repair.h"
+#include "core/mesh/validate.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <deque>
+#include <functional>
+#include <memory>
+
+namespace spheremorph::ui {
+
+// A model as loaded (and maybe repaired), with its validation report.
+struct ModelState {
+  QString path;
+  QString format;
+  core::Mesh mesh;
+  core::ValidationReport report;
+  std::vector<std::string> loadNotes;  // what the loader did (triangulated, welded, ...)
+  std::vector<std::string> repairs;    // what repair changed; empty when not repaired
+  bool repaired = false;
+};
+
+// True when repairMesh() may turn this mesh into a morphable one (holes, orientation,
+// duplicates, degenerate faces, several components); false when only a different model helps
+// (genus > 0 of a closed surface, invalid numbers).
+bool repairMayHelp(const core::ValidationReport& report);
+
+// Runs stages one at a time in a worker thread and keeps their results.
+class PipelineController : public QObject {
+  Q_OBJECT
+public:
+  explicit PipelineController(QObject* parent = nullptr);
+  ~PipelineController() override;
+
+  // Loads and validates the model in `slot` (0 = A, 1 = B) in the background.
+  void loadModel(int slot, const QString& path);
+  // Repairs the loaded model in `slot` and validates the result in the background.
+  void repairModel(int slot, const core::RepairOptions& options = {});
+  // Stops the running stage and drops queued ones; the previous results stay in place.
+  void cancel();
+
+  [[nodiscard]] bool isBusy() const { return running_ != nullptr; }
+  // Name of the running stage ("" when idle).
+  [[nodiscard]] QString currentStage() const { return runningStage_; }
+  // The model in `slot`, or nullptr.
+  [[nodiscard]] std::shared_ptr<const ModelState> model(int slot) const;
+
+  // Stores a finished stage's result; runs on the GUI thread.
+  using Commit = std::function<void()>;
+  // What a finished worker hands back to the GUI thread.
+  struct Outcome {
+    Commit commit;
+    QString error;
+    bool cancelled = false;
+  };
+  // A unit of background work: runs in the worker with a Progress and returns the function that
+  // stores its result on the GUI thread. Public so tests can run a controllable stage.
+  using Work = std::function<Commit(core::Progress&)>;
+  // Queues a stage; it starts when the stages before it have finished.
+  // `modelSlot` (0/1) names the model a failure is about, or -1.
+  void enqueue(const QString& stage, Work work, int modelSlot = -1);
+
+signals:
+  void busyChanged(bool busy);
+  // A stage started running.
+  void stageStarted(const QString& stage);
+  // Progress of the running stage: fraction in 0..1 and the core's sub-stage text.
+  void progressChanged(double fraction, const QString& text);
+  // The model in `slot` was replaced (loaded or repaired).
+  void modelChanged(int slot);
+  // A stage finished and stored its result.
+  void stageFinished(const QString& stage);
+  // A stage threw or reported failure; nothing was replaced.
+  void stageFailed(const QString& stage, const QString& message);
+  // Loading or repairing the model in `slot` failed (after stageFailed); the old model stays.
+  void modelFailed(int slot, const QString& message);
+  // A stage was cancelled; nothing was replaced.
+  void stageCancelled(const QString& stage);
+  // Every queued and running stage is done.
+  void idle();
+
+private:
+  struct Job {
+    QString stage;
+    Work work;
+    int modelSlot = -1;
+  };
+  void startNext();
+  void onFinished();
+  void setModel(int slot, std::shared_ptr<const ModelState> state);
+
+  std::deque<Job> queue_;
+  QFutureWatcher<Outcome>* running_ = nullptr;
+  QString runningStage_;
+  int runningSlot_ = -1;
+  std::shared_ptr<const ModelState> models_[2];
+  int generation_[2] = {0, 0};  // bumps on every model change; stale downstream results are dropped
+  int requests_[2] = {0, 0};    // load/repair requests per slot; only the latest one commits
+};
+
+} // namespace spheremorph::ui
