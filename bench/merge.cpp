@@ -2,6 +2,8 @@
 // 2k to 75k faces and for random convex hulls of growing size (cost against E_A + E_B + I).
 //   bench_merge [--cache DIR] [--repeat N] [A.off B.off ...]
 // Sphere maps come from computeSphereMap (cached in DIR, default /tmp/spheremorph-bench-cache).
+// Wall times are the fastest of N runs; cpu_s is the process CPU time of the fastest run (both
+// walk threads), which is what to read when other work shares the machine.
 #include "core/io/load_mesh.h"
 #include "core/merge/merge_maps.h"
 #include "core/merge/sphere_samples.h"
@@ -9,6 +11,7 @@
 #include "core/sphere/sphere_map.h"
 
 #include <algorithm>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -31,8 +34,12 @@ int edgeCount(const Mesh& m) { return static_cast<int>(m.F.rows()) * 3 / 2; }
 
 void row(const char* name, const Mesh& a, const MatX3d& sa, const Mesh& b, const MatX3d& sb, int repeat) {
   MergeResult best;
+  double bestCpu = 0;
   for (int i = 0; i < repeat; ++i) {
+    const std::clock_t c0 = std::clock();
     MergeResult r = mergeSphereMaps(a, sa, b, sb, {});
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    if (i == 0 || cpu < bestCpu) bestCpu = cpu;
     if (r.status != Status::Ok) {
       std::printf("%-28s FAILED: %s\n", name, r.message.c_str());
       return;
@@ -41,16 +48,17 @@ void row(const char* name, const Mesh& a, const MatX3d& sa, const Mesh& b, const
   }
   const MergeStats& s = best.stats;
   const int mf = best.merged.faceCount();
-  std::printf("%-28s %7d %7d %8d %8d %8d %8d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %5d\n", name, a.faceCount(),
+  std::printf("%-28s %7d %7d %8d %8d %8d %8d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %5d\n", name, a.faceCount(),
               b.faceCount(), edgeCount(a) + edgeCount(b) + s.intersections, best.merged.vertexCount(), mf,
               s.intersections, s.walkSeconds, s.buildSeconds, s.attributeSeconds, s.checkSeconds, s.totalSeconds,
-              s.totalSeconds / (mf / 1e5), s.sphereDegenerateFaces);
+              s.totalSeconds / (mf / 1e5), bestCpu, s.sphereDegenerateFaces);
   std::fflush(stdout);
 }
 
 void header() {
-  std::printf("%-28s %7s %7s %8s %8s %8s %8s %7s %7s %7s %7s %7s %7s %5s\n", "pair", "F_A", "F_B", "E_A+E_B+I",
-              "merged_V", "merged_F", "I", "walk_s", "build_s", "attr_s", "check_s", "total_s", "s/100kF", "degen");
+  std::printf("%-28s %7s %7s %8s %8s %8s %8s %7s %7s %7s %7s %7s %7s %7s %5s\n", "pair", "F_A", "F_B", "E_A+E_B+I",
+              "merged_V", "merged_F", "I", "walk_s", "build_s", "attr_s", "check_s", "total_s", "s/100kF", "cpu_s",
+              "degen");
 }
 
 } // namespace

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
+#include <numeric>
 
 namespace spheremorph::core {
 
@@ -82,11 +82,20 @@ struct RotEntry {
   int nbr, faceA, faceB;
 };
 
+// Reusable buffers of mergeFans() (one merged vertex after another, no allocation).
+struct MergeScratch {
+  std::vector<int> ray, order;
+  std::vector<std::pair<int, int>> seq;
+};
+
 // Merges the secondary fan S into the primary fan P (both counter-clockwise) given each S
 // direction's slot in P; labels every resulting wedge with its face of A and of B.
 bool mergeFans(const std::vector<Dir>& P, const std::vector<Dir>& S, const std::vector<Slot>& slots,
-               bool primaryIsA, std::vector<RotEntry>& out, int& sharedPieces, std::string& error) {
+               bool primaryIsA, std::vector<RotEntry>& out, int& sharedPieces, MergeScratch& scratch,
+               std::string& error) {
   const int np = static_cast<int>(P.size()), ns = static_cast<int>(S.size());
+  // Start S's cyclic order where its slot changes, so that the directions of each wedge come
+  // out contiguous and counter-clockwise.
   int j0 = 0;
   if (ns > 1) {
     j0 = -1;
@@ -100,8 +109,10 @@ bool mergeFans(const std::vector<Dir>& P, const std::vector<Dir>& S, const std::
       return false;
     }
   }
-  std::vector<int> ray(np, -1);
-  std::vector<std::vector<int>> wedge(np);
+  std::vector<int>& ray = scratch.ray;
+  std::vector<int>& order = scratch.order;
+  ray.assign(np, -1);
+  order.clear();
   for (int k = 0; k < ns; ++k) {
     const int j = (j0 + k) % ns;
     if (slots[j].onRay) {
@@ -111,12 +122,12 @@ bool mergeFans(const std::vector<Dir>& P, const std::vector<Dir>& S, const std::
       }
       ray[slots[j].wedge] = j;
     } else {
-      wedge[slots[j].wedge].push_back(j);
+      order.push_back(j);
     }
   }
   // Entries as (primary index or -1, secondary index or -1).
-  std::vector<std::pair<int, int>> seq;
-  seq.reserve(np + ns);
+  std::vector<std::pair<int, int>>& seq = scratch.seq;
+  seq.clear();
   for (int i = 0; i < np; ++i) {
     if (ray[i] >= 0) {
       if (S[ray[i]].nbr != P[i].nbr) {
@@ -126,7 +137,8 @@ bool mergeFans(const std::vector<Dir>& P, const std::vector<Dir>& S, const std::
       ++sharedPieces;
     }
     seq.emplace_back(i, ray[i]);
-    for (int j : wedge[i]) seq.emplace_back(-1, j);
+    for (int j : order)
+      if (slots[j].wedge == i) seq.emplace_back(-1, j);
   }
   // Secondary face of every wedge: the wedge after the last secondary direction seen.
   int sFace = -1;
@@ -143,9 +155,6 @@ bool mergeFans(const std::vector<Dir>& P, const std::vector<Dir>& S, const std::
   return true;
 }
 
-std::uint64_t pairKey(int e, int g) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(e)) << 32) | static_cast<std::uint32_t>(g);
-}
 
 } // namespace
 
@@ -196,8 +205,8 @@ OverlayGraph buildOverlayGraph(const Connectivity& CA, const MatX3d& SA, const E
   std::vector<int> aPos(nM, -1), bPos(nM, -1);
 
   // Crossings and B-vertices along A's edges, in walk order.
-  std::unordered_map<std::uint64_t, int> crossingOf;
-  crossingOf.reserve(WA.events.size() * 2 + 16);
+  std::vector<int> crossingEdgeB;  // per crossing (merged id - first crossing id): B's edge
+  const int firstCrossing = nM;
   for (int e = 0; e < CA.edgeCount(); ++e) {
     for (int k = 0; k < WA.eventCount[e]; ++k) {
       const int idx = WA.eventOffset[e] + k;
@@ -212,8 +221,7 @@ OverlayGraph buildOverlayGraph(const Connectivity& CA, const MatX3d& SA, const E
         g.bEdge.push_back(-1);
         aPos.push_back(k);
         bPos.push_back(-1);
-        if (!crossingOf.emplace(pairKey(e, CB.edgeOf[ev.index]), m).second)
-          return fail("an edge of A crosses the same edge of B twice");
+        crossingEdgeB.push_back(CB.edgeOf[ev.index]);
         ++g.intersections;
       } else {
         m = B.toMerged[ev.index];
@@ -228,33 +236,59 @@ OverlayGraph buildOverlayGraph(const Connectivity& CA, const MatX3d& SA, const E
       A.chain[idx] = m;
     }
   }
-  // The same crossings and A-vertices along B's edges.
-  int crossingsFromB = 0;
+  // The same crossings and A-vertices along B's edges. Crossings are matched to A's per A edge
+  // through a mark on B's edges (linear time, no hashing).
+  std::vector<int> byA(CA.edgeCount() + 1, 0);  // B's crossing events bucketed by A's edge
+  for (const WalkEvent& ev : WB.events)
+    if (ev.kind == WalkEvent::Cross) ++byA[CA.edgeOf[ev.index] + 1];
+  std::partial_sum(byA.begin(), byA.end(), byA.begin());
+  std::vector<int> bucketB(byA.back()), bucketEdge(byA.back()), fillA(byA.begin(), byA.end() - 1);
   for (int e = 0; e < CB.edgeCount(); ++e) {
     for (int k = 0; k < WB.eventCount[e]; ++k) {
       const int idx = WB.eventOffset[e] + k;
       const WalkEvent& ev = WB.events[idx];
-      int m;
       if (ev.kind == WalkEvent::Cross) {
-        auto it = crossingOf.find(pairKey(CA.edgeOf[ev.index], e));
-        if (it == crossingOf.end() || g.bEdge[it->second] >= 0)
-          return fail("the walks of A over B and of B over A found different intersections");
-        m = it->second;
-        g.bEdge[m] = e;
-        bPos[m] = k;
-        ++crossingsFromB;
-      } else {
-        m = ev.index;  // A's vertex ids are merged ids
-        const SphereLocation& loc = WA.location[m];
-        if (loc.kind != SphereLocation::Edge || CB.edgeOf[loc.index] != e || g.bEdge[m] >= 0)
-          return fail("the walk of B met vertex " + std::to_string(m) +
-                      " of A inside an edge, but A's walk located it elsewhere");
-        g.bEdge[m] = e;
-        bPos[m] = k;
-        ++g.aVerticesOnBEdges;
+        const int slot = fillA[CA.edgeOf[ev.index]]++;
+        bucketB[slot] = idx;
+        bucketEdge[slot] = e;
+        continue;
       }
+      const int m = ev.index;  // A's vertex ids are merged ids
+      const SphereLocation& loc = WA.location[m];
+      if (loc.kind != SphereLocation::Edge || CB.edgeOf[loc.index] != e || g.bEdge[m] >= 0)
+        return fail("the walk of B met vertex " + std::to_string(m) +
+                    " of A inside an edge, but A's walk located it elsewhere");
+      g.bEdge[m] = e;
+      bPos[m] = k;
+      ++g.aVerticesOnBEdges;
       B.chain[idx] = m;
     }
+  }
+  int crossingsFromB = 0;
+  std::vector<int> mark(CB.edgeCount(), -1);
+  for (int e = 0; e < CA.edgeCount(); ++e) {
+    if (byA[e] == byA[e + 1] && WA.eventCount[e] == 0) continue;
+    for (int k = 0; k < WA.eventCount[e]; ++k) {
+      const int m = A.chain[WA.eventOffset[e] + k];
+      if (WA.events[WA.eventOffset[e] + k].kind != WalkEvent::Cross) continue;
+      int& slot = mark[crossingEdgeB[m - firstCrossing]];
+      if (slot >= 0) return fail("an edge of A crosses the same edge of B twice");
+      slot = m;
+    }
+    for (int i = byA[e]; i < byA[e + 1]; ++i) {
+      const int m = mark[bucketEdge[i]];
+      if (m < 0 || g.bEdge[m] >= 0)
+        return fail("the walks of A over B and of B over A found different intersections");
+      const int idx = bucketB[i];
+      const int ge = bucketEdge[i];
+      g.bEdge[m] = ge;
+      bPos[m] = idx - WB.eventOffset[ge];
+      B.chain[idx] = m;
+      ++crossingsFromB;
+    }
+    for (int k = 0; k < WA.eventCount[e]; ++k)
+      if (WA.events[WA.eventOffset[e] + k].kind == WalkEvent::Cross)
+        mark[crossingEdgeB[A.chain[WA.eventOffset[e] + k] - firstCrossing]] = -1;
   }
   if (crossingsFromB != g.intersections)
     return fail("the walks found " + std::to_string(g.intersections) + " and " + std::to_string(crossingsFromB) +
@@ -274,6 +308,7 @@ OverlayGraph buildOverlayGraph(const Connectivity& CA, const MatX3d& SA, const E
   std::vector<Dir> da, db;
   std::vector<Slot> slots;
   std::vector<RotEntry> merged;
+  MergeScratch scratch;
   std::vector<const double*> fanPts;
   for (int v = 0; v < nM; ++v) {
     if ((v & 4095) == 0 && progress.cancelled()) {
@@ -319,7 +354,7 @@ OverlayGraph buildOverlayGraph(const Connectivity& CA, const MatX3d& SA, const E
         if (!classify(B.point(b), fanPts, A.point(da[j].far), slots[j]))
           return fail("an edge of A leaves vertex " + std::to_string(b) + " of B in no wedge");
     }
-    if (!mergeFans(primaryIsA ? da : db, primaryIsA ? db : da, slots, primaryIsA, merged, g.sharedEdgePieces, g.error))
+    if (!mergeFans(primaryIsA ? da : db, primaryIsA ? db : da, slots, primaryIsA, merged, g.sharedEdgePieces, scratch, g.error))
       return fail(g.error + " (at merged vertex " + std::to_string(v) + ")");
     rot.insert(rot.end(), merged.begin(), merged.end());
   }
