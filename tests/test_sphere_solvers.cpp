@@ -40,8 +40,9 @@ private slots:
       QCOMPARE(ipopt.status, Status::Ok);
       QVERIFY2(ipopt.converged, name);
       QCOMPARE(ipopt.flipped, 0);
-      // Ipopt enforces det >= eps up to its tolerance; the tailored solver keeps it strictly.
-      QVERIFY(ipopt.minDet > 0.99 * ipopt.epsilon);
+      // Ipopt enforces det >= margin up to its tolerance; the tailored solver keeps it strictly.
+      QVERIFY(ipopt.marginReached > 0.99);
+      QCOMPARE(tailored.marginReached, 1.0);
       qInfo("%s: tailored %.4f (%d sweeps, %.2f s), ipopt %.4f (%d iterations, %.2f s)", name, tailored.objective,
             tailored.iterations, tailored.optimizeSeconds, ipopt.objective, ipopt.iterations, ipopt.optimizeSeconds);
       QVERIFY(tailored.objective >= 0.99 * ipopt.objective);

@@ -39,7 +39,7 @@ inline Number dot(const Number* a, const Number* b) { return a[0] * b[0] + a[1] 
 // (Brechbühler) #F-1 area equalities. The thesis formulation has exact Hessians.
 class SphereNlp : public Ipopt::TNLP {
 public:
-  SphereNlp(const MatX3d& X0, const MatX3i& F, const MatX3d& P, double eps, bool brechbuhler, Progress& progress)
+  SphereNlp(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, bool brechbuhler, Progress& progress)
       : X0_(X0), F_(F), P_(P), eps_(eps), brech_(brechbuhler), progress_(progress) {
     nV_ = static_cast<int>(X0.rows());
     nF_ = static_cast<int>(F.rows());
@@ -64,7 +64,7 @@ public:
     }
     for (int v = 0; v < nV_; ++v) gl[v] = gu[v] = 1.0;
     for (int f = 0; f < nF_; ++f) {
-      gl[nV_ + f] = eps_;
+      gl[nV_ + f] = eps_[f];
       gu[nV_ + f] = 2e19;
     }
     if (brech_)
@@ -264,14 +264,14 @@ private:
   const MatX3d& X0_;
   const MatX3i& F_;
   const MatX3d& P_;
-  double eps_;
+  const Eigen::VectorXd& eps_;
   bool brech_;
   Progress& progress_;
   int nV_ = 0, nF_ = 0;
   std::unordered_map<std::uint64_t, int> edgeBase_;
 };
 
-IpoptSphereResult runIpopt(const MatX3d& X0, const MatX3i& F, const MatX3d& P, double eps, int maxIterations,
+IpoptSphereResult runIpopt(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, int maxIterations,
                            bool brechbuhler, Progress& progress) {
   Ipopt::SmartPtr<SphereNlp> nlp = new SphereNlp(X0, F, P, eps, brechbuhler, progress);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -300,12 +300,12 @@ IpoptSphereResult runIpopt(const MatX3d& X0, const MatX3i& F, const MatX3d& P, d
 
 } // namespace
 
-IpoptSphereResult ipoptThesisMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, double eps, int maxIterations,
+IpoptSphereResult ipoptThesisMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, int maxIterations,
                                  Progress& progress) {
   return runIpopt(X0, F, P, eps, maxIterations, false, progress);
 }
 
-IpoptSphereResult ipoptBrechbuhlerMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, double eps,
+IpoptSphereResult ipoptBrechbuhlerMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps,
                                       int maxIterations, Progress& progress) {
   return runIpopt(X0, F, P, eps, maxIterations, true, progress);
 }

@@ -241,6 +241,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
   auto& F = s.F_;
   auto& vf = s.vf_;
   std::vector<Eigen::Vector3d> normals;
+  std::vector<double> margins;
   auto gatherNormals = [&](int v) {
     normals.clear();
     for (int f : vf[v]) {
@@ -250,10 +251,9 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
     }
   };
   int alive = 4;
-  auto levelMu = [&](int count) { return 0.05 * std::sqrt(8.0 * M_PI / std::max(4, 2 * count - 4)); };
+  auto levelMu = [&](int count) { return 0.05 * std::sqrt(8.0 * M_PI / std::max(4, 2 * count - 4)); };  // as bs.muStart
   auto levelEps = [&](int count) { return eps * nF / std::max(4.0, 2.0 * count - 4); };
   double nextLevel = 12;
-  std::vector<int> aliveList = base;
   std::vector<Eigen::Vector3d> ringNormals;
   const double totalRecords = static_cast<double>(s.records_.size());
   for (int r = static_cast<int>(s.records_.size()) - 1; r >= 0; --r) {
@@ -310,33 +310,36 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       return out;
     }
     ++alive;
-    aliveList.push_back(v);
     // Local relaxation of the two vertices whose stars changed.
     const double mu = levelMu(alive);
     for (int w : {v, u, v}) {
       gatherNormals(w);
       Eigen::Vector3d x = rowOf(X, w);
-      improveVertex(x, rowOf(P, w), normals.data(), static_cast<int>(normals.size()), mu, kMinSafeDet, 4);
+      margins.assign(normals.size(), kMinSafeDet);
+      improveVertex(x, rowOf(P, w), normals.data(), margins.data(), static_cast<int>(normals.size()), mu, 4);
       X.row(w) = x.transpose();
     }
     if (alive >= nextLevel || r == 0) {
       // Smoothing sweeps over all vertices present, at this level's barrier weight and margin.
       nextLevel = alive * 1.5;
       ++out.levels;
-      const double targetEps = std::max(kMinSafeDet, levelEps(alive));
-      for (int sweep = 0; sweep < 3; ++sweep) {
-        double minDet = std::numeric_limits<double>::infinity();
-        for (int f = 0; f < nF; ++f)
-          if (s.faceAlive_[f]) minDet = std::min(minDet, tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2))));
-        const double e = minDet > targetEps ? targetEps : 0.5 * minDet;
-        for (int w : aliveList) {
-          gatherNormals(w);
-          Eigen::Vector3d x = rowOf(X, w);
-          improveVertex(x, rowOf(P, w), normals.data(), static_cast<int>(normals.size()), mu, e, 2);
-          X.row(w) = x.transpose();
-        }
-        out.vertexUpdates += static_cast<long long>(aliveList.size());
-      }
+      // The level's faces, its uniform margin, and the barrier method of the fine level with a
+      // short schedule: phase one (every face up to the margin) and a few sweeps at this level's
+      // weight, so that the next insertions start from well-shaped triangles.
+      MatX3i levelF(2 * alive - 4, 3);
+      int nf = 0;
+      for (int f = 0; f < nF; ++f)
+        if (s.faceAlive_[f]) levelF.row(nf++) = F.row(f);
+      levelF.conservativeResize(nf, 3);
+      const Eigen::VectorXd levelMargins = Eigen::VectorXd::Constant(nf, std::max(kMinSafeDet, levelEps(alive)));
+      BarrierSettings bs;
+      bs.muStart = bs.muEnd = 0.05;
+      bs.sweepsPerStage = bs.maxSweeps = 3;
+      bs.phaseOneSweeps = 40;
+      bs.threads = alive > 4000 ? 2 : 1;
+      FlagProgress quiet;
+      const BarrierStats st = optimizeBarrier(X, levelF, P, levelMargins, bs, quiet);
+      out.vertexUpdates += static_cast<long long>(st.sweeps) * alive;
       if (progress.cancelled()) {
         out.cancelled = true;
         out.message = "cancelled";

@@ -70,6 +70,7 @@ std::vector<std::vector<int>> colourVertices(const VertexStars& stars, int nV) {
   std::vector<std::vector<int>> groups;
   std::vector<char> used;
   for (int v = 0; v < nV; ++v) {
+    if (stars.start[v] == stars.start[v + 1]) continue;  // not part of these faces
     used.assign(groups.size() + 1, 0);
     for (int k = stars.start[v]; k < stars.start[v + 1]; ++k) {
       for (int w : {stars.b[k], stars.c[k]})

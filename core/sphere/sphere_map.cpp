@@ -68,7 +68,7 @@ std::string cacheSalt(const SphereMapOptions& o) {
   std::ostringstream os;
   os.precision(17);
   os << "spheremap-v1|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
-     << o.maxIterations << '|' << o.initIterations;
+     << o.maxIterations << '|' << o.initIterations << '|' << o.areaMargin;
   return os.str();
 }
 
@@ -104,6 +104,8 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     return r;
   }
   const MatX3d P = normalisedTargets(mesh.V, mesh.F);
+  r.areaMargin = options.areaMargin;
+  const Eigen::VectorXd faceEps = faceMargins(mesh.V, mesh.F, r.epsilon, options.areaMargin);
   const std::string name = mesh.name.empty() ? "mesh" : mesh.name;
 
   std::string cachePath;
@@ -171,10 +173,9 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   switch (options.solver) {
   case SphereSolver::Tailored: {
     BarrierSettings s;
-    s.epsilon = r.epsilon;
     s.maxSweeps = options.maxIterations;
     s.threads = options.threads;
-    const BarrierStats st = optimizeBarrier(X, mesh.F, P, s, optProgress);
+    const BarrierStats st = optimizeBarrier(X, mesh.F, P, faceEps, s, optProgress);
     r.iterations = st.sweeps;
     if (st.cancelled) {
       r.status = Status::Cancelled;
@@ -186,8 +187,8 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   case SphereSolver::Ipopt:
   case SphereSolver::Brechbuhler: {
     const IpoptSphereResult ir = options.solver == SphereSolver::Ipopt
-                                     ? ipoptThesisMap(X, mesh.F, P, r.epsilon, options.maxIterations, optProgress)
-                                     : ipoptBrechbuhlerMap(X, mesh.F, P, r.epsilon, options.maxIterations, optProgress);
+                                     ? ipoptThesisMap(X, mesh.F, P, faceEps, options.maxIterations, optProgress)
+                                     : ipoptBrechbuhlerMap(X, mesh.F, P, faceEps, options.maxIterations, optProgress);
     r.iterations = ir.iterations;
     r.converged = ir.converged;
     if (ir.cancelled) {
@@ -207,8 +208,18 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
 
   // 3. Exact certificate.
   fillCertificate(r, mesh, P);
+  if (r.status == Status::Ok) {
+    double ratio = 1.0;
+    for (int f = 0; f < nF; ++f)
+      ratio = std::min(ratio, tripleProduct(rowOf(r.sphere, mesh.F(f, 0)), rowOf(r.sphere, mesh.F(f, 1)),
+                                            rowOf(r.sphere, mesh.F(f, 2))) / faceEps[f]);
+    r.marginReached = ratio;
+  }
   r.totalSeconds = secondsSince(t0);
   if (r.status != Status::Ok) {
+    if (!r.converged)
+      r.message += " (Ipopt stopped before converging and its iterates may leave the feasible set; allow more "
+                   "iterations or use the tailored solver)";
     r.message = name + ": " + r.message;
     return r;
   }
@@ -240,6 +251,8 @@ Json sphereMapReportJson(const SphereMapResult& r, const Mesh& mesh) {
   j.set("iterations", r.iterations);
   j.set("converged", r.converged);
   j.set("epsilon", r.epsilon);
+  j.set("margin", r.areaMargin ? "area" : "uniform");
+  j.set("margin_reached", r.marginReached);
   j.set("objective", r.objective);
   j.set("flipped", r.flipped);
   j.set("degenerate", r.degenerate);

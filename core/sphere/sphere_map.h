@@ -29,6 +29,8 @@ struct SphereMapOptions {
   InitialMapMethod init = InitialMapMethod::Laplace;
   SphereSolver solver = SphereSolver::Tailored;
   double epsilon = -1;       // orientation margin of eq. 2.5 on det[a b c]; < 0: 0.1·4π/#F
+  bool areaMargin = true;    // margin of face f = ε·#F·(area_f / model area) (same mean, bounds the
+                             // area ratio below by ε#F/8π); false: the thesis's uniform ε
   int maxIterations = 400;   // Tailored: Gauss–Seidel sweeps; Ipopt: iterations
   int initIterations = 2000; // Laplacian smoothing iterations before the start counts as failed
   int threads = 2;           // worker threads of the tailored solver
@@ -53,7 +55,9 @@ struct SphereMapResult {
   double optimizeSeconds = 0;
   int iterations = 0;          // sweeps (Tailored) or Ipopt iterations
   bool converged = true;       // Ipopt: whether it reported success
-  double epsilon = 0;          // the margin requested
+  double epsilon = 0;          // the mean margin requested
+  bool areaMargin = true;      // whether margins were proportional to face areas
+  double marginReached = 1;    // min(1, min_f det_f / margin_f): 1 when every margin holds
   double objective = 0;        // Σ P·map(P) (eq. 2.6), P centred at the solid's centre of mass, |P| <= 1
   double initialObjective = 0; // the same for the initial map
 

@@ -12,11 +12,11 @@ namespace spheremorph::core {
 
 namespace {
 
-double localValue(const Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, int count,
-                  double mu, double eps) {
+double localValue(const Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, const double* eps,
+                  int count, double mu) {
   double v = p.dot(x);
   for (int k = 0; k < count; ++k) {
-    const double s = n[k].dot(x) - eps;
+    const double s = n[k].dot(x) - eps[k];
     if (!(s > 0)) return -std::numeric_limits<double>::infinity();
     v += mu * std::log(s);
   }
@@ -25,16 +25,16 @@ double localValue(const Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eige
 
 } // namespace
 
-double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, int count,
-                     double mu, double eps, int maxNewton) {
-  double f = localValue(x, p, n, count, mu, eps);
+double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, const double* eps,
+                     int count, double mu, int maxNewton) {
+  double f = localValue(x, p, n, eps, count, mu);
   if (!std::isfinite(f)) return 0.0;
   double gained = 0.0;
   for (int it = 0; it < maxNewton; ++it) {
     Eigen::Vector3d g = p;
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     for (int k = 0; k < count; ++k) {
-      const double s = n[k].dot(x) - eps;
+      const double s = n[k].dot(x) - eps[k];
       const Eigen::Vector3d q = n[k] / s;
       g += mu * q;
       H.noalias() -= mu * q * q.transpose();
@@ -65,7 +65,7 @@ double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::
     double fy = 0;
     for (int ls = 0; ls < 40; ++ls, alpha *= 0.5) {
       y = (x + alpha * step).normalized();
-      fy = localValue(y, p, n, count, mu, eps);
+      fy = localValue(y, p, n, eps, count, mu);
       if (fy >= f + 1e-4 * alpha * slope) {
         accepted = true;
         break;
@@ -81,16 +81,22 @@ double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::
 }
 
 double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::vector<int>>& colours,
-                    const MatX3d& P, double mu, double eps, int threads, const Progress& progress) {
+                    const MatX3d& P, double mu, const Eigen::VectorXd& faceEps, double scale, int threads,
+                    const Progress& progress) {
   auto work = [&](const std::vector<int>& group, std::size_t begin, std::size_t end, double& gain) {
     std::vector<Eigen::Vector3d> n;
+    std::vector<double> e;
     for (std::size_t i = begin; i < end; ++i) {
       const int v = group[i];
       const int k0 = stars.start[v], k1 = stars.start[v + 1];
       n.resize(k1 - k0);
-      for (int k = k0; k < k1; ++k) n[k - k0] = rowOf(X, stars.b[k]).cross(rowOf(X, stars.c[k]));
+      e.resize(k1 - k0);
+      for (int k = k0; k < k1; ++k) {
+        n[k - k0] = rowOf(X, stars.b[k]).cross(rowOf(X, stars.c[k]));
+        e[k - k0] = std::max(kMinSafeDet, scale * faceEps[stars.face[k]]);
+      }
       Eigen::Vector3d x = rowOf(X, v);
-      gain += improveVertex(x, rowOf(P, v), n.data(), k1 - k0, mu, eps, 3);
+      gain += improveVertex(x, rowOf(P, v), n.data(), e.data(), k1 - k0, mu, 3);
       X.row(v) = x.transpose();
     }
   };
@@ -114,39 +120,90 @@ double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::
   return total;
 }
 
-BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const BarrierSettings& s,
-                             Progress& progress) {
+constexpr double kMarginCap = 3.0;
+
+Eigen::VectorXd faceMargins(const MatX3d& V, const MatX3i& F, double eps, bool byArea) {
+  const int nF = static_cast<int>(F.rows());
+  Eigen::VectorXd e = Eigen::VectorXd::Constant(nF, eps);
+  if (byArea && nF > 0) {
+    const Eigen::VectorXd A = faceAreas(V, F);
+    const double total = A.sum();
+    // Capped at kMarginCap times the mean: a few huge model faces would otherwise demand more of
+    // the sphere than a compressed region can give, and the lower percentiles are what matter.
+    if (total > 0) e = (eps * nF / total * A).cwiseMin(kMarginCap * eps);
+  }
+  return e.cwiseMax(kMinSafeDet);
+}
+
+BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& faceEps,
+                             const BarrierSettings& s, Progress& progress) {
   BarrierStats stats;
   const int nV = static_cast<int>(X.rows());
   const int nF = static_cast<int>(F.rows());
-  const double eps = s.epsilon >= 0 ? std::max(s.epsilon, kMinSafeDet) : automaticEpsilon(nF);
   const double h = std::sqrt(8.0 * M_PI / std::max(1, nF));
   const VertexStars stars = buildVertexStars(F, nV);
   const auto colours = colourVertices(stars, nV);
   double mu = s.muStart * h;
   const double muEnd = s.muEnd * h;
-  double epsEff = 0;
+  // Phase one lives inside the barrier: a face below its margin gets the effective margin of half
+  // its determinant, which only ever grows towards the margin; the others hold their margins.
+  // t = min_f det_f / margin_f (capped at 1) measures how far this got.
+  Eigen::VectorXd eff = Eigen::VectorXd::Zero(nF);
+  double t = 0;
+  auto updateScale = [&] {
+    double ratio = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < nF; ++f) {
+      const double d = tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2)));
+      eff[f] = d > faceEps[f] ? faceEps[f] : std::max(eff[f], 0.5 * d);
+      ratio = std::min(ratio, d / faceEps[f]);
+    }
+    t = std::min(1.0, ratio);
+  };
+  // Phase one: until every face holds its margin, raise the barrier weight whenever t stalls, so
+  // that the barrier (which inflates the thinnest faces) wins over the pull of the objective.
+  double muOne = mu;
+  int stall = 0;
+  double lastT = 0;
+  while (stats.sweeps < s.phaseOneSweeps) {
+    if (progress.cancelled()) {
+      stats.cancelled = true;
+      return stats;
+    }
+    updateScale();
+    if (t >= 1) break;
+    if (stats.sweeps > 0 && t < 1.25 * lastT) {
+      if (++stall >= 3) {
+        muOne = std::min(muOne * 4, 100 * h);
+        stall = 0;
+      }
+    } else {
+      stall = 0;
+    }
+    lastT = t;
+    barrierSweep(X, stars, colours, P, muOne, eff, 1.0, s.threads, progress);
+    ++stats.sweeps;
+    progress.report(std::min(0.99, static_cast<double>(stats.sweeps) / s.maxSweeps), "optimising the map");
+  }
+  // Barrier continuation at full margins.
   const int stagesPlanned = 1 + static_cast<int>(std::ceil(std::log(s.muStart / s.muEnd) / std::log(1.0 / s.muFactor)));
-  for (int stage = 0; stage < stagesPlanned && stats.sweeps < s.maxSweeps; ++stage) {
+  const int budget = stats.sweeps + s.maxSweeps;
+  for (int stage = 0; stage < stagesPlanned && stats.sweeps < budget; ++stage) {
     ++stats.stages;
-    for (int k = 0; k < s.sweepsPerStage && stats.sweeps < s.maxSweeps; ++k) {
+    for (int k = 0; k < s.sweepsPerStage && stats.sweeps < budget; ++k) {
       if (progress.cancelled()) {
         stats.cancelled = true;
         return stats;
       }
-      // Phase one lives inside the barrier: while some face is below the margin, the enforced
-      // margin is half the smallest determinant and only ever grows.
-      const double minDet = minFaceDet(X, F);
-      epsEff = minDet > eps ? eps : std::max(epsEff, 0.5 * minDet);
-      const double gain = barrierSweep(X, stars, colours, P, mu, epsEff, s.threads, progress);
+      updateScale();
+      const double gain = barrierSweep(X, stars, colours, P, mu, eff, 1.0, s.threads, progress);
       ++stats.sweeps;
-      progress.report(std::min(0.99, (stage + static_cast<double>(k) / s.sweepsPerStage) / stagesPlanned),
-                      "optimising the map");
-      if (gain < s.tolerance * nV && epsEff >= eps) break;
+      progress.report(std::min(0.99, static_cast<double>(stats.sweeps) / budget), "optimising the map");
+      if (gain < s.tolerance * nV) break;
     }
     mu = std::max(muEnd, mu * s.muFactor);
   }
-  stats.epsilonUsed = std::min(eps, minFaceDet(X, F));
+  updateScale();
+  stats.marginReached = t;
   stats.objective = sphereObjective(X, P);
   return stats;
 }

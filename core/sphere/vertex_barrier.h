@@ -10,22 +10,22 @@
 
 namespace spheremorph::core {
 
-// Maximises p·x + mu Σ_k log(n_k·x − eps) over unit vectors x, starting from a strictly feasible
-// x (n_k·x > eps for all k), with at most maxNewton Riemannian Newton steps (each with a
+// Maximises p·x + mu Σ_k log(n_k·x − eps_k) over unit vectors x, starting from a strictly
+// feasible x (n_k·x > eps_k for all k), with at most maxNewton Riemannian Newton steps (each with a
 // backtracking, feasibility-keeping line search). With the neighbours fixed, n_k = X_b × X_c, so
 // n_k·x is the face's triple product: this is one vertex's block of the barrier problem.
 // Returns the increase of the local objective (0 when x did not move).
-double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, int count,
-                     double mu, double eps, int maxNewton);
+double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, const double* eps,
+                     int count, double mu, int maxNewton);
 
 // Settings of the fine-level barrier optimisation.
 struct BarrierSettings {
-  double epsilon = -1;       // margin ε of eq. 2.5 (<0: automaticEpsilon)
   double muStart = 0.05;     // first barrier weight, in units of the mean edge length h
   double muEnd = 0.001;      // last barrier weight, in units of h
   double muFactor = 0.25;    // barrier reduction per stage
-  int maxSweeps = 400;       // total Gauss–Seidel sweeps over all vertices
-  int sweepsPerStage = 40;   // at most this many sweeps per barrier weight
+  int maxSweeps = 400;       // Gauss–Seidel sweeps over all vertices after phase one
+  int sweepsPerStage = 30;   // at most this many sweeps per barrier weight
+  int phaseOneSweeps = 40;   // sweeps allowed for bringing every face up to its margin
   double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
   int threads = 2;           // worker threads for colour-parallel sweeps
 };
@@ -34,19 +34,24 @@ struct BarrierSettings {
 struct BarrierStats {
   int sweeps = 0;            // Gauss–Seidel sweeps over all vertices
   int stages = 0;            // barrier weights used
-  double epsilonUsed = 0;    // the margin finally enforced (below ε only when a face could not grow)
+  double marginReached = 0;  // min(1, min_f det_f / margin_f) at the end: 1 when every margin holds
   double objective = 0;      // Σ P·X at the end
   bool cancelled = false;
 };
 
-// Improves a fold-free map X (#V x 3 unit rows) of faces F towards max Σ P·X subject to
-// det[X_a X_b X_c] ≥ ε; every iterate stays fold-free.
-BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const BarrierSettings& settings,
-                             Progress& progress);
+// Per-face margins of eq. 2.5: ε for every face (the thesis), or, with byArea, ε·#F·(face area /
+// model area) capped at 3ε, which bounds the area ratio of all but the largest faces from below.
+Eigen::VectorXd faceMargins(const MatX3d& V, const MatX3i& F, double eps, bool byArea);
 
-// One Gauss–Seidel sweep (colour-parallel) over `vertices` grouped by colour, with barrier mu and
-// margin eps; returns the total gain of the local objectives.
+// Improves a fold-free map X (#V x 3 unit rows) of faces F towards max Σ P·X subject to
+// det[X_a X_b X_c] ≥ faceEps_f; every iterate stays fold-free.
+BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& faceEps,
+                             const BarrierSettings& settings, Progress& progress);
+
+// One Gauss–Seidel sweep (colour-parallel) over the vertices grouped by colour, with barrier mu
+// and margins scale·faceEps; returns the total gain of the local objectives.
 double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::vector<int>>& colours,
-                    const MatX3d& P, double mu, double eps, int threads, const Progress& progress);
+                    const MatX3d& P, double mu, const Eigen::VectorXd& faceEps, double scale, int threads,
+                    const Progress& progress);
 
 } // namespace spheremorph::core
