@@ -127,6 +127,10 @@ private slots:
     QCOMPARE(mergedMeshProblem(r.merged.F, r.merged.vertexCount()), std::string());
     QCOMPARE(r.stats.sharedVertices, a.vertexCount());
     QCOMPARE(r.merged.intersections, bruteForceCrossings(a, a.V, b, b.V));
+    // The level-2 midpoints lie within rounding of level-1 arcs: exact predicates still give a
+    // valid topology, and the merged faces still tile both models (some are only rounding-sized).
+    checkTiles(r.merged.VA, r.merged.F, r.merged.faceA, a);
+    checkTiles(r.merged.VB, r.merged.F, r.merged.faceB, b);
     qInfo("icosphere 1 + 2: %d merged faces, %d intersections, %d faces degenerate after rounding",
           r.merged.faceCount(), r.merged.intersections, r.stats.sphereDegenerateFaces);
   }

@@ -139,7 +139,13 @@ MergeResult mergeSphereMaps(const Mesh& a, const MatX3d& sphereA, const Mesh& b,
   auto tw = Clock::now();
   EdgeWalks WA, WB;
   if (options.parallel) {
-    std::thread other([&] { WB = walkEdges(CB, sphereB, CA, sphereA, progress); });
+    std::thread other([&] {
+      try {
+        WB = walkEdges(CB, sphereB, CA, sphereA, progress);
+      } catch (const std::exception& e) {
+        WB.error = e.what();
+      }
+    });
     WA = walkEdges(CA, sphereA, CB, sphereB, progress);
     other.join();
   } else {
