@@ -8,6 +8,7 @@
 #include "core/sphere/sphere_map.h"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -46,9 +47,10 @@ int main(int argc, char** argv) {
   if (meshes.empty())
     meshes = {"cactus", "hand", "blobby", "triceratops", "cow", "dino", "homer", "bull", "camel", "bear", "man",
               "diplodocus", "armadillo", "bunny00"};
-  std::printf("%-12s %7s %-12s %8s %6s %8s %8s %7s %4s %4s %9s %8s %8s %10s\n", "mesh", "faces", "init", "init_s",
-              "sweeps", "opt_s", "total_s", "flipped", "deg", "fb", "min_det", "ratio_p1", "ratio_p99", "objective");
-  double total = 0;
+  std::printf("%-12s %7s %-12s %8s %6s %8s %8s %8s %7s %4s %4s %9s %8s %8s %10s\n", "mesh", "faces", "init", "init_s",
+              "sweeps", "opt_s", "total_s", "cpu_s", "flipped", "deg", "fb", "min_det", "ratio_p1", "ratio_p99",
+              "objective");
+  double total = 0, totalCpu = 0;
   int valid = 0;
   Json all = Json::array();
   for (const auto& m : meshes) {
@@ -62,20 +64,24 @@ int main(int argc, char** argv) {
       continue;
     }
     if (mesh.name.empty()) mesh.name = m;
+    const std::clock_t c0 = std::clock();
     const SphereMapResult r = computeSphereMap(mesh, options);
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     total += r.totalSeconds;
+    totalCpu += cpu;
     const bool ok = r.status == Status::Ok && r.flipped == 0 && r.degenerate == 0;
     valid += ok ? 1 : 0;
-    std::printf("%-12s %7d %-12s %8.2f %6d %8.2f %8.2f %7d %4d %4s %9.2e %8.3f %8.3f %10.3f%s\n", m.c_str(),
+    std::printf("%-12s %7d %-12s %8.2f %6d %8.2f %8.2f %8.2f %7d %4d %4s %9.2e %8.3f %8.3f %10.3f%s\n", m.c_str(),
                 mesh.faceCount(), initialMapName(r.initUsed), r.initSeconds, r.iterations, r.optimizeSeconds,
-                r.totalSeconds, r.flipped, r.degenerate, r.fallbackUsed ? "yes" : "no", r.minDet, r.areaRatioP01,
+                r.totalSeconds, cpu, r.flipped, r.degenerate, r.fallbackUsed ? "yes" : "no", r.minDet, r.areaRatioP01,
                 r.areaRatioP99, r.objective, ok ? "" : ("  FAILED: " + r.message).c_str());
     std::fflush(stdout);
     Json j = sphereMapReportJson(r, mesh);
     j.set("mesh", m);
+    j.set("cpu_seconds", cpu);
     all.push(j);
   }
-  std::printf("total %.2f s, %d of %zu certified fold-free\n", total, valid, meshes.size());
+  std::printf("total %.2f s wall (%.2f s CPU), %d of %zu certified fold-free\n", total, totalCpu, valid, meshes.size());
   if (!jsonPath.empty()) std::ofstream(jsonPath) << all.dump(2) << "\n";
   return valid == static_cast<int>(meshes.size()) ? 0 : 3;
 }

@@ -2,6 +2,7 @@
 #include "core/sphere/sphere_geometry.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace spheremorph::core {
@@ -11,6 +12,8 @@ namespace {
 // A start whose smallest triple product is below this fraction of the mean one is rejected: the
 // optimiser would begin against the wall (thesis-style smoothing leaves 1e-10..1e-14 there).
 constexpr double kDegenerateFraction = 1e-6;
+// Iterations without fewer folds after which the smoothing counts as stuck.
+constexpr int kStagnation = 150;
 
 int countFolded(const MatX3d& X, const MatX3i& F, double& minDet) {
   int folded = 0;
@@ -32,6 +35,8 @@ InitialMap laplaceSmoothing(const MatX3i& F, MatX3d X, int maxIterations, Progre
   MatX3d Y(nV, 3);
   int folded = 0;
   double minDet = 0;
+  int bestFolded = std::numeric_limits<int>::max();
+  int bestAt = 0;
   for (int it = 0;; ++it) {
     m.iterations = it;
     folded = countFolded(X, F, minDet);
@@ -51,6 +56,17 @@ InitialMap laplaceSmoothing(const MatX3i& F, MatX3d X, int maxIterations, Progre
       std::ostringstream os;
       os << "the smoothing collapsed towards a point after " << it << " iterations (" << folded
          << " triangles still folded)";
+      m.message = os.str();
+      break;
+    }
+    // Folds that stopped decreasing will not unfold (the thesis loop would run forever).
+    if (folded < bestFolded) {
+      bestFolded = folded;
+      bestAt = it;
+    } else if (it - bestAt >= kStagnation) {
+      std::ostringstream os;
+      os << folded << " triangles still folded after " << it << " smoothing iterations (no progress in the last "
+         << kStagnation << ")";
       m.message = os.str();
       break;
     }

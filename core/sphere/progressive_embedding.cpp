@@ -321,7 +321,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
     }
     if (alive >= nextLevel || r == 0) {
       // Smoothing sweeps over all vertices present, at this level's barrier weight and margin.
-      nextLevel = alive * 1.5;
+      nextLevel = alive * 1.8;
       ++out.levels;
       // The level's faces, its uniform margin, and the barrier method of the fine level with a
       // short schedule: phase one (every face up to the margin) and a few sweeps at this level's
@@ -335,7 +335,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       BarrierSettings bs;
       bs.muStart = bs.muEnd = 0.05;
       bs.sweepsPerStage = bs.maxSweeps = 3;
-      bs.phaseOneSweeps = 40;
+      bs.phaseOneSweeps = 15;
       bs.threads = alive > 4000 ? 2 : 1;
       FlagProgress quiet;
       const BarrierStats st = optimizeBarrier(X, levelF, P, levelMargins, bs, quiet);

@@ -96,7 +96,7 @@ double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::
         e[k - k0] = std::max(kMinSafeDet, scale * faceEps[stars.face[k]]);
       }
       Eigen::Vector3d x = rowOf(X, v);
-      gain += improveVertex(x, rowOf(P, v), n.data(), e.data(), k1 - k0, mu, 3);
+      gain += improveVertex(x, rowOf(P, v), n.data(), e.data(), k1 - k0, mu, 2);
       X.row(v) = x.transpose();
     }
   };

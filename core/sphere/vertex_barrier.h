@@ -24,7 +24,7 @@ struct BarrierSettings {
   double muEnd = 0.001;      // last barrier weight, in units of h
   double muFactor = 0.25;    // barrier reduction per stage
   int maxSweeps = 400;       // Gauss–Seidel sweeps over all vertices after phase one
-  int sweepsPerStage = 30;   // at most this many sweeps per barrier weight
+  int sweepsPerStage = 20;   // at most this many sweeps per barrier weight
   int phaseOneSweeps = 40;   // sweeps allowed for bringing every face up to its margin
   double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
   int threads = 2;           // worker threads for colour-parallel sweeps
