@@ -1,5 +1,7 @@
 #include "core/sphere/sphere_geometry.h"
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <limits>
 
@@ -109,6 +111,16 @@ void areaRatioPercentiles(const MatX3d& sphere, const MatX3d& V, const MatX3i& F
   };
   p01 = pick(0.01);
   p99 = pick(0.99);
+}
+
+void alignToTargets(MatX3d& X, const MatX3d& P) {
+  const Eigen::Matrix3d H = X.transpose() * P;  // Σ x_i p_iᵀ
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
+  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();  // maximises tr(R H)
+  X = (X * R.transpose()).eval();
+  normaliseRows(X);
 }
 
 void normaliseRows(MatX3d& X) {

@@ -63,6 +63,10 @@ std::vector<std::vector<int>> colourVertices(const VertexStars& stars, int nV);
 // the model's surface. Writes p01 and p99.
 void areaRatioPercentiles(const MatX3d& sphere, const MatX3d& V, const MatX3i& F, double& p01, double& p99);
 
+// Rotates X (det +1, so orientations and the certificate are unchanged) to maximise Σ P·X: the
+// best rigid alignment of an initial map with the objective's targets (Kabsch).
+void alignToTargets(MatX3d& X, const MatX3d& P);
+
 // Normalises every row of X to unit length.
 void normaliseRows(MatX3d& X);
 

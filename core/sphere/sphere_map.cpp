@@ -164,6 +164,14 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     r.initIterations = pe.levels;
     X = std::move(pe.X);
   }
+  // The thesis maps have an arbitrary orientation (thermal: poles on the diameter, longitude from
+  // the cut); a rotation keeps them fold-free and puts them where the objective wants them.
+  alignToTargets(X, P);
+  if (!certifySphereMap(X, mesh.F).valid()) {
+    r.status = Status::Failed;
+    r.message = name + ": the aligned initial map failed certification";
+    return r;
+  }
   r.initSeconds = secondsSince(tInit);
   r.initialObjective = sphereObjective(X, P);
 
