@@ -175,12 +175,14 @@ private slots:
   }
 
   void cancelStopsPromptly() {
-    const Mesh m = test::loadSample("armadillo.off");
+    // Tailored: during the start or the sweeps of a large mesh. Ipopt: inside its iterations on
+    // hand (whose start takes milliseconds), through the intermediate callback.
     for (SphereSolver solver : {SphereSolver::Tailored, SphereSolver::Ipopt}) {
+      const Mesh m = test::loadSample(solver == SphereSolver::Ipopt ? "hand.off" : "armadillo.off");
       FlagProgress progress;
       std::chrono::steady_clock::time_point cancelledAt;
       std::thread canceller([&] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(solver == SphereSolver::Ipopt ? 1500 : 400));
+        std::this_thread::sleep_for(std::chrono::milliseconds(solver == SphereSolver::Ipopt ? 1000 : 400));
         cancelledAt = std::chrono::steady_clock::now();
         progress.cancel();
       });
