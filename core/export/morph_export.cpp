@@ -31,7 +31,13 @@ FrameExportResult writeMeshFrames(const MergedMesh& merged, int frames, const st
     }
     const double t = static_cast<double>(i) / (frames - 1);
     const std::string path = (fs::path(dir) / frameFileName(i, format)).string();
-    saveMesh(interpolateMorph(merged, t), path);
+    try {
+      saveMesh(interpolateMorph(merged, t), path, progress);
+    } catch (const Error& e) {
+      if (e.status() != Status::Cancelled) throw;
+      result.status = Status::Cancelled;
+      return result;
+    }
     result.files.push_back(path);
     progress.report(static_cast<double>(i + 1) / frames, "export: frames");
   }

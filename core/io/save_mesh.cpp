@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,27 +41,50 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
 
 namespace {
 
+// Shortest text that reads back as exactly `v`.
 std::string fmt(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
-std::string encodeObj(const Mesh& m, const std::string& mtlName) {
+// Appends "prefix x y z\n" without temporary strings (hot loop of the OBJ writer).
+void appendRow(std::string& out, const char* prefix, const double* v, int n) {
+  out += prefix;
+  char buf[32];
+  for (int i = 0; i < n; ++i) {
+    out += ' ';
+    const auto r = std::to_chars(buf, buf + sizeof buf, v[i]);
+    out.append(buf, r.ptr);
+  }
+  out += '\n';
+}
+
+// Polls for a cancel every few thousand rows of a long write.
+void checkCancel(Progress& progress, Eigen::Index row) {
+  if ((row & 4095) == 0 && progress.cancelled()) throw Error(Status::Cancelled, "writing was cancelled");
+}
+
+std::string encodeObj(const Mesh& m, const std::string& mtlName, Progress& progress) {
   std::string out = "# written by Spheremorph\n";
   if (!mtlName.empty()) out += "mtllib " + mtlName + "\n";
   out.reserve(static_cast<std::size_t>(m.V.rows()) * 60 + static_cast<std::size_t>(m.F.rows()) * 30);
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
-    out += "v " + fmt(m.V(i, 0)) + " " + fmt(m.V(i, 1)) + " " + fmt(m.V(i, 2)) + "\n";
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+    checkCancel(progress, i);
+    appendRow(out, "v", m.V.row(i).data(), 3);
+  }
   const bool uv = m.hasUV(), n = m.hasNormals();
   if (uv)
-    for (Eigen::Index i = 0; i < m.UV.rows(); ++i) out += "vt " + fmt(m.UV(i, 0)) + " " + fmt(m.UV(i, 1)) + "\n";
+    for (Eigen::Index i = 0; i < m.UV.rows(); ++i) appendRow(out, "vt", m.UV.row(i).data(), 2);
   if (n)
-    for (Eigen::Index i = 0; i < m.N.rows(); ++i)
-      out += "vn " + fmt(m.N(i, 0)) + " " + fmt(m.N(i, 1)) + " " + fmt(m.N(i, 2)) + "\n";
+    for (Eigen::Index i = 0; i < m.N.rows(); ++i) {
+      checkCancel(progress, i);
+      appendRow(out, "vn", m.N.row(i).data(), 3);
+    }
   const bool mats = !mtlName.empty() && m.faceMaterial.size() == m.F.rows();
   int current = -1;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    checkCancel(progress, f);
     if (mats && m.faceMaterial(f) != current) {
       current = m.faceMaterial(f);
       if (current >= 0 && current < static_cast<int>(m.materials.size()))
@@ -93,7 +117,7 @@ std::string encodeMtl(const Mesh& m) {
   return out;
 }
 
-std::string encodePly(const Mesh& m) {
+std::string encodePly(const Mesh& m, Progress& progress) {
   const bool n = m.hasNormals(), uv = m.hasUV();
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by Spheremorph\n";
   out += "element vertex " + std::to_string(m.V.rows()) + "\n";
@@ -104,6 +128,7 @@ std::string encodePly(const Mesh& m) {
   out += "property list uchar int vertex_indices\nend_header\n";
   auto put = [&](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); };
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+    checkCancel(progress, i);
     for (int c = 0; c < 3; ++c) put(m.V(i, c));
     if (n)
       for (int c = 0; c < 3; ++c) put(static_cast<float>(m.N(i, c)));
@@ -128,7 +153,7 @@ std::string encodeOff(const Mesh& m) {
 
 } // namespace
 
-void saveMesh(const Mesh& mesh, const std::string& path) {
+void saveMesh(const Mesh& mesh, const std::string& path, Progress& progress) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".obj") {
@@ -137,9 +162,9 @@ void saveMesh(const Mesh& mesh, const std::string& path) {
       mtl = fs::path(path).stem().string() + ".mtl";
       writeFileAtomically((fs::path(path).parent_path() / mtl).string(), encodeMtl(mesh));
     }
-    writeFileAtomically(path, encodeObj(mesh, mtl));
+    writeFileAtomically(path, encodeObj(mesh, mtl, progress));
   } else if (ext == ".ply") {
-    writeFileAtomically(path, encodePly(mesh));
+    writeFileAtomically(path, encodePly(mesh, progress));
   } else if (ext == ".off") {
     writeFileAtomically(path, encodeOff(mesh));
   } else if (ext == ".gltf" || ext == ".glb") {

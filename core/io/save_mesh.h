@@ -1,5 +1,6 @@
 #pragma once
 // Writing triangle meshes (OBJ with MTL, PLY, glTF 2.0), always atomically.
+#include "core/common/progress.h"
 #include "core/mesh/mesh.h"
 
 #include <string>
@@ -9,8 +10,9 @@ namespace spheremorph::core {
 // Writes `mesh` to `path`, choosing the format by extension: .obj (with .mtl when the mesh has
 // materials), .ply (binary little-endian), .gltf (embedded buffer) or .glb, .off.
 // The file is written under a temporary name and renamed, so a failure never leaves half a file.
-// Throws Error(Failed, ...) when the file cannot be written or the extension is unknown.
-void saveMesh(const Mesh& mesh, const std::string& path);
+// Throws Error(Failed, ...) when the file cannot be written or the extension is unknown, and
+// Error(Cancelled, ...) when `progress` is cancelled during a long write (nothing is written then).
+void saveMesh(const Mesh& mesh, const std::string& path, Progress& progress = nullProgress());
 
 // Writes `bytes` to `path` through a temporary file in the same folder and an atomic rename.
 void writeFileAtomically(const std::string& path, const std::string& bytes);

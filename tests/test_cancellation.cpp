@@ -1,0 +1,129 @@
+// Every long stage stops within 0.5 s of a cancel and says Cancelled; a cancelled export leaves
+// no half-written file behind.
+#include "test_support.h"
+
+#include "core/common/progress.h"
+#include "core/export/morph_export.h"
+#include "core/features/feature_correspondence.h"
+#include "core/merge/merge_maps.h"
+#include "core/sphere/sphere_map.h"
+
+#include <QtTest>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+using namespace spheremorph;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// A progress that remembers whether the stage has started reporting.
+class WatchedProgress : public core::FlagProgress {
+public:
+  void report(double, std::string_view) override { reported.store(true); }
+  std::atomic<bool> reported{false};
+};
+
+// Runs `stage` on a thread, cancels it once it has reported progress and `delay` has passed,
+// and returns the seconds from cancel() to the stage's return (negative if it finished first).
+double cancelLatency(const std::function<core::Status(core::Progress&)>& stage, std::chrono::milliseconds delay,
+                     core::Status& status) {
+  WatchedProgress progress;
+  std::atomic<bool> done{false};
+  Clock::time_point finished;
+  std::thread worker([&] {
+    status = stage(progress);
+    finished = Clock::now();
+    done.store(true);
+  });
+  const auto start = Clock::now();
+  while (!progress.reported.load() && !done.load() && Clock::now() - start < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(delay);
+  const bool finishedEarly = done.load();
+  const auto cancelledAt = Clock::now();
+  progress.cancel();
+  worker.join();
+  if (finishedEarly) return -1;
+  return std::chrono::duration<double>(finished - cancelledAt).count();
+}
+
+} // namespace
+
+class TestCancellation : public QObject {
+  Q_OBJECT
+private slots:
+  void sphereMap() {
+    const core::Mesh mesh = test::loadSample("man.off");
+    core::Status status = core::Status::Ok;
+    const double latency = cancelLatency(
+        [&](core::Progress& p) { return core::computeSphereMap(mesh, {}, p).status; }, std::chrono::milliseconds(300),
+        status);
+    QVERIFY2(latency >= 0, "the sphere map finished before it could be cancelled");
+    QCOMPARE(status, core::Status::Cancelled);
+    qInfo("sphere map of man.off: cancelled after %.3f s", latency);
+    QVERIFY(latency < 0.5);
+  }
+  void featureCorrespondence() {
+    const core::Mesh a = test::loadSample("bunny00.off");
+    const core::Mesh b = test::loadSample("armadillo.off");
+    core::Status status = core::Status::Ok;
+    const double latency = cancelLatency(
+        [&](core::Progress& p) { return core::computeFeatureCorrespondence(a, b, {}, p).status; },
+        std::chrono::milliseconds(100), status);
+    QVERIFY2(latency >= 0, "the feature stage finished before it could be cancelled");
+    QCOMPARE(status, core::Status::Cancelled);
+    qInfo("features of bunny00 + armadillo: cancelled after %.3f s", latency);
+    QVERIFY(latency < 0.5);
+  }
+  void mergeAndExport() {
+    const core::Mesh a = test::loadSample("camel.off");
+    const core::Mesh b = test::loadSample("bear.off");
+    core::SphereMapOptions fast;
+    fast.init = core::InitialMapMethod::Progressive;
+    fast.solver = core::SphereSolver::None;
+    const auto sa = core::computeSphereMap(a, fast);
+    const auto sb = core::computeSphereMap(b, fast);
+    QCOMPARE(sa.status, core::Status::Ok);
+    QCOMPARE(sb.status, core::Status::Ok);
+
+    // A merge asked to stop before it starts does no work.
+    core::FlagProgress stopped;
+    stopped.cancel();
+    QCOMPARE(core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {}, stopped).status, core::Status::Cancelled);
+
+    const auto merged = core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {});
+    QCOMPARE(merged.status, core::Status::Ok);
+    const std::string dir = test::makeTempDir("cancel-export");
+    core::Status status = core::Status::Ok;
+    std::size_t written = 0;
+    const double latency = cancelLatency(
+        [&](core::Progress& p) {
+          const auto r = core::writeMeshFrames(merged.merged, 400, dir, core::FrameFormat::Obj, p);
+          written = r.files.size();
+          return r.status;
+        },
+        std::chrono::milliseconds(200), status);
+    QVERIFY2(latency >= 0, "the export finished before it could be cancelled");
+    QCOMPARE(status, core::Status::Cancelled);
+    qInfo("export of 400 frames (%d faces): cancelled after %.3f s, %zu frames written", merged.merged.faceCount(),
+          latency, written);
+    QVERIFY(latency < 0.5);
+    QVERIFY(written < 400);
+    // Every file in the folder is a complete frame: no temporary or partial file is left.
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      ++files;
+      QVERIFY2(e.path().filename().string().rfind("frame_", 0) == 0, e.path().c_str());
+      QCOMPARE(e.path().extension().string(), std::string(".obj"));
+    }
+    QCOMPARE(files, written);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCancellation)
+#include "test_cancellation.moc"
