@@ -7,6 +7,8 @@
 #include "core/common/progress.h"
 #include "core/common/status.h"
 #include "core/export/morph_export.h"
+#include "core/features/feature_correspondence.h"
+#include "core/features/feature_pairs.h"
 #include "core/io/load_mesh.h"
 #include "core/io/save_mesh.h"
 #include "core/merge/merge_maps.h"
@@ -25,8 +27,9 @@ namespace spheremorph::cli {
 namespace {
 
 const char* kHelp =
-    "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf] [--features none]\n"
-    "                             [--cache DIR] [--json FILE]\n"
+    "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
+    "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
+    "                             [--epsilon-deg E] [--cache DIR] [--json FILE]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -35,6 +38,12 @@ const char* kHelp =
     "  --format    obj (default) or ply: DIR/frame_0000.obj ... one file per frame with the same\n"
     "              connectivity; gltf: one file DIR/morph.gltf with B as a morph target\n"
     "  --features  none (default): plain overlay of the two sphere maps\n"
+    "              auto: feature regions, automatic alignment of B to A and feature-point pairs,\n"
+    "              then B's map is optimised towards A's (thesis chapter 3)\n"
+    "              PAIRS.csv: like auto, but only the pairs in the file (a_vertex,b_vertex[,name])\n"
+    "  --landmarks landmark files of A and of B (MeshLab .pp picked points, paired by name, or\n"
+    "              vertex-index lists, paired by order); added to the pairs (implies features)\n"
+    "  --epsilon-deg  freedom of every edge's arc in the feature optimisation (default 0.5)\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --json      write the report (merged_vertices, merged_faces, intersections, timings,\n"
     "              spheremap_a, spheremap_b, b_transform, a_vertex_to_merged, b_vertex_to_merged)\n"
@@ -73,11 +82,27 @@ core::Json intArray(const std::vector<int>& v) {
 
 } // namespace
 
-int runMorph(const std::vector<std::string>& argv) {
+int runMorph(const std::vector<std::string>& argvIn) {
+  // "--landmarks A_FILE B_FILE" takes two values; take it out before the generic parser.
+  std::vector<std::string> argv;
+  std::vector<std::string> landmarks;
+  for (std::size_t i = 0; i < argvIn.size(); ++i) {
+    if (argvIn[i] != "--landmarks") {
+      argv.push_back(argvIn[i]);
+      continue;
+    }
+    if (i + 2 >= argvIn.size()) {
+      std::fprintf(stderr, "spheremorph-cli morph: --landmarks needs two files (A's and B's)\n\n%s", kHelp);
+      return kUsage;
+    }
+    landmarks = {argvIn[i + 1], argvIn[i + 2]};
+    i += 2;
+  }
   std::optional<Args> parsed;
   try {
     parsed.emplace(argv, std::set<std::string>{},
-                   std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache"});
+                   std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache",
+                                         "--epsilon-deg"});
   } catch (const UsageError& e) {
     std::fprintf(stderr, "spheremorph-cli morph: %s\n\n%s", e.what(), kHelp);
     return kUsage;
@@ -104,9 +129,15 @@ int runMorph(const std::vector<std::string>& argv) {
   }
   const std::string format = args.value("--format").value_or("obj");
   if (format != "obj" && format != "ply" && format != "gltf") return usage("unknown --format '" + format + "' (obj, ply or gltf)");
-  const std::string features = args.value("--features").value_or("none");
-  if (features != "none")
-    return usage("--features '" + features + "' is not available yet; only --features none is supported");
+  const std::string features = args.value("--features").value_or(landmarks.empty() ? "none" : "pairs");
+  const bool useFeatures = features != "none" || !landmarks.empty();
+  double epsilonDeg = 0.5;
+  try {
+    epsilonDeg = args.number("--epsilon-deg", 0.5);
+  } catch (const UsageError& e) {
+    return usage(e.what());
+  }
+  if (!(epsilonDeg > 0 && epsilonDeg <= 90)) return usage("--epsilon-deg must be in (0, 90]");
   const std::string outDir = *args.value("--out");
   const std::string pathA = args.positional()[0], pathB = args.positional()[1];
 
@@ -145,6 +176,7 @@ int runMorph(const std::vector<std::string>& argv) {
   }
 
   BarProgress progress(isatty(STDERR_FILENO) != 0);
+  const double sphereStart = useFeatures ? 0.2 : 0.0, sphereEnd = useFeatures ? 0.6 : 0.8;
   gCancel = &progress;
   auto previous = std::signal(SIGINT, onSignal);
   struct Restore {
@@ -157,6 +189,33 @@ int runMorph(const std::vector<std::string>& argv) {
     }
   } restore{previous, progress};
 
+  // Features (thesis chapter 3, Algorithm 4): align B to A and pair feature points.
+  core::FeatureCorrespondenceOptions featureOptions;
+  featureOptions.epsilonDeg = epsilonDeg;
+  core::FeatureCorrespondenceResult correspondence;
+  if (useFeatures) {
+    try {
+      if (features != "auto" && features != "pairs")
+        featureOptions.manualPairs = core::readPairsCsv(features, a.vertexCount(), b.vertexCount());
+      if (!landmarks.empty()) {
+        const core::FeaturePairs fromLandmarks = core::importLandmarks(landmarks[0], a, landmarks[1], b);
+        featureOptions.manualPairs.pairs.insert(featureOptions.manualPairs.pairs.end(), fromLandmarks.pairs.begin(),
+                                                fromLandmarks.pairs.end());
+      }
+    } catch (const core::Error& e) {
+      return finish(static_cast<int>(e.status()), e.what());
+    }
+    featureOptions.autoPairs = features == "auto";
+    t = Clock::now();
+    core::SubProgress featureProgress(progress, 0.0, sphereStart);
+    correspondence = core::computeFeatureCorrespondence(a, b, featureOptions, featureProgress);
+    timings.set("features", since(t));
+    if (correspondence.status != core::Status::Ok)
+      return finish(static_cast<int>(correspondence.status), "features: " + correspondence.message);
+    report.set("features_report", correspondence.report);
+    b = core::transformedMesh(b, correspondence.bTransform);
+  }
+
   // Sphere maps (thesis §2.2).
   core::SphereMapOptions sphereOptions;
   if (auto c = args.value("--cache")) sphereOptions.cacheDir = *c;
@@ -164,12 +223,28 @@ int runMorph(const std::vector<std::string>& argv) {
   const char* keys[2] = {"spheremap_a", "spheremap_b"};
   for (int i = 0; i < 2; ++i) {
     t = Clock::now();
-    core::SubProgress sub(progress, 0.4 * i, 0.4 * (i + 1));
+    core::SubProgress sub(progress, sphereStart + (sphereEnd - sphereStart) * 0.5 * i,
+                          sphereStart + (sphereEnd - sphereStart) * 0.5 * (i + 1));
     maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, sub);
     timings.set(keys[i], since(t));
     report.set(keys[i], core::sphereMapReportJson(maps[i], i ? b : a));
     if (maps[i].status != core::Status::Ok)
       return finish(static_cast<int>(maps[i].status), (i ? b : a).name + ": " + maps[i].message);
+  }
+
+  // Feature-constrained map of B (thesis §3.2.4).
+  if (useFeatures) {
+    t = Clock::now();
+    core::SubProgress mapProgress(progress, sphereEnd, 0.8);
+    const core::FeatureMapResult fm = core::computeFeatureCorrespondenceMap(b.F, maps[0].sphere, maps[1].sphere,
+                                                                           correspondence.pairs, featureOptions, mapProgress);
+    timings.set("feature_map", since(t));
+    report.set("feature_map", core::featureMapReportJson(fm, correspondence.pairs, epsilonDeg));
+    if (fm.status != core::Status::Ok) return finish(static_cast<int>(fm.status), "feature optimisation: " + fm.message);
+    maps[1].sphere = fm.sphere;
+    if (!fm.unreachable.empty())
+      std::fprintf(stderr, "%s: %zu manual pair(s) stay farther than 0.5 degrees apart on the sphere; a larger "
+                   "--epsilon-deg lets the map bend more\n", b.name.c_str(), fm.unreachable.size());
   }
 
   // Merged topology (thesis §2.3).
@@ -191,7 +266,7 @@ int runMorph(const std::vector<std::string>& argv) {
   core::Json transform = core::Json::array();
   for (int r = 0; r < 4; ++r) {
     core::Json rowJ = core::Json::array();
-    for (int c = 0; c < 4; ++c) rowJ.push(r == c ? 1.0 : 0.0);
+    for (int c = 0; c < 4; ++c) rowJ.push(correspondence.bTransform(r, c));
     transform.push(rowJ);
   }
   report.set("b_transform", transform);

@@ -32,6 +32,24 @@ double boundingBoxDiagonal(const MatX3d& V) {
   return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
 }
 
+Mesh transformedMesh(const Mesh& mesh, const Eigen::Matrix4d& T) {
+  Mesh out = mesh;
+  const Eigen::Matrix3d A = T.topLeftCorner<3, 3>();
+  const Eigen::Vector3d t = T.topRightCorner<3, 1>();
+  for (Eigen::Index i = 0; i < out.V.rows(); ++i) out.V.row(i) = (A * mesh.V.row(i).transpose() + t).transpose();
+  // Normals transform by the inverse transpose; for a similarity that is the rotation up to scale.
+  const Eigen::Matrix3d normalMatrix = A.inverse().transpose();
+  for (Eigen::Index i = 0; i < out.N.rows(); ++i) {
+    const Eigen::Vector3d n = normalMatrix * mesh.N.row(i).transpose();
+    out.N.row(i) = n.norm() > 0 ? n.normalized().transpose() : n.transpose();
+  }
+  for (Eigen::Index i = 0; i < out.T.rows(); ++i) {
+    const Eigen::Vector3d d = A * mesh.T.row(i).head<3>().transpose();
+    out.T.row(i).head<3>() = d.norm() > 0 ? d.normalized().transpose() : d.transpose();
+  }
+  return out;
+}
+
 double signedVolume(const MatX3d& V, const MatX3i& F) {
   double vol = 0.0;
   for (Eigen::Index f = 0; f < F.rows(); ++f) {

@@ -1,6 +1,7 @@
 #pragma once
 // The plain triangle-mesh value type every stage consumes (libigl style: Eigen matrices).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ Eigen::VectorXd faceAreas(const MatX3d& V, const MatX3i& F);
 
 // Length of the bounding-box diagonal (0 for an empty mesh).
 double boundingBoxDiagonal(const MatX3d& V);
+
+// The mesh moved by a similarity transform T (4x4, maps a point p to T·[p;1]); normals and
+// tangents are rotated (and renormalised), faces keep their order.
+Mesh transformedMesh(const Mesh& mesh, const Eigen::Matrix4d& T);
 
 // Signed volume enclosed by a closed mesh (positive when faces point outward).
 double signedVolume(const MatX3d& V, const MatX3i& F);
