@@ -18,10 +18,14 @@ struct Command {
 // `info MESH [--repair] [--json FILE]`: the validation report.
 int runInfo(const std::vector<std::string>& args);
 
+// `features MESH [--json FILE] [-o REGIONS.ply]`: feature regions and points of one mesh.
+int runFeatures(const std::vector<std::string>& args);
+
 // `spheremap MESH -o OUT [--init ..] [--solver ..] [--epsilon E] [--json FILE]`: fold-free spherical map.
 int runSpheremap(const std::vector<std::string>& args);
 
-// `morph A B --frames N --out DIR [--format obj|ply|gltf] [--features none] [--json FILE]`: the morph.
+// `morph A B --frames N --out DIR [--format ..] [--features auto|none|PAIRS.csv] [--landmarks A B]
+// [--epsilon-deg E] [--json FILE]`: the morph, plain or feature-based.
 int runMorph(const std::vector<std::string>& args);
 
 } // namespace spheremorph::cli

@@ -1,0 +1,107 @@
+// `spheremorph-cli morph --features auto` end to end: B is aligned to A automatically (the report's
+// b_transform undoes a known similarity), pairs are honoured, and the last frame lies on aligned B.
+#include "test_support.h"
+
+#include "core/io/load_mesh.h"
+#include "core/io/save_mesh.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QtTest>
+
+#include <Eigen/Geometry>
+
+using namespace spheremorph;
+
+namespace {
+
+QJsonObject runMorph(const QStringList& args, int expectedExit) {
+  QProcess p;
+  p.start(SPHEREMORPH_CLI, QStringList{"morph"} + args);
+  if (!p.waitForFinished(600000)) qFatal("morph did not finish");
+  const QString err = QString::fromUtf8(p.readAllStandardError());
+  if (p.exitCode() != expectedExit) qWarning("%s", qPrintable(err));
+  [&] { QCOMPARE(p.exitCode(), expectedExit); }();
+  const int json = static_cast<int>(args.indexOf("--json"));
+  if (json < 0) return {};
+  QFile f(args[json + 1]);
+  f.open(QIODevice::ReadOnly);
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+Eigen::Matrix4d matrixOf(const QJsonArray& rows) {
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) M(r, c) = rows[r].toArray()[c].toDouble();
+  return M;
+}
+
+} // namespace
+
+class TestMorphFeaturesCli : public QObject {
+  Q_OBJECT
+private slots:
+  void alignsATransformedCopy() {
+    const std::string dir = test::makeTempDir("morph-features");
+    const core::Mesh cow = test::loadSample("cow.off");
+    Eigen::Affine3d known = Eigen::Translation3d(3, -2, 5) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
+                            Eigen::Scaling(1.7);
+    core::saveMesh(core::transformedMesh(cow, known.matrix()), dir + "/cow_moved.off");
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("cow.off")),
+                                         QString::fromStdString(dir + "/cow_moved.off"), "--frames", "2", "--out",
+                                         QString::fromStdString(dir + "/frames"), "--features", "auto", "--json", json},
+                                        0);
+    const Eigen::Matrix4d recovered = matrixOf(report["b_transform"].toArray());
+    // b_transform maps B back onto A: it must be the inverse of the transform applied.
+    const Eigen::Matrix4d product = recovered * known.matrix();
+    QVERIFY2((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff() < 1e-3,
+             qPrintable(QString("b_transform * known deviates by %1").arg((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff())));
+    // The last frame is B after b_transform: the copy moved back onto cow, so every vertex of B
+    // sits at the position of the cow vertex it was copied from.
+    const core::Mesh last = core::loadMesh(dir + "/frames/frame_0001.obj").mesh;
+    const QJsonArray bToMerged = report["b_vertex_to_merged"].toArray();
+    QCOMPARE(bToMerged.size(), qsizetype(cow.vertexCount()));
+    double worst = 0;
+    for (int v = 0; v < cow.vertexCount(); ++v)
+      worst = std::max(worst, (last.V.row(bToMerged[v].toInt()) - cow.V.row(v)).norm());
+    QVERIFY2(worst < 1e-3 * core::boundingBoxDiagonal(cow.V), qPrintable(QString::number(worst)));
+    const QJsonObject fm = report["feature_map"].toObject();
+    QVERIFY(fm["pairs_used"].toInt() > 0);
+    QCOMPARE(fm["flipped"].toInt(), 0);
+  }
+  void manualPairsFromCsv() {
+    const std::string dir = test::makeTempDir("morph-pairs");
+    {
+      QFile f(QString::fromStdString(dir + "/pairs.csv"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("a_vertex,b_vertex,name\n10,40,one\n500,600,two\n");
+    }
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("hand.off")),
+                                         QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
+                                         QString::fromStdString(dir + "/frames"), "--features",
+                                         QString::fromStdString(dir + "/pairs.csv"), "--epsilon-deg", "5", "--json", json},
+                                        0);
+    const QJsonObject fm = report["feature_map"].toObject();
+    QCOMPARE(fm["pairs_used"].toInt(), 2);
+    QVERIFY(fm["mean_angle_after_deg"].toDouble() < fm["mean_angle_before_deg"].toDouble());
+  }
+  void badPairsFileIsBadInput() {
+    const std::string dir = test::makeTempDir("morph-badpairs");
+    {
+      QFile f(QString::fromStdString(dir + "/pairs.csv"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("a_vertex,b_vertex\n10,99999999\n");
+    }
+    runMorph({QString::fromStdString(test::samplePath("hand.off")), QString::fromStdString(test::samplePath("cactus.off")),
+              "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--features",
+              QString::fromStdString(dir + "/pairs.csv")},
+             2);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestMorphFeaturesCli)
+#include "test_morph_features_cli.moc"
