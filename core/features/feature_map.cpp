@@ -12,6 +12,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <sstream>
 
 namespace spheremorph::core {
@@ -29,10 +33,11 @@ using Ipopt::Number;
 class FeatureMapNlp : public Ipopt::TNLP {
 public:
   FeatureMapNlp(const MatX3i& F, const std::vector<std::pair<int, int>>& edges, const MatX3d& start,
-                std::vector<double> edgeLo, std::vector<double> edgeHi, std::vector<double> detLo,
+                std::vector<double> edgeLo, std::vector<double> edgeHi, std::vector<double> detScale, double detLo,
                 std::vector<std::pair<int, Eigen::Vector3d>> targets, int maxIterations, Progress& progress)
       : F_(F), edges_(edges), start_(start), edgeLo_(std::move(edgeLo)), edgeHi_(std::move(edgeHi)),
-        detLo_(std::move(detLo)), targets_(std::move(targets)), maxIter_(maxIterations), progress_(progress) {}
+        detScale_(std::move(detScale)), detLo_(detLo), targets_(std::move(targets)), maxIter_(maxIterations),
+        progress_(progress) {}
 
   MatX3d solution;
   bool cancelled = false;
@@ -61,7 +66,7 @@ public:
       gu[nv + e] = edgeHi_[e];
     }
     for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f) {
-      gl[nv + ne + f] = detLo_[f];
+      gl[nv + ne + f] = detLo_;
       gu[nv + ne + f] = 2e19;
     }
     return true;
@@ -93,7 +98,7 @@ public:
     for (Index v = 0; v < nv; ++v) g[v] = vec(x, v).squaredNorm();
     for (Index e = 0; e < ne; ++e) g[nv + e] = vec(x, edges_[e].first).dot(vec(x, edges_[e].second));
     for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f)
-      g[nv + ne + f] = vec(x, F_(f, 0)).dot(vec(x, F_(f, 1)).cross(vec(x, F_(f, 2))));
+      g[nv + ne + f] = detScale_[f] * vec(x, F_(f, 0)).dot(vec(x, F_(f, 1)).cross(vec(x, F_(f, 2))));
     return true;
   }
 
@@ -128,7 +133,8 @@ public:
     }
     for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f) {
       const Eigen::Vector3d a = vec(x, F_(f, 0)), b = vec(x, F_(f, 1)), c = vec(x, F_(f, 2));
-      const Eigen::Vector3d da = b.cross(c), db = c.cross(a), dc = a.cross(b);
+      const double sc = detScale_[f];
+      const Eigen::Vector3d da = sc * b.cross(c), db = sc * c.cross(a), dc = sc * a.cross(b);
       for (int i = 0; i < 3; ++i) val[k++] = da(i);
       for (int i = 0; i < 3; ++i) val[k++] = db(i);
       for (int i = 0; i < 3; ++i) val[k++] = dc(i);
@@ -177,7 +183,7 @@ public:
     for (Index e = 0; e < ne; ++e)
       for (int c = 0; c < 3; ++c) val[k++] = lambda[nv + e];
     for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f) {
-      const double l = lambda[nv + ne + f];
+      const double l = lambda[nv + ne + f] * detScale_[f];
       for (const auto& cy : cyc) {
         const Eigen::Vector3d z = vec(x, F_(f, cy[2]));
         for (int i = 0; i < 3; ++i)
@@ -216,7 +222,8 @@ private:
   const MatX3i& F_;
   const std::vector<std::pair<int, int>>& edges_;
   const MatX3d& start_;
-  std::vector<double> edgeLo_, edgeHi_, detLo_;
+  std::vector<double> edgeLo_, edgeHi_, detScale_;
+  double detLo_;
   std::vector<std::pair<int, Eigen::Vector3d>> targets_;
   int maxIter_;
   Progress& progress_;
@@ -302,36 +309,46 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
 
   // Constraint data from B's own map.
   const VertexGraph g = buildVertexGraph(sphereB, FB);
-  const double eps = options.epsilonDeg * M_PI / 180.0;
+  // A hair inside epsilon, so the renormalised result still honours it after Ipopt's tolerances.
+  const double eps = options.epsilonDeg * (1.0 - 1e-4) * M_PI / 180.0;
   std::vector<double> lo(g.edges.size()), hi(g.edges.size());
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
     const double th = angleDeg(sphereB.row(g.edges[e].first).transpose(), sphereB.row(g.edges[e].second).transpose()) * M_PI / 180.0;
     lo[e] = std::cos(std::min(M_PI, th + eps));
     hi[e] = std::cos(std::max(0.0, th - eps));
   }
-  std::vector<double> detLo(FB.rows());
+  // Orientation constraints are scaled by each face's initial det (they span many orders of
+  // magnitude on real maps): det[a b c] / det0 >= minDetFraction.
+  std::vector<double> detScale(FB.rows());
   for (Eigen::Index f = 0; f < FB.rows(); ++f) {
     const Eigen::Vector3d a = sphereB.row(FB(f, 0)), b = sphereB.row(FB(f, 1)), c = sphereB.row(FB(f, 2));
-    detLo[f] = options.minDetFraction * a.dot(b.cross(c));
+    detScale[f] = 1.0 / a.dot(b.cross(c));
   }
   std::vector<std::pair<int, Eigen::Vector3d>> targets;
   for (int i : used) targets.emplace_back(pairs.pairs[i].b, sphereA.row(pairs.pairs[i].a).transpose().normalized());
 
   Ipopt::SmartPtr<FeatureMapNlp> nlp =
-      new FeatureMapNlp(FB, g.edges, start, lo, hi, detLo, targets, options.maxIterations, progress);
+      new FeatureMapNlp(FB, g.edges, start, lo, hi, detScale, options.minDetFraction, targets, options.maxIterations, progress);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", options.derivativeTest ? 4 : 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("max_iter", options.maxIterations);
   app->Options()->SetNumericValue("tol", options.tolerance);
+  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
+  if (options.maxSeconds > 0) app->Options()->SetNumericValue("max_wall_time", options.maxSeconds);
+  if (options.verbose) app->Options()->SetIntegerValue("print_level", 5);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetStringValue("hessian_approximation", "exact");
+  const std::string derivativeLog =
+      (std::filesystem::temp_directory_path() / ("spheremorph-derivative-test-" + std::to_string(::getpid()) + ".txt")).string();
   if (options.derivativeTest) {
     app->Options()->SetStringValue("derivative_test", "second-order");
-    app->Options()->SetNumericValue("derivative_test_tol", 1e-5);
+    app->Options()->SetNumericValue("derivative_test_tol", 1e-4);  // Ipopt's default relative tolerance
     app->Options()->SetStringValue("derivative_test_print_all", "no");
     app->Options()->SetIntegerValue("max_iter", 0);
+    app->Options()->SetStringValue("output_file", derivativeLog);
+    app->Options()->SetIntegerValue("file_print_level", 4);
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) return finish(Status::Failed, "Ipopt could not be initialised");
   progress.report(0.0, "feature map: optimising");
@@ -343,6 +360,12 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
   }
   r.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
   if (options.derivativeTest) {
+    app->Jnlst()->FlushBuffer();
+    std::ifstream in(derivativeLog);
+    std::stringstream text;
+    text << in.rdbuf();
+    r.derivativeTestPassed = text.str().find("No errors detected by derivative checker") != std::string::npos;
+    std::filesystem::remove(derivativeLog);
     r.sphere = start;
     measure(start, r.meanAfterDeg, r.maxAfterDeg, true);
     return finish(Status::Ok, "derivative test run");

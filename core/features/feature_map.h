@@ -15,8 +15,10 @@ namespace spheremorph::core {
 struct FeatureMapOptions {
   double epsilonDeg = 0.5;      // every edge's arc stays within this many degrees of its length in B's own map
   double minDetFraction = 0.25; // orientation constraints: det[a b c] >= this share of the face's initial det
-  int maxIterations = 300;      // Ipopt iterations
+  int maxIterations = 100;      // Ipopt iterations (the last feasible iterate is used when reached)
   double tolerance = 1e-7;      // Ipopt's convergence tolerance
+  double maxSeconds = 60;       // wall-clock limit of the solve (<= 0: none); the last iterate is then used
+  bool verbose = false;         // let Ipopt print its iteration log (debugging)
   double reachDeg = 0.5;        // manual pairs ending farther apart than this are reported as not reached
   bool preRotate = true;        // first rotate B's map rigidly onto the pairs (free: rotations keep every constraint)
   bool derivativeTest = false;  // let Ipopt check the exact derivatives (tests; slow)
