@@ -8,7 +8,29 @@
 #include <QTimer>
 #include <cstdio>
 
+namespace {
+
+// --help and --version must work without a display: answer them before QApplication exists.
+bool wantsHelp(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "--help" || a == "-h" || a == "--version" || a == "-v" || a == "--help-all") return true;
+  }
+  return false;
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) {
+    QCoreApplication core(argc, argv);
+    spheremorph::ui::setApplicationIdentity();
+    spheremorph::ui::GuiOptions options;
+    QString error, help;
+    spheremorph::ui::parseGuiOptions(core.arguments(), options, error, help);
+    std::fputs(qPrintable((help.isEmpty() ? error : help) + QLatin1Char('\n')), help.isEmpty() ? stderr : stdout);
+    return help.isEmpty() ? 1 : 0;
+  }
   spheremorph::ui::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   spheremorph::ui::setApplicationIdentity();

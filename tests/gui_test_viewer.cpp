@@ -50,6 +50,7 @@ void GuiViewerTest::initTestCase() {
 void GuiViewerTest::opensTwoModelsAndShadesThem() {
   ui::MainWindow w;
   w.setQuiet(true);
+  w.controller()->setAutoRun(false);  // these tests look at the models only
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
   w.openModels({sample("cow.off"), sample("camel.off")});
@@ -117,6 +118,7 @@ void GuiViewerTest::insideOutSurfaceShowsBackFaceColour() {
 void GuiViewerTest::trackballRotatesPansZoomsFitsResets() {
   ui::MainWindow w;
   w.setQuiet(true);
+  w.controller()->setAutoRun(false);  // these tests look at the models only
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
   w.openModel(0, sample("camel.off"));
@@ -178,6 +180,7 @@ void GuiViewerTest::unreadableFileGivesClearErrorAndKeepsModel() {
   f.close();
   ui::MainWindow w;
   w.setQuiet(true);
+  w.controller()->setAutoRun(false);  // these tests look at the models only
   w.show();
   w.openModel(0, sample("cow.off"));
   QTRY_VERIFY_WITH_TIMEOUT(w.controller()->model(0) && !w.controller()->isBusy(), 60000);
@@ -194,6 +197,7 @@ void GuiViewerTest::unreadableFileGivesClearErrorAndKeepsModel() {
 void GuiViewerTest::openModelOffersRepairAndRepairCloses() {
   ui::MainWindow w;
   w.setQuiet(true);
+  w.controller()->setAutoRun(false);  // these tests look at the models only
   w.show();
   w.openModel(0, sample("mushroom.off"));
   QTRY_VERIFY_WITH_TIMEOUT(w.controller()->model(0) && !w.controller()->isBusy(), 60000);
@@ -214,6 +218,7 @@ void GuiViewerTest::openModelOffersRepairAndRepairCloses() {
 void GuiViewerTest::genusOneIsExplainedWithoutRepair() {
   ui::MainWindow w;
   w.setQuiet(true);
+  w.controller()->setAutoRun(false);  // these tests look at the models only
   w.show();
   w.openModel(1, sample("elk.off"));
   QTRY_VERIFY_WITH_TIMEOUT(w.controller()->model(1) && !w.controller()->isBusy(), 60000);
@@ -225,6 +230,7 @@ void GuiViewerTest::genusOneIsExplainedWithoutRepair() {
 void GuiViewerTest::dropOpensModelsAndRecentFilesRemember() {
   ui::MainWindow w;
   w.setQuiet(true);
+  w.controller()->setAutoRun(false);  // these tests look at the models only
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
   QMimeData mime;

@@ -3,6 +3,7 @@
 #include "core/io/load_mesh.h"
 #include "ui/mesh_viewer.h"
 #include "ui/model_panel.h"
+#include "ui/morph_bar.h"
 #include "ui/pipeline_controller.h"
 #include "ui/scene_builder.h"
 
@@ -48,10 +49,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewer_->setObjectName(QStringLiteral("viewer"));
   setCentralWidget(viewer_);
   createDocks();
+  createMorphBar();
   createActions();
   createStatusBar();
 
   connect(controller_, &PipelineController::modelChanged, this, &MainWindow::onModelChanged);
+  connect(controller_, &PipelineController::resultsChanged, this, &MainWindow::onResultsChanged);
   connect(controller_, &PipelineController::stageFailed, this, &MainWindow::onStageFailed);
   connect(controller_, &PipelineController::modelFailed, this, [this](int slot, const QString& message) {
     panels_[slot & 1]->setError(message);
@@ -99,6 +102,18 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 }
 
+void MainWindow::createMorphBar() {
+  morphBar_ = new MorphBar(this);
+  morphBar_->setObjectName(QStringLiteral("morphBar"));
+  auto* bar = new QToolBar(tr("Morph"), this);
+  bar->setObjectName(QStringLiteral("morphToolBar"));
+  bar->addWidget(morphBar_);
+  addToolBar(Qt::BottomToolBarArea, bar);
+  // Scrubbing only changes the shader's uniform t: no geometry is uploaded.
+  connect(morphBar_, &MorphBar::tChanged, this, [this](double t) { viewer_->setMorphT(static_cast<float>(t)); });
+  connect(morphBar_, &MorphBar::checkerToggled, viewer_, &MeshViewer::setMorphChecker);
+}
+
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   auto* openA = file->addAction(tr("Open model &A…"), this, [this] { chooseFile(0); });
@@ -136,13 +151,26 @@ void MainWindow::createActions() {
   auto* reset = viewMenu->addAction(tr("&Reset camera"), viewer_, &MeshViewer::resetView);
   reset->setShortcut(Qt::Key_R);
   reset->setObjectName(QStringLiteral("actionReset"));
+  viewMenu->addSeparator();
+  auto* back = viewMenu->addAction(tr("Morph: previous frame"), this, [this] { morphBar_->step(-1); });
+  back->setShortcut(Qt::Key_Left);
+  back->setObjectName(QStringLiteral("actionPrevFrame"));
+  auto* forward = viewMenu->addAction(tr("Morph: next frame"), this, [this] { morphBar_->step(1); });
+  forward->setShortcut(Qt::Key_Right);
+  forward->setObjectName(QStringLiteral("actionNextFrame"));
+
+  QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
+  auto* resume = pipeline->addAction(tr("&Continue computing"), controller_, &PipelineController::resume);
+  resume->setObjectName(QStringLiteral("actionResume"));
+  auto* cancel = pipeline->addAction(tr("C&ancel"), controller_, &PipelineController::cancel);
+  cancel->setShortcut(Qt::Key_Escape);
 
   QToolBar* tools = addToolBar(tr("Main"));
   tools->setObjectName(QStringLiteral("mainToolBar"));
   tools->addAction(openA);
   tools->addAction(openB);
   tools->addSeparator();
-  for (View v : {View::ModelA, View::ModelB, View::SideBySide}) tools->addAction(viewActions_[v]);
+  for (View v : allViews()) tools->addAction(viewActions_[v]);
   tools->addSeparator();
   tools->addAction(fit);
   tools->addAction(reset);
@@ -227,23 +255,61 @@ void MainWindow::setView(View view) {
 }
 
 void MainWindow::applyView(View view) {
+  viewChangedSinceBuild_ = viewChangedSinceBuild_ || view != view_;
   view_ = view;
   if (auto it = viewActions_.find(view); it != viewActions_.end()) it->second->setChecked(true);
   rebuildScene();
 }
 
-void MainWindow::rebuildScene() {
+SceneInputs MainWindow::sceneInputs() const {
   SceneInputs inputs;
-  for (int s = 0; s < 2; ++s) inputs.models[s] = controller_->model(s);
-  buildScene(*viewer_, view_, inputs);
-  viewer_->fitView();
+  for (int s = 0; s < 2; ++s) {
+    inputs.models[s] = controller_->model(s);
+    inputs.spheres[s] = controller_->sphere(s);
+  }
+  inputs.correspondence = controller_->correspondence();
+  inputs.pairs = controller_->pairs();
+  inputs.featureMap = controller_->featureMap();
+  inputs.morph = controller_->morph();
+  inputs.selectedPair = selectedPair_;
+  return inputs;
+}
+
+void MainWindow::rebuildScene() {
+  const bool had = !viewer_->layerNames().isEmpty();
+  buildScene(*viewer_, view_, sceneInputs());
+  // Keep the user's camera when a view is refreshed with new results; frame a new view.
+  if (!had || viewChangedSinceBuild_) viewer_->fitView();
+  viewChangedSinceBuild_ = false;
   emit sceneChanged();
 }
 
 void MainWindow::updateViewActions() {
-  SceneInputs inputs;
-  for (int s = 0; s < 2; ++s) inputs.models[s] = controller_->model(s);
+  const SceneInputs inputs = sceneInputs();
   for (auto& [v, action] : viewActions_) action->setEnabled(viewAvailable(v, inputs));
+}
+
+void MainWindow::onResultsChanged(Stage stage) {
+  updateViewActions();
+  bool affects = false;
+  switch (stage) {
+  case Stage::SphereA: affects = view_ == View::SphereA || view_ == View::SphereOverlay; break;
+  case Stage::SphereB: affects = view_ == View::SphereB || view_ == View::SphereOverlay; break;
+  case Stage::Correspondence: affects = view_ == View::HullDistance || view_ == View::Regions || view_ == View::Features; break;
+  case Stage::FeatureMap: affects = view_ == View::SphereOverlay; break;
+  case Stage::Merge:
+  case Stage::Morph: affects = view_ == View::Morph || view_ == View::SphereOverlay; break;
+  }
+  if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {
+    applyView(View::Morph);
+    return;
+  }
+  if (affects) rebuildScene();
+}
+
+void MainWindow::setSelectedPair(int index) {
+  selectedPair_ = index;
+  if (view_ == View::Features) rebuildScene();
 }
 
 void MainWindow::onModelChanged(int slot) {
@@ -257,11 +323,13 @@ void MainWindow::onModelChanged(int slot) {
                                                         .arg(name, QString::fromStdString(core::morphabilityProblem(model->report))));
   }
   updateViewActions();
+  View next = view_;
   if (!userChoseView_) {
     const bool both = controller_->model(0) && controller_->model(1);
-    view_ = both ? View::SideBySide : (controller_->model(0) ? View::ModelA : View::ModelB);
+    next = both ? View::SideBySide : (controller_->model(0) ? View::ModelA : View::ModelB);
   }
-  applyView(view_);
+  viewChangedSinceBuild_ = true;  // a new model: frame it
+  applyView(next);
 }
 
 void MainWindow::onStageFailed(const QString& stage, const QString& message) {

@@ -1,5 +1,7 @@
 #pragma once
 // The main window: menus and toolbar, the viewer, model cards, progress and cancel.
+#include "ui/pipeline_results.h"
+#include "ui/scene_builder.h"
 #include "ui/views.h"
 
 #include <QMainWindow>
@@ -14,6 +16,7 @@ class QToolButton;
 namespace spheremorph::ui {
 
 class MeshViewer;
+class MorphBar;
 class ModelPanel;
 class PipelineController;
 
@@ -39,6 +42,11 @@ public:
   [[nodiscard]] MeshViewer* viewer() const { return viewer_; }
   [[nodiscard]] PipelineController* controller() const { return controller_; }
   [[nodiscard]] ModelPanel* modelPanel(int slot) const { return panels_[slot & 1]; }
+  [[nodiscard]] MorphBar* morphBar() const { return morphBar_; }
+  // Highlights feature pair `index` (-1: none) in the feature view.
+  void setSelectedPair(int index);
+  // The controller's present results, as the scene builder takes them.
+  [[nodiscard]] SceneInputs sceneInputs() const;
   // Recently opened files, newest first.
   [[nodiscard]] QStringList recentFiles() const;
 
@@ -54,6 +62,8 @@ protected:
 private:
   void createActions();
   void createDocks();
+  void createMorphBar();
+  void onResultsChanged(Stage stage);
   void createStatusBar();
   void chooseFile(int slot);
   void chooseScreenshotFile();
@@ -75,6 +85,9 @@ private:
   QProgressBar* progress_ = nullptr;
   QLabel* stageLabel_ = nullptr;
   QToolButton* cancelButton_ = nullptr;
+  MorphBar* morphBar_ = nullptr;
+  int selectedPair_ = -1;
+  bool viewChangedSinceBuild_ = true;
   View view_ = View::SideBySide;
   bool userChoseView_ = false;
   bool quiet_ = false;

@@ -50,7 +50,7 @@ PipelineController::~PipelineController() {
 std::shared_ptr<const ModelState> PipelineController::model(int slot) const { return models_[slot & 1]; }
 
 void PipelineController::enqueue(const QString& stage, Work work, int modelSlot) {
-  queue_.push_back(Job{stage, std::move(work), modelSlot});
+  queue_.push_back(Job{stage, std::move(work), modelSlot, std::nullopt});
   startNext();
 }
 
@@ -60,6 +60,7 @@ void PipelineController::startNext() {
   queue_.pop_front();
   runningStage_ = job.stage;
   runningSlot_ = job.modelSlot;
+  runningPipelineStage_ = job.pipelineStage;
   running_ = new QFutureWatcher<Outcome>(this);
   connect(running_, &QFutureWatcher<Outcome>::progressValueChanged, this,
           [this](int v) { emit progressChanged(v / 1000.0, running_ ? running_->progressText() : QString()); });
@@ -90,8 +91,10 @@ void PipelineController::onFinished() {
   QFutureWatcher<Outcome>* watcher = running_;
   const QString stage = runningStage_;
   const int slot = runningSlot_;
+  const std::optional<Stage> pipelineStage = runningPipelineStage_;
   running_ = nullptr;
   runningSlot_ = -1;
+  runningPipelineStage_.reset();
   runningStage_.clear();
   watcher->deleteLater();
   const QFuture<Outcome> future = watcher->future();
@@ -102,28 +105,44 @@ void PipelineController::onFinished() {
   if (cancelled) {
     emit stageCancelled(stage);
   } else if (!out.error.isEmpty()) {
+    if (pipelineStage) failed_.insert(*pipelineStage);
+    lastError_ = stage + QStringLiteral(": ") + out.error;
     emit stageFailed(stage, out.error);
     if (slot >= 0) emit modelFailed(slot, out.error);
   } else {
     if (out.commit) out.commit();
     emit stageFinished(stage);
   }
-  if (queue_.empty()) {
+  if (!queue_.empty()) {
+    startNext();
+    return;
+  }
+  schedule();
+  if (!running_) {
     emit busyChanged(false);
     emit idle();
-  } else {
-    startNext();
   }
 }
 
 void PipelineController::cancel() {
   queue_.clear();
+  paused_ = true;
   if (running_) running_->future().cancel();
 }
 
 void PipelineController::setModel(int slot, std::shared_ptr<const ModelState> state) {
   models_[slot] = std::move(state);
   ++generation_[slot];
+  // Results computed from the old model no longer describe anything on screen: drop them.
+  spheres_[slot].reset();
+  correspondence_.reset();
+  featureMap_.reset();
+  morph_.reset();
+  pairs_.reset();
+  pairsEdited_ = false;
+  paused_ = false;
+  lastError_.clear();
+  invalidate({slot == 0 ? Stage::SphereA : Stage::SphereB, Stage::Correspondence, Stage::FeatureMap, Stage::Merge, Stage::Morph});
   emit modelChanged(slot);
 }
 

@@ -6,6 +6,7 @@
 #include "core/mesh/mesh.h"
 #include "core/mesh/repair.h"
 #include "core/mesh/validate.h"
+#include "ui/pipeline_results.h"
 
 #include <QFutureWatcher>
 #include <QObject>
@@ -13,6 +14,8 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <set>
 
 namespace spheremorph::ui {
 
@@ -51,6 +54,26 @@ public:
   [[nodiscard]] QString currentStage() const { return runningStage_; }
   // The model in `slot`, or nullptr.
   [[nodiscard]] std::shared_ptr<const ModelState> model(int slot) const;
+  // Stage results (nullptr until computed). A result stays available while it is recomputed
+  // after an upstream edit; isCurrent() tells whether it matches the present inputs.
+  [[nodiscard]] std::shared_ptr<const SphereState> sphere(int slot) const { return spheres_[slot & 1]; }
+  [[nodiscard]] std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence() const { return correspondence_; }
+  [[nodiscard]] std::shared_ptr<const core::FeaturePairs> pairs() const { return pairs_; }
+  [[nodiscard]] std::shared_ptr<const core::FeatureMapResult> featureMap() const { return featureMap_; }
+  [[nodiscard]] std::shared_ptr<const MorphState> morph() const { return morph_; }
+  [[nodiscard]] bool isCurrent(Stage stage) const { return current_.count(stage) > 0; }
+  // The message of the most recent failure ("" when none since the last model change).
+  [[nodiscard]] QString lastError() const { return lastError_; }
+
+  // Replaces the feature pairs (user edit): the feature map, merge and morph are recomputed.
+  void setPairs(const core::FeaturePairs& pairs);
+  // Changes the options; the stages they affect are recomputed.
+  void setOptions(const PipelineOptions& options);
+  [[nodiscard]] const PipelineOptions& options() const { return options_; }
+  // With auto-run (default) the controller computes every missing stage after loading and edits.
+  void setAutoRun(bool on);
+  // Continues the pipeline after a cancel (cancel pauses auto-run).
+  void resume();
 
   // Stores a finished stage's result; runs on the GUI thread.
   using Commit = std::function<void()>;
@@ -83,26 +106,50 @@ signals:
   void modelFailed(int slot, const QString& message);
   // A stage was cancelled; nothing was replaced.
   void stageCancelled(const QString& stage);
-  // Every queued and running stage is done.
+  // Every queued and running stage is done and nothing more will start by itself.
   void idle();
+  // A stage result (sphere map, correspondence, pairs, feature map, morph) was replaced.
+  void resultsChanged(Stage stage);
 
 private:
   struct Job {
     QString stage;
     Work work;
     int modelSlot = -1;
+    std::optional<Stage> pipelineStage;  // marked failed when the job fails
   };
   void startNext();
   void onFinished();
   void setModel(int slot, std::shared_ptr<const ModelState> state);
+  void enqueueStage(Stage stage, const QString& name, Work work);
+  void invalidate(std::initializer_list<Stage> stages);
+  void schedule();
+  bool ready(int slot) const;
+  void runSphere(int slot);
+  void runCorrespondence();
+  void runFeatureMap();
+  void runMerge();
 
   std::deque<Job> queue_;
   QFutureWatcher<Outcome>* running_ = nullptr;
   QString runningStage_;
   int runningSlot_ = -1;
+  std::optional<Stage> runningPipelineStage_;
   std::shared_ptr<const ModelState> models_[2];
   int generation_[2] = {0, 0};  // bumps on every model change; stale downstream results are dropped
   int requests_[2] = {0, 0};    // load/repair requests per slot; only the latest one commits
+  std::shared_ptr<const SphereState> spheres_[2];
+  std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence_;
+  std::shared_ptr<const core::FeaturePairs> pairs_;
+  std::shared_ptr<const core::FeatureMapResult> featureMap_;
+  std::shared_ptr<const MorphState> morph_;
+  std::set<Stage> current_;   // stages whose result matches the present inputs
+  std::set<Stage> failed_;    // stages that failed for the present inputs (not retried)
+  bool pairsEdited_ = false;  // the user's pairs replace the automatic ones
+  PipelineOptions options_;
+  bool autoRun_ = true;
+  bool paused_ = false;
+  QString lastError_;
 };
 
 } // namespace spheremorph::ui

@@ -101,6 +101,21 @@ QColor categoryColor(int index) {
   return QColor::fromHsvF(static_cast<float>(h), static_cast<float>(sat), static_cast<float>(val));
 }
 
+LineData edgeLines(const core::MatX3d& X, const core::MatX3i& F, const QColor& color, float lift) {
+  LineData l;
+  l.width = 1.0f;
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int i = F(f, k), j = F(f, (k + 1) % 3);
+      if (i > j) continue;  // a closed surface has each edge once in each direction
+      for (int v : {i, j}) {
+        for (int d = 0; d < 3; ++d) l.positions.push_back(lift * static_cast<float>(X(v, d)));
+        pushColor(l.colors, color);
+      }
+    }
+  return l;
+}
+
 void boundingSphere(const core::MatX3d& V, QVector3D& center, float& radius) {
   if (V.rows() == 0) {
     center = QVector3D();

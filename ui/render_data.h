@@ -73,6 +73,10 @@ QColor mapColor(double value, double lo, double hi, const std::vector<QColor>& s
 // A distinct colour for category `index` (regions), by golden-ratio hue steps.
 QColor categoryColor(int index);
 
+// Every edge of the closed triangulation (X, F) once, as line segments of one colour, with the
+// points scaled by `lift` (1.003 draws a sphere map's edges just above its surface).
+LineData edgeLines(const core::MatX3d& X, const core::MatX3i& F, const QColor& color, float lift = 1.0f);
+
 // Bounding-box centre and half-diagonal of V (#V x 3).
 void boundingSphere(const core::MatX3d& V, QVector3D& center, float& radius);
 

@@ -2,16 +2,31 @@
 // Decides which layers the viewer shows for a view, from the controller's results.
 #include "ui/views.h"
 
+#include <QColor>
 #include <memory>
+
+namespace spheremorph::core {
+struct FeatureCorrespondenceResult;
+struct FeaturePairs;
+struct FeatureMapResult;
+}
 
 namespace spheremorph::ui {
 
 class MeshViewer;
 struct ModelState;
+struct SphereState;
+struct MorphState;
 
 // The results a view may draw (null where a stage has not run).
 struct SceneInputs {
   std::shared_ptr<const ModelState> models[2];
+  std::shared_ptr<const SphereState> spheres[2];
+  std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence;
+  std::shared_ptr<const core::FeaturePairs> pairs;
+  std::shared_ptr<const core::FeatureMapResult> featureMap;
+  std::shared_ptr<const MorphState> morph;
+  int selectedPair = -1;  // highlighted in the feature view
 };
 
 // True when `inputs` hold what `view` needs.
@@ -20,5 +35,8 @@ bool viewAvailable(View view, const SceneInputs& inputs);
 // Replaces the viewer's layers with those of `view`. Returns false (and clears the viewer)
 // when the view's inputs are missing.
 bool buildScene(MeshViewer& viewer, View view, const SceneInputs& inputs);
+
+// Colour of the feature-pair lines and ends: automatic, manual, disabled, selected.
+QColor pairColor(bool manual, bool enabled, bool selected);
 
 } // namespace spheremorph::ui

@@ -5,6 +5,7 @@
 #include "ui/pipeline_controller.h"
 
 #include <QFileInfo>
+#include <cstdio>
 
 namespace spheremorph::ui {
 
@@ -15,12 +16,23 @@ ScreenshotRunner::ScreenshotRunner(MainWindow& window, GuiOptions options, QObje
     failure_ = message;
   });
   connect(window_.controller(), &PipelineController::idle, this, &ScreenshotRunner::onIdle);
+  // Say what is running, so a long stage does not look like a hang.
+  connect(window_.controller(), &PipelineController::stageStarted, this, [](const QString& stage) {
+    std::fprintf(stderr, "spheremorph: %s...\n", qPrintable(stage));
+  });
+  connect(window_.controller(), &PipelineController::stageFailed, this, [](const QString& stage, const QString& message) {
+    std::fprintf(stderr, "spheremorph: %s failed: %s\n", qPrintable(stage), qPrintable(message));
+  });
 }
 
 void ScreenshotRunner::start() {
   window_.setQuiet(true);
   window_.viewer()->setFixedSize(options_.size);
-  if (!options_.view.isEmpty()) window_.setView(*viewFromKey(options_.view));
+  const auto view = options_.view.isEmpty() ? std::nullopt : viewFromKey(options_.view);
+  // The model views need no pipeline stage; every other view waits for the stages it shows.
+  const bool modelsOnly = !view || *view == View::ModelA || *view == View::ModelB || *view == View::SideBySide;
+  window_.controller()->setAutoRun(!modelsOnly);
+  if (view) window_.setView(*view);
   window_.openModels(options_.models);
 }
 
@@ -33,6 +45,10 @@ void ScreenshotRunner::onIdle() {
   }
   if (!options_.view.isEmpty()) window_.setView(*viewFromKey(options_.view));
   window_.viewer()->setMorphT(static_cast<float>(options_.t));
+  if (!window_.controller()->lastError().isEmpty() && window_.viewer()->layerNames().isEmpty()) {
+    emit finished(3, window_.controller()->lastError());
+    return;
+  }
   if (window_.viewer()->layerNames().isEmpty()) {
     emit finished(3, tr("the view '%1' has nothing to show for these models").arg(viewKey(window_.currentView())));
     return;

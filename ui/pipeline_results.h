@@ -1,0 +1,42 @@
+#pragma once
+// What the controller keeps per stage, and the options of the whole pipeline (side panel).
+#include "core/features/feature_correspondence.h"
+#include "core/merge/merge_maps.h"
+#include "core/sphere/sphere_map.h"
+#include "ui/morph_data.h"
+
+#include <memory>
+#include <vector>
+
+namespace spheremorph::ui {
+
+// The pipeline's stages after loading, in dependency order.
+enum class Stage { SphereA, SphereB, Correspondence, FeatureMap, Merge, Morph };
+
+// A sphere map with the exact orientation of each face (core::sphereOrientation), for drawing
+// flipped triangles red.
+struct SphereState {
+  core::SphereMapResult map;
+  std::vector<signed char> orientation;  // #F: +1 positive, 0 degenerate, -1 flipped
+  int flipped = 0;
+};
+
+// Everything the morph needs from the merge, plus the GPU layer's data.
+struct MorphState {
+  core::MergeResult merge;
+  std::shared_ptr<const MorphData> gpu;
+  bool featureMapUsed = false;  // B's map was the feature-constrained one
+};
+
+// Parameters users need (saved with QSettings and in project files).
+struct PipelineOptions {
+  core::InitialMapMethod initialMap = core::InitialMapMethod::Laplace;
+  double orientationEpsilon = -1;  // eq. 2.5 margin; < 0: automatic (0.1·4π/#F)
+  double featureEpsilonDeg = 0.5;  // eq. 3.3 arc freedom in degrees
+  bool features = true;            // run the feature-based correspondence at all
+  bool autoPairs = true;           // pair feature points automatically
+  int frameCount = 30;             // frames for export and playback
+  bool operator==(const PipelineOptions&) const = default;
+};
+
+} // namespace spheremorph::ui
