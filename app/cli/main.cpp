@@ -16,6 +16,7 @@ namespace {
 const Command kCommands[] = {
     {"info", "validate a mesh and print its report (optionally repaired)", runInfo},
     {"spheremap", "map a closed genus-0 mesh onto the unit sphere without fold-overs", runSpheremap},
+    {"features", "detect feature regions and feature points of a mesh (regions as colours)", runFeatures},
     {"morph", "morph model A into model B and write the frames (or a glTF morph)", runMorph},
 };
 
