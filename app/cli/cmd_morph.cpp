@@ -2,6 +2,7 @@
 // merge the two topologies, and export the frames.
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
 #include "core/common/progress.h"
@@ -16,11 +17,9 @@
 #include "core/sphere/sphere_map.h"
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
-#include <unistd.h>
 
 namespace spheremorph::cli {
 
@@ -48,28 +47,6 @@ const char* kHelp =
     "  --json      write the report (merged_vertices, merged_faces, intersections, timings,\n"
     "              spheremap_a, spheremap_b, b_transform, a_vertex_to_merged, b_vertex_to_merged)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
-
-core::FlagProgress* gCancel = nullptr;
-void onSignal(int) {
-  if (gCancel) gCancel->cancel();
-}
-
-// Cancellable progress drawing a one-line bar on stderr when it is a terminal.
-class BarProgress : public core::FlagProgress {
-public:
-  explicit BarProgress(bool draw) : draw_(draw) {}
-  void report(double fraction, std::string_view stage) override {
-    if (!draw_) return;
-    std::fprintf(stderr, "\r%3d%% %-40.40s", static_cast<int>(fraction * 100 + 0.5), std::string(stage).c_str());
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (draw_) std::fprintf(stderr, "\r%50s\r", "");
-  }
-
-private:
-  bool draw_;
-};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -175,19 +152,8 @@ int runMorph(const std::vector<std::string>& argvIn) {
       return finish(kBadInput, m->name + ": " + problem + " (try 'spheremorph-cli info --repair')");
   }
 
-  BarProgress progress(isatty(STDERR_FILENO) != 0);
+  TerminalProgress progress;
   const double sphereStart = useFeatures ? 0.2 : 0.0, sphereEnd = useFeatures ? 0.6 : 0.8;
-  gCancel = &progress;
-  auto previous = std::signal(SIGINT, onSignal);
-  struct Restore {
-    decltype(previous) p;
-    BarProgress& bar;
-    ~Restore() {
-      std::signal(SIGINT, p);
-      gCancel = nullptr;
-      bar.finish();
-    }
-  } restore{previous, progress};
 
   // Features (thesis chapter 3, Algorithm 4): align B to A and pair feature points.
   core::FeatureCorrespondenceOptions featureOptions;
@@ -296,6 +262,7 @@ int runMorph(const std::vector<std::string>& argvIn) {
   report.set("files", files);
   report.set("a_vertex_to_merged", intArray(m.aVertexToMerged));
   report.set("b_vertex_to_merged", intArray(m.bVertexToMerged));
+  progress.clear();
   std::printf("%s + %s: %d merged vertices, %d merged faces, %d intersections; wrote %zu file(s) to %s\n",
               a.name.c_str(), b.name.c_str(), m.vertexCount(), m.faceCount(), m.intersections,
               files.asArray().size(), outDir.c_str());

@@ -1,6 +1,7 @@
 // `spheremorph-cli spheremap`: map a closed genus-0 mesh onto the unit sphere (thesis §2.2).
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
 #include "core/common/progress.h"
@@ -10,10 +11,8 @@
 #include "core/mesh/validate.h"
 #include "core/sphere/sphere_map.h"
 
-#include <csignal>
 #include <cstdio>
 #include <optional>
-#include <unistd.h>
 
 namespace spheremorph::cli {
 
@@ -35,35 +34,6 @@ const char* kHelp =
     "  --cache     reuse / store maps in DIR, keyed by the mesh content and the options\n"
     "  --json      write the report (vertices, faces, init, times, objective, certificate, ...)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 mapping failed, 4 cancelled.\n";
-
-core::FlagProgress* gCancel = nullptr;
-
-void onSignal(int) {
-  if (gCancel) gCancel->cancel();
-}
-
-// Cancellable progress that draws a one-line bar on stderr when it is a terminal.
-class TerminalProgress : public core::FlagProgress {
-public:
-  explicit TerminalProgress(bool draw) : draw_(draw) {}
-  void report(double fraction, std::string_view stage) override {
-    if (!draw_) return;
-    const int percent = static_cast<int>(fraction * 100 + 0.5);
-    if (percent == last_ && stage == lastStage_) return;
-    last_ = percent;
-    lastStage_ = std::string(stage);
-    std::fprintf(stderr, "\r%3d%% %-40.40s", percent, lastStage_.c_str());
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (draw_ && last_ >= 0) std::fprintf(stderr, "\r%50s\r", "");
-  }
-
-private:
-  bool draw_;
-  int last_ = -1;
-  std::string lastStage_;
-};
 
 } // namespace
 
@@ -121,13 +91,9 @@ int runSpheremap(const std::vector<std::string>& argv) {
     return kBadInput;
   }
 
-  TerminalProgress progress(isatty(STDERR_FILENO) != 0);
-  gCancel = &progress;
-  auto previous = std::signal(SIGINT, onSignal);
-  const core::SphereMapResult r = core::computeSphereMap(mesh, options, progress);
-  std::signal(SIGINT, previous);
-  gCancel = nullptr;
-  progress.finish();
+  std::optional<TerminalProgress> progress(std::in_place);
+  const core::SphereMapResult r = core::computeSphereMap(mesh, options, *progress);
+  progress.reset();  // restores Ctrl-C and clears the bar before printing
 
   core::Json report = core::sphereMapReportJson(r, mesh);
   report.set("file", args.positional()[0]);
