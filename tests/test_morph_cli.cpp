@@ -72,8 +72,10 @@ private slots:
     const QString out = QString::fromStdString(spheremorph::test::makeTempDir("morph-cli-codes"));
     QString err;
     QCOMPARE(runCli({"morph", a, a, "--frames", "1", "--out", out}), 1);
-    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--features", "auto"}, &err), 1);
-    QVERIFY(err.contains("--features none"));
+    // A pairs file that is not there is bad input, named in the message.
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--features", out + "/nothere.csv"}, &err), 2);
+    QVERIFY(err.contains("nothere.csv"));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--epsilon-deg", "-1"}), 1);
     QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--format", "stl"}), 1);
     QCOMPARE(runCli({"morph", a, torus, "--frames", "2", "--out", out}, &err), 2);
     QVERIFY(err.contains("genus"));
