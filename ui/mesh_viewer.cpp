@@ -292,9 +292,9 @@ void MeshViewer::drawLegend() {
   font.setPointSizeF(9);
   painter.setFont(font);
   const int labelRight = bar.left() - 6;
-  painter.drawText(QRect(labelRight - 120, bar.top() - 8, 120, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(legend_->maxValue, 'g', 3));
+  painter.drawText(QRect(labelRight - 120, bar.top() - 8, 120, 16), Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("≥ ") + QString::number(legend_->maxValue, 'g', 3));
   painter.drawText(QRect(labelRight - 120, bar.bottom() - 8, 120, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(legend_->minValue, 'g', 3));
-  painter.drawText(QRect(width() - 260, 8, 250, 24), Qt::AlignRight | Qt::AlignVCenter, legend_->title);
+  painter.drawText(QRect(10, 8, width() - 20, 24), Qt::AlignRight | Qt::AlignVCenter, legend_->title);
 }
 
 std::vector<float> MeshViewer::captureMorphPositions(const QString& name, float t) {

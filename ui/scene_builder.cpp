@@ -4,6 +4,7 @@
 #include "ui/pipeline_controller.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 
 namespace spheremorph::ui {
 
@@ -192,7 +193,12 @@ bool buildScene(MeshViewer& viewer, View view, const SceneInputs& in) {
   case View::HullDistance: {
     const auto& ca = in.correspondence->analysisA.concavity;
     const auto& cb = in.correspondence->analysisB.concavity;
-    const double hi = std::max({ca.normalised.maxCoeff(), cb.normalised.maxCoeff(), 1e-12});
+    // The colour range ends at the 98th percentile of both models, so one deep pocket does not
+    // turn everything else dark; deeper points show the top colour.
+    std::vector<double> all(ca.normalised.data(), ca.normalised.data() + ca.normalised.size());
+    all.insert(all.end(), cb.normalised.data(), cb.normalised.data() + cb.normalised.size());
+    std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(all.size() - 1)), all.end());
+    const double hi = std::max(all[static_cast<std::size_t>(0.98 * static_cast<double>(all.size() - 1))], 1e-12);
     for (int slot = 0; slot < 2; ++slot) {
       SurfaceData s = surfaceWithVertexValues(in.models[slot]->mesh, slot == 0 ? ca.normalised : cb.normalised, 0.0, hi, scalarColorMap());
       s.transform = sideTransform(in, slot);
