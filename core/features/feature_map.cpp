@@ -335,7 +335,7 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
   app->Options()->SetIntegerValue("max_iter", options.maxIterations);
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-  if (options.maxSeconds > 0) app->Options()->SetNumericValue("max_wall_time", options.maxSeconds);
+  if (options.maxSeconds > 0) app->Options()->SetNumericValue("max_cpu_time", options.maxSeconds);  // Ipopt 3.11 has no wall-time limit
   if (options.verbose) app->Options()->SetIntegerValue("print_level", 5);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
