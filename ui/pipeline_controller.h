@@ -125,6 +125,8 @@ private:
   void invalidate(std::initializer_list<Stage> stages);
   void schedule();
   bool ready(int slot) const;
+  // The transform B is mapped and morphed in: the alignment to A when features are on, else identity.
+  Eigen::Matrix4d alignmentOfB() const;
   void runSphere(int slot);
   void runCorrespondence();
   void runFeatureMap();

@@ -17,6 +17,7 @@ enum class Stage { SphereA, SphereB, Correspondence, FeatureMap, Merge, Morph };
 // flipped triangles red.
 struct SphereState {
   core::SphereMapResult map;
+  Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();  // applied to the model before mapping (B: the alignment)
   std::vector<signed char> orientation;  // #F: +1 positive, 0 degenerate, -1 flipped
   int flipped = 0;
 };

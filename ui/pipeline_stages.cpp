@@ -16,7 +16,15 @@ void check(core::Status status, const std::string& message, const std::string& n
   if (status != core::Status::Ok) throw core::Error(status, name.empty() ? message : name + ": " + message);
 }
 
+bool differs(const Eigen::Matrix4d& x, const Eigen::Matrix4d& y) { return (x.array() != y.array()).any(); }
+
 } // namespace
+
+Eigen::Matrix4d PipelineController::alignmentOfB() const {
+  const bool aligned = options_.features && current_.count(Stage::Correspondence) && correspondence_ &&
+                       correspondence_->status == core::Status::Ok;
+  return aligned ? correspondence_->bTransform : Eigen::Matrix4d::Identity();
+}
 
 void PipelineController::invalidate(std::initializer_list<Stage> stages) {
   for (Stage s : stages) {
@@ -67,12 +75,18 @@ bool PipelineController::ready(int slot) const { return models_[slot] && models_
 void PipelineController::schedule() {
   if (!autoRun_ || paused_ || running_ || !queue_.empty()) return;
   auto pending = [this](Stage s) { return !current_.count(s) && !failed_.count(s); };
-  for (int slot = 0; slot < 2; ++slot)
-    if (ready(slot) && pending(slot == 0 ? Stage::SphereA : Stage::SphereB)) return runSphere(slot);
-  if (!ready(0) || !ready(1)) return;
+  if (ready(0) && pending(Stage::SphereA)) return runSphere(0);
+  // With features on, B is mapped after the correspondence has aligned it to A (Algorithm 4).
+  const bool both = ready(0) && ready(1);
+  if (options_.features && both && pending(Stage::Correspondence)) return runCorrespondence();
+  if (options_.features && both && !current_.count(Stage::Correspondence) && !failed_.count(Stage::Correspondence)) return;
+  if (ready(1) && current_.count(Stage::SphereB) && spheres_[1] && differs(spheres_[1]->transform, alignmentOfB())) {
+    for (Stage s : {Stage::SphereB, Stage::FeatureMap, Stage::Merge, Stage::Morph}) current_.erase(s);
+  }
+  if (ready(1) && pending(Stage::SphereB)) return runSphere(1);
+  if (!both) return;
   const bool correspondenceOk = options_.features && current_.count(Stage::Correspondence) && correspondence_ &&
                                 correspondence_->status == core::Status::Ok;
-  if (options_.features && pending(Stage::Correspondence)) return runCorrespondence();
   if (!current_.count(Stage::SphereA) || !current_.count(Stage::SphereB)) return;
   if (correspondenceOk && pairs_ && pairs_->enabledCount() > 0 && pending(Stage::FeatureMap)) return runFeatureMap();
   // The merge waits for the feature map when one is due (it may also have failed: then B's own map).
@@ -88,9 +102,11 @@ void PipelineController::runSphere(int slot) {
   core::SphereMapOptions opts;
   opts.init = options_.initialMap;
   opts.epsilon = options_.orientationEpsilon;
-  enqueueStage(stage, slot == 0 ? tr("Sphere map of A") : tr("Sphere map of B"), [this, slot, model, stage, opts](core::Progress& progress) -> Commit {
+  const Eigen::Matrix4d transform = slot == 0 ? Eigen::Matrix4d::Identity() : alignmentOfB();
+  enqueueStage(stage, slot == 0 ? tr("Sphere map of A") : tr("Sphere map of B"), [this, slot, model, stage, opts, transform](core::Progress& progress) -> Commit {
     auto state = std::make_shared<SphereState>();
-    state->map = core::computeSphereMap(model->mesh, opts, progress);
+    state->transform = transform;
+    state->map = core::computeSphereMap(core::transformedMesh(model->mesh, transform), opts, progress);
     check(state->map.status, state->map.message, model->mesh.name);
     const auto& X = state->map.sphere;
     const auto& F = model->mesh.F;
@@ -160,7 +176,9 @@ void PipelineController::runMerge() {
     auto state = std::make_shared<MorphState>();
     const core::MatX3d& sphereB = fm ? fm->sphere : sb->map.sphere;
     core::SubProgress mergeProgress(progress, 0.0, 0.9);
-    state->merge = core::mergeSphereMaps(a->mesh, sa->map.sphere, b->mesh, sphereB, {}, mergeProgress);
+    // The morph ends at B as aligned to A: the frame its sphere map was computed in.
+    state->merge = core::mergeSphereMaps(a->mesh, sa->map.sphere, core::transformedMesh(b->mesh, sb->transform), sphereB, {},
+                                         mergeProgress);
     check(state->merge.status, state->merge.message, std::string());
     state->featureMapUsed = fm != nullptr;
     state->gpu = std::make_shared<const MorphData>(morphDataFromMerged(state->merge.merged));
