@@ -1,6 +1,7 @@
 #pragma once
 // Minimal argument parsing shared by the subcommands: flags, options with a value, positionals.
 #include <cctype>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -72,5 +73,30 @@ private:
   std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positional_;
 };
+
+// Prints "spheremorph-cli COMMAND: why" and the command's help to stderr; returns exit code 1.
+inline int usageError(const char* command, const std::string& why, const char* help) {
+  std::fprintf(stderr, "spheremorph-cli %s: %s\n\n%s", command, why.c_str(), help);
+  return 1;
+}
+
+// Parses a subcommand's arguments. Returns nothing, with the exit code in `exitCode`, when the
+// command line is malformed (usage printed, 1) or asks for --help (help printed, 0).
+inline std::optional<Args> parseCommand(const char* command, const char* help, const std::vector<std::string>& args,
+                                        const std::set<std::string>& flags, const std::set<std::string>& options,
+                                        int& exitCode) {
+  try {
+    Args parsed(args, flags, options);
+    if (parsed.help()) {
+      std::printf("%s", help);
+      exitCode = 0;
+      return std::nullopt;
+    }
+    return parsed;
+  } catch (const UsageError& e) {
+    exitCode = usageError(command, e.what(), help);
+    return std::nullopt;
+  }
+}
 
 } // namespace spheremorph::cli

@@ -30,21 +30,13 @@ const char* kFeaturesHelp =
 } // namespace
 
 int runFeatures(const std::vector<std::string>& argv) {
-  std::optional<Args> parsed;
-  try {
-    parsed.emplace(argv, std::set<std::string>{}, std::set<std::string>{"--json", "-o"});
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "spheremorph-cli features: %s\n\n%s", e.what(), kFeaturesHelp);
-    return kUsage;
-  }
+  int exitCode = kOk;
+  const std::optional<Args> parsed = parseCommand("features", kFeaturesHelp, argv, std::set<std::string>{},
+                                                   std::set<std::string>{"--json", "-o"}, exitCode);
+  if (!parsed) return exitCode;
   const Args& args = *parsed;
-  if (args.help()) {
-    std::printf("%s", kFeaturesHelp);
-    return kOk;
-  }
   if (args.positional().size() != 1) {
-    std::fprintf(stderr, "spheremorph-cli features: expected exactly one MESH\n\n%s", kFeaturesHelp);
-    return kUsage;
+    return usageError("features", "expected exactly one MESH", kFeaturesHelp);
   }
   const std::string path = args.positional()[0];
   core::LoadResult loaded;

@@ -69,25 +69,16 @@ void printReport(const std::string& name, const core::ValidationReport& r) {
 } // namespace
 
 int runInfo(const std::vector<std::string>& argv) {
-  std::optional<Args> parsed;
-  try {
-    parsed.emplace(argv, std::set<std::string>{"--repair", "--keep-largest"}, std::set<std::string>{"--json", "-o"});
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "spheremorph-cli info: %s\n\n%s", e.what(), kHelp);
-    return kUsage;
-  }
+  int exitCode = kOk;
+  const std::optional<Args> parsed = parseCommand("info", kHelp, argv, std::set<std::string>{"--repair", "--keep-largest"},
+                                                   std::set<std::string>{"--json", "-o"}, exitCode);
+  if (!parsed) return exitCode;
   const Args& args = *parsed;
-  if (args.help()) {
-    std::printf("%s", kHelp);
-    return kOk;
-  }
   if (args.positional().size() != 1) {
-    std::fprintf(stderr, "spheremorph-cli info: expected exactly one MESH\n\n%s", kHelp);
-    return kUsage;
+    return usageError("info", "expected exactly one MESH", kHelp);
   }
   if ((args.value("-o") || args.flag("--keep-largest")) && !args.flag("--repair")) {
-    std::fprintf(stderr, "spheremorph-cli info: -o and --keep-largest need --repair\n\n%s", kHelp);
-    return kUsage;
+    return usageError("info", "-o and --keep-largest need --repair", kHelp);
   }
   const std::string path = args.positional()[0];
   core::LoadResult loaded;

@@ -69,30 +69,18 @@ int runMorph(const std::vector<std::string>& argvIn) {
       continue;
     }
     if (i + 2 >= argvIn.size()) {
-      std::fprintf(stderr, "spheremorph-cli morph: --landmarks needs two files (A's and B's)\n\n%s", kHelp);
-      return kUsage;
+      return usageError("morph", "--landmarks needs two files (A's and B's)", kHelp);
     }
     landmarks = {argvIn[i + 1], argvIn[i + 2]};
     i += 2;
   }
-  std::optional<Args> parsed;
-  try {
-    parsed.emplace(argv, std::set<std::string>{},
+  int exitCode = kOk;
+  const std::optional<Args> parsed = parseCommand("morph", kHelp, argv, std::set<std::string>{},
                    std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache",
-                                         "--epsilon-deg"});
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "spheremorph-cli morph: %s\n\n%s", e.what(), kHelp);
-    return kUsage;
-  }
+                                         "--epsilon-deg"}, exitCode);
+  if (!parsed) return exitCode;
   const Args& args = *parsed;
-  if (args.help()) {
-    std::printf("%s", kHelp);
-    return kOk;
-  }
-  auto usage = [&](const std::string& why) {
-    std::fprintf(stderr, "spheremorph-cli morph: %s\n\n%s", why.c_str(), kHelp);
-    return kUsage;
-  };
+  auto usage = [&](const std::string& why) { return usageError("morph", why, kHelp); };
   if (args.positional().size() != 2) return usage("expected two models A and B");
   if (!args.value("--out")) return usage("--out DIR is required");
   if (!args.value("--frames")) return usage("--frames N is required");

@@ -38,24 +38,13 @@ const char* kHelp =
 } // namespace
 
 int runSpheremap(const std::vector<std::string>& argv) {
-  std::optional<Args> parsed;
-  try {
-    parsed.emplace(argv, std::set<std::string>{},
+  int exitCode = kOk;
+  const std::optional<Args> parsed = parseCommand("spheremap", kHelp, argv, std::set<std::string>{},
                    std::set<std::string>{"-o", "--init", "--solver", "--epsilon", "--json", "--cache",
-                                         "--max-iterations", "--threads"});
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "spheremorph-cli spheremap: %s\n\n%s", e.what(), kHelp);
-    return kUsage;
-  }
+                                         "--max-iterations", "--threads"}, exitCode);
+  if (!parsed) return exitCode;
   const Args& args = *parsed;
-  if (args.help()) {
-    std::printf("%s", kHelp);
-    return kOk;
-  }
-  auto usage = [&](const std::string& why) {
-    std::fprintf(stderr, "spheremorph-cli spheremap: %s\n\n%s", why.c_str(), kHelp);
-    return kUsage;
-  };
+  auto usage = [&](const std::string& why) { return usageError("spheremap", why, kHelp); };
   if (args.positional().size() != 1) return usage("expected exactly one MESH");
   if (!args.value("-o")) return usage("-o OUT is required");
   core::SphereMapOptions options;
