@@ -180,6 +180,16 @@ private:
   }
 };
 
+// Passes a cancel through to the level sweeps without letting them report their own fractions.
+class CancelOnly : public Progress {
+public:
+  explicit CancelOnly(Progress& parent) : parent_(parent) {}
+  [[nodiscard]] bool cancelled() const override { return parent_.cancelled(); }
+
+private:
+  Progress& parent_;
+};
+
 // The rotation R (det +1) that best maps rows of A onto rows of B (Kabsch).
 Eigen::Matrix3d bestRotation(const Eigen::Matrix<double, 4, 3>& A, const Eigen::Matrix<double, 4, 3>& B) {
   const Eigen::Matrix3d H = A.transpose() * B;
@@ -337,7 +347,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       bs.sweepsPerStage = bs.maxSweeps = 3;
       bs.phaseOneSweeps = 15;
       bs.threads = alive > 4000 ? 2 : 1;
-      FlagProgress quiet;
+      CancelOnly quiet(progress);
       const BarrierStats st = optimizeBarrier(X, levelF, P, levelMargins, bs, quiet);
       out.vertexUpdates += static_cast<long long>(st.sweeps) * alive;
       if (progress.cancelled()) {
