@@ -2,6 +2,7 @@
 // of one mesh (thesis §3.2.1–3.2.3).
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
 #include "core/common/status.h"
@@ -47,7 +48,11 @@ int runFeatures(const std::vector<std::string>& argv) {
     return kBadInput;
   }
   const core::Mesh& mesh = loaded.mesh;
-  const core::FeatureAnalysis a = core::computeFeatureAnalysis(mesh, {}, core::nullProgress());
+  core::FeatureAnalysis a;
+  {
+    TerminalProgress progress;  // bar on a terminal, Ctrl-C cancels
+    a = core::computeFeatureAnalysis(mesh, {}, progress);
+  }
   if (a.status != core::Status::Ok) {
     std::fprintf(stderr, "%s: %s\n", path.c_str(), a.message.c_str());
     return static_cast<int>(a.status);
