@@ -1,6 +1,7 @@
 #pragma once
 // What the controller keeps per stage, and the options of the whole pipeline (side panel).
 #include "core/features/feature_correspondence.h"
+#include "core/io/project_file.h"
 #include "core/merge/merge_maps.h"
 #include "core/sphere/sphere_map.h"
 #include "ui/morph_data.h"
@@ -29,15 +30,7 @@ struct MorphState {
   bool featureMapUsed = false;  // B's map was the feature-constrained one
 };
 
-// Parameters users need (saved with QSettings and in project files).
-struct PipelineOptions {
-  core::InitialMapMethod initialMap = core::InitialMapMethod::Laplace;
-  double orientationEpsilon = -1;  // eq. 2.5 margin; < 0: automatic (0.1·4π/#F)
-  double featureEpsilonDeg = 0.5;  // eq. 3.3 arc freedom in degrees
-  bool features = true;            // run the feature-based correspondence at all
-  bool autoPairs = true;           // pair feature points automatically
-  int frameCount = 30;             // frames for export and playback
-  bool operator==(const PipelineOptions&) const = default;
-};
+// Parameters users need (side panel, QSettings, project files).
+using PipelineOptions = core::PipelineOptions;
 
 } // namespace spheremorph::ui

@@ -1,0 +1,184 @@
+#include "core/io/project_file.h"
+
+#include "core/common/json.h"
+#include "core/common/status.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace spheremorph::core {
+
+namespace {
+
+constexpr const char* kFormat = "spheremorph-project";
+constexpr int kVersion = 1;
+
+// Reads typed members of one JSON object, turning every mismatch into a named BadInput error.
+class Reader {
+public:
+  Reader(const Json& object, std::string where) : object_(object), where_(std::move(where)) {
+    if (!object_.isObject()) fail("is not an object");
+  }
+  [[noreturn]] void fail(const std::string& what) const { throw Error(Status::BadInput, where_ + " " + what); }
+  [[nodiscard]] const Json* member(const std::string& key) const { return object_.find(key); }
+  [[nodiscard]] std::string string(const std::string& key, const std::string& fallback) const {
+    const Json* j = member(key);
+    if (!j) return fallback;
+    if (!j->isString()) fail("'" + key + "' must be a string");
+    return j->asString();
+  }
+  [[nodiscard]] double number(const std::string& key, double fallback) const {
+    const Json* j = member(key);
+    if (!j) return fallback;
+    if (!j->isNumber() || !std::isfinite(j->asNumber())) fail("'" + key + "' must be a finite number");
+    return j->asNumber();
+  }
+  [[nodiscard]] int integer(const std::string& key, int fallback, int lo, int hi) const {
+    const double d = number(key, fallback);
+    if (d != std::floor(d) || d < lo || d > hi)
+      fail("'" + key + "' must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(d);
+  }
+  [[nodiscard]] bool boolean(const std::string& key, bool fallback) const {
+    const Json* j = member(key);
+    if (!j) return fallback;
+    if (!j->isBool()) fail("'" + key + "' must be true or false");
+    return j->asBool();
+  }
+  template <std::size_t N>
+  void numbers(const std::string& key, std::array<double, N>& out) const {
+    const Json* j = member(key);
+    if (!j) return;
+    if (!j->isArray() || j->asArray().size() != N) fail("'" + key + "' must be an array of " + std::to_string(N) + " numbers");
+    for (std::size_t i = 0; i < N; ++i) {
+      const Json& x = j->asArray()[i];
+      if (!x.isNumber() || !std::isfinite(x.asNumber())) fail("'" + key + "' must hold finite numbers");
+      out[i] = x.asNumber();
+    }
+  }
+
+private:
+  const Json& object_;
+  std::string where_;
+};
+
+Json encodePair(const FeaturePair& p) {
+  Json j = Json::object();
+  j.set("a", p.a).set("b", p.b).set("origin", pairOriginName(p.origin)).set("enabled", p.enabled);
+  if (!p.name.empty()) j.set("name", p.name);
+  return j;
+}
+
+FeaturePair decodePair(const Json& j, const std::string& where) {
+  const Reader r(j, where);
+  if (!r.member("a") || !r.member("b")) r.fail("needs the vertex indices 'a' and 'b'");
+  FeaturePair p;
+  p.a = r.integer("a", 0, 0, 1 << 30);
+  p.b = r.integer("b", 0, 0, 1 << 30);
+  const std::string origin = r.string("origin", "manual");
+  if (origin == "auto") p.origin = PairOrigin::Auto;
+  else if (origin == "manual") p.origin = PairOrigin::Manual;
+  else r.fail("'origin' must be \"auto\" or \"manual\"");
+  p.enabled = r.boolean("enabled", true);
+  p.name = r.string("name", "");
+  return p;
+}
+
+} // namespace
+
+std::string encodeProject(const ProjectFile& p) {
+  Json options = Json::object();
+  options.set("initial_map", initialMapName(p.options.initialMap))
+      .set("orientation_epsilon", p.options.orientationEpsilon)
+      .set("feature_epsilon_deg", p.options.featureEpsilonDeg)
+      .set("features", p.options.features)
+      .set("auto_pairs", p.options.autoPairs)
+      .set("frame_count", p.options.frameCount);
+  Json pairs = Json::array();
+  for (const auto& pair : p.pairs.pairs) pairs.push(encodePair(pair));
+  Json root = Json::object();
+  root.set("format", kFormat).set("version", kVersion).set("model_a", p.modelA).set("model_b", p.modelB);
+  root.set("options", std::move(options)).set("pairs_edited", p.pairsEdited).set("pairs", std::move(pairs));
+  Json view = Json::object();
+  view.set("name", p.view).set("t", p.t);
+  if (p.hasCamera) {
+    const auto& c = p.camera;
+    Json camera = Json::object();
+    camera.set("target", Json::Array{c.target[0], c.target[1], c.target[2]})
+        .set("distance", c.distance)
+        .set("rotation", Json::Array{c.rotation[0], c.rotation[1], c.rotation[2], c.rotation[3]});
+    view.set("camera", std::move(camera));
+  }
+  root.set("view", std::move(view));
+  return root.dump(2) + "\n";
+}
+
+ProjectFile decodeProject(const std::string& text, const std::string& fileName) {
+  Json root;
+  try {
+    root = Json::parse(text);
+  } catch (const Error& e) {
+    throw Error(Status::BadInput, fileName + ": not a project file (" + e.what() + ")");
+  }
+  const Reader r(root, fileName + ":");
+  if (r.string("format", "") != kFormat) r.fail("is not a Spheremorph project (no \"format\": \"spheremorph-project\")");
+  const int version = r.integer("version", 0, 0, 1 << 30);
+  if (version > kVersion) r.fail("was written by a newer Spheremorph (project version " + std::to_string(version) + ")");
+  ProjectFile p;
+  p.modelA = r.string("model_a", "");
+  p.modelB = r.string("model_b", "");
+  if (p.modelA.empty() || p.modelB.empty()) r.fail("must name both models ('model_a' and 'model_b')");
+  if (const Json* o = r.member("options")) {
+    const Reader opt(*o, fileName + ": options:");
+    const std::string init = opt.string("initial_map", initialMapName(p.options.initialMap));
+    if (!parseInitialMapMethod(init, p.options.initialMap)) opt.fail("unknown 'initial_map' \"" + init + "\"");
+    p.options.orientationEpsilon = opt.number("orientation_epsilon", p.options.orientationEpsilon);
+    p.options.featureEpsilonDeg = opt.number("feature_epsilon_deg", p.options.featureEpsilonDeg);
+    if (p.options.featureEpsilonDeg <= 0 || p.options.featureEpsilonDeg > 90) opt.fail("'feature_epsilon_deg' must lie in (0, 90]");
+    p.options.features = opt.boolean("features", p.options.features);
+    p.options.autoPairs = opt.boolean("auto_pairs", p.options.autoPairs);
+    p.options.frameCount = opt.integer("frame_count", p.options.frameCount, 2, 100000);
+  }
+  p.pairsEdited = r.boolean("pairs_edited", false);
+  if (const Json* pairs = r.member("pairs")) {
+    if (!pairs->isArray()) r.fail("'pairs' must be an array");
+    int index = 0;
+    for (const Json& j : pairs->asArray())
+      p.pairs.pairs.push_back(decodePair(j, fileName + ": pair " + std::to_string(++index) + ":"));
+  }
+  if (const Json* v = r.member("view")) {
+    const Reader view(*v, fileName + ": view:");
+    p.view = view.string("name", "");
+    p.t = view.number("t", 0);
+    if (p.t < 0 || p.t > 1) view.fail("'t' must lie in [0, 1]");
+    if (const Json* c = view.member("camera")) {
+      const Reader cam(*c, fileName + ": camera:");
+      p.hasCamera = true;
+      cam.numbers("target", p.camera.target);
+      cam.numbers("rotation", p.camera.rotation);
+      p.camera.distance = cam.number("distance", p.camera.distance);
+      if (p.camera.distance <= 0) cam.fail("'distance' must be positive");
+    }
+  }
+  return p;
+}
+
+std::string pathRelativeTo(const std::string& path, const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path abs = fs::weakly_canonical(fs::absolute(path), ec);
+  const fs::path base = fs::weakly_canonical(fs::absolute(folder), ec);
+  if (ec) return path;
+  const fs::path rel = abs.lexically_relative(base);
+  if (rel.empty() || *rel.begin() == "..") return abs.string();
+  return rel.string();
+}
+
+std::string pathResolvedFrom(const std::string& path, const std::string& folder) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.is_absolute() || folder.empty()) return p.lexically_normal().string();
+  return (fs::path(folder) / p).lexically_normal().string();
+}
+
+} // namespace spheremorph::core
