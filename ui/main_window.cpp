@@ -4,6 +4,10 @@
 #include "ui/mesh_viewer.h"
 #include "ui/model_panel.h"
 #include "ui/morph_bar.h"
+#include "ui/options_panel.h"
+#include "ui/pair_drag_tool.h"
+#include "ui/pair_panel.h"
+#include "ui/pair_table_model.h"
 #include "ui/pipeline_controller.h"
 #include "ui/scene_builder.h"
 
@@ -25,6 +29,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace spheremorph::ui {
@@ -50,12 +55,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(viewer_);
   createDocks();
   createMorphBar();
+  createOptionsDock();
+  createPairDock();
   createActions();
   createStatusBar();
 
   connect(controller_, &PipelineController::modelChanged, this, &MainWindow::onModelChanged);
   connect(controller_, &PipelineController::resultsChanged, this, &MainWindow::onResultsChanged);
   connect(controller_, &PipelineController::stageFailed, this, &MainWindow::onStageFailed);
+  connect(controller_, &PipelineController::resultsChanged, this, [this](Stage) { refreshPairs(); });
   connect(controller_, &PipelineController::modelFailed, this, [this](int slot, const QString& message) {
     panels_[slot & 1]->setError(message);
     pendingLoad_[slot & 1].clear();
@@ -125,11 +133,31 @@ void MainWindow::createActions() {
   recentMenu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
   file->addSeparator();
+  auto* openProjectAction = file->addAction(tr("Open &project…"), this, &MainWindow::chooseProjectToOpen);
+  openProjectAction->setObjectName(QStringLiteral("actionOpenProject"));
+  auto* saveProjectAction = file->addAction(tr("Save pro&ject"), this, [this] { chooseProjectToSave(false); });
+  saveProjectAction->setShortcut(QKeySequence::Save);
+  saveProjectAction->setObjectName(QStringLiteral("actionSaveProject"));
+  file->addAction(tr("Save project &as…"), this, [this] { chooseProjectToSave(true); })->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  auto* exportAction = file->addAction(tr("&Export morph…"), this, &MainWindow::chooseExport);
+  exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportAction->setObjectName(QStringLiteral("actionExport"));
   auto* shot = file->addAction(tr("Save &screenshot…"), this, &MainWindow::chooseScreenshotFile);
   shot->setObjectName(QStringLiteral("actionScreenshot"));
   file->addSeparator();
   auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undoAction = undo_->createUndoAction(this, tr("&Undo"));
+  undoAction->setShortcut(QKeySequence::Undo);
+  undoAction->setObjectName(QStringLiteral("actionUndo"));
+  QAction* redoAction = undo_->createRedoAction(this, tr("&Redo"));
+  redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  redoAction->setObjectName(QStringLiteral("actionRedo"));
+  edit->addAction(undoAction);
+  edit->addAction(redoAction);
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewGroup_ = new QActionGroup(this);
@@ -162,7 +190,7 @@ void MainWindow::createActions() {
   QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
   auto* resume = pipeline->addAction(tr("&Continue computing"), controller_, &PipelineController::resume);
   resume->setObjectName(QStringLiteral("actionResume"));
-  auto* cancel = pipeline->addAction(tr("C&ancel"), controller_, &PipelineController::cancel);
+  auto* cancel = pipeline->addAction(tr("C&ancel"), this, &MainWindow::cancelWork);
   cancel->setShortcut(Qt::Key_Escape);
 
   QToolBar* tools = addToolBar(tr("Main"));
@@ -175,6 +203,7 @@ void MainWindow::createActions() {
   tools->addAction(fit);
   tools->addAction(reset);
   tools->addAction(shot);
+  tools->addAction(exportAction);
 }
 
 void MainWindow::createStatusBar() {
@@ -186,7 +215,7 @@ void MainWindow::createStatusBar() {
   cancelButton_ = new QToolButton;
   cancelButton_->setText(tr("Cancel"));
   cancelButton_->setObjectName(QStringLiteral("cancelButton"));
-  connect(cancelButton_, &QToolButton::clicked, controller_, &PipelineController::cancel);
+  connect(cancelButton_, &QToolButton::clicked, this, &MainWindow::cancelWork);
   statusBar()->addPermanentWidget(stageLabel_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancelButton_);
@@ -257,6 +286,7 @@ void MainWindow::setView(View view) {
 void MainWindow::applyView(View view) {
   viewChangedSinceBuild_ = viewChangedSinceBuild_ || view != view_;
   view_ = view;
+  viewer_->setTool(view == View::Features ? pairTool_ : nullptr);
   if (auto it = viewActions_.find(view); it != viewActions_.end()) it->second->setChecked(true);
   rebuildScene();
 }
@@ -268,7 +298,7 @@ SceneInputs MainWindow::sceneInputs() const {
     inputs.spheres[s] = controller_->sphere(s);
   }
   inputs.correspondence = controller_->correspondence();
-  inputs.pairs = controller_->pairs();
+  inputs.pairs = previewPairs_ ? std::make_shared<const core::FeaturePairs>(*previewPairs_) : controller_->pairs();
   inputs.featureMap = controller_->featureMap();
   inputs.morph = controller_->morph();
   inputs.selectedPair = selectedPair_;
@@ -281,6 +311,16 @@ void MainWindow::rebuildScene() {
   // Keep the user's camera when a view is refreshed with new results; frame a new view.
   if (!had || viewChangedSinceBuild_) viewer_->fitView();
   viewChangedSinceBuild_ = false;
+  // A reopened project's camera, once its view has something to show.
+  if (pendingCamera_ && !pendingProject_ && !viewer_->layerNames().isEmpty() && viewKey(view_).toStdString() == projectView_) {
+    pendingCamera_ = false;
+    const auto& c = projectCamera_;
+    viewer_->camera().setState(QVector3D(static_cast<float>(c.target[0]), static_cast<float>(c.target[1]), static_cast<float>(c.target[2])),
+                               static_cast<float>(c.distance),
+                               QQuaternion(static_cast<float>(c.rotation[0]), static_cast<float>(c.rotation[1]),
+                                           static_cast<float>(c.rotation[2]), static_cast<float>(c.rotation[3])));
+    viewer_->update();
+  }
   emit sceneChanged();
 }
 
@@ -309,11 +349,21 @@ void MainWindow::onResultsChanged(Stage stage) {
 
 void MainWindow::setSelectedPair(int index) {
   selectedPair_ = index;
-  if (view_ == View::Features) rebuildScene();
+  pairPanel_->selectRow(index);
+  if (view_ == View::Features) updatePairLayers(*viewer_, sceneInputs());
+}
+
+void MainWindow::cancelWork() {
+  controller_->cancel();
+  if (auto* exporter = findChild<FrameExporter*>(QStringLiteral("frameExporter"))) exporter->cancel();
 }
 
 void MainWindow::onModelChanged(int slot) {
   const auto model = controller_->model(slot);
+  // Pair edits name vertices of the old model: they cannot be undone onto the new one.
+  undo_->clear();
+  previewPairs_.reset();
+  selectedPair_ = -1;
   panels_[slot]->setModel(model);
   pendingLoad_[slot].clear();
   if (model) {
@@ -330,6 +380,8 @@ void MainWindow::onModelChanged(int slot) {
   }
   viewChangedSinceBuild_ = true;  // a new model: frame it
   applyView(next);
+  applyPendingProject();
+  refreshPairs();
 }
 
 void MainWindow::onStageFailed(const QString& stage, const QString& message) {

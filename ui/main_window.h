@@ -1,23 +1,31 @@
 #pragma once
 // The main window: menus and toolbar, the viewer, model cards, progress and cancel.
+#include "core/io/project_file.h"
+#include "ui/frame_exporter.h"
 #include "ui/pipeline_results.h"
 #include "ui/scene_builder.h"
 #include "ui/views.h"
 
 #include <QMainWindow>
 #include <map>
+#include <optional>
 
 class QActionGroup;
 class QLabel;
 class QMenu;
 class QProgressBar;
 class QToolButton;
+class QUndoStack;
 
 namespace spheremorph::ui {
 
 class MeshViewer;
 class MorphBar;
 class ModelPanel;
+class OptionsPanel;
+class PairDragTool;
+class PairPanel;
+class PairTableModel;
 class PipelineController;
 
 // Spheremorph's top-level window.
@@ -50,9 +58,30 @@ public:
   // Recently opened files, newest first.
   [[nodiscard]] QStringList recentFiles() const;
 
+  // Feature pairs: the table's model, the dock, the undo stack every pair edit goes through.
+  [[nodiscard]] PairTableModel* pairModel() const { return pairModel_; }
+  [[nodiscard]] PairPanel* pairPanel() const { return pairPanel_; }
+  [[nodiscard]] PairDragTool* pairTool() const { return pairTool_; }
+  [[nodiscard]] QUndoStack* undoStack() const { return undo_; }
+  [[nodiscard]] OptionsPanel* optionsPanel() const { return optionsPanel_; }
+  // Replaces the feature pairs by `pairs` as one undoable edit named `description`.
+  void editPairs(const core::FeaturePairs& pairs, const QString& description);
+
+  // Writes the project (models, options, pairs, view) to `path` atomically; false (and an error
+  // shown) on failure.
+  bool saveProject(const QString& path);
+  // Opens a project: loads both models, restores the options, the pairs and the view. False
+  // (and an error shown) when the file cannot be read; the present models then stay.
+  bool openProject(const QString& path);
+  // Writes what `request` asks for; exportFinished() follows. False when nothing can start
+  // (no morph yet, or an export is running).
+  bool exportMorph(const ExportRequest& request);
+
 signals:
   // The scene of the current view was rebuilt (tests wait on it).
   void sceneChanged();
+  // An export started by exportMorph() ended; ok when everything asked for was written.
+  void exportFinished(bool ok, const QString& message);
 
 protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -75,6 +104,24 @@ private:
   void onModelChanged(int slot);
   void onStageFailed(const QString& stage, const QString& message);
   void showError(const QString& title, const QString& message);
+  // Pair editing (main_window_pairs.cpp).
+  void createPairDock();
+  void refreshPairs();
+  void onPairEndMoved(int pair, int side, int vertex);
+  void addPair();
+  void deletePairs(const QList<int>& rows);
+  void importPairs();
+  void exportPairs();
+  [[nodiscard]] core::FeaturePairs currentPairs() const;
+  // Options, projects and export (main_window_project.cpp).
+  void createOptionsDock();
+  void onOptionsChanged(const PipelineOptions& options);
+  void chooseProjectToOpen();
+  void chooseProjectToSave(bool askPath);
+  void chooseExport();
+  void applyPendingProject();
+  void cancelWork();
+  void finishExportPart(bool ok, const QString& message);
 
   PipelineController* controller_;
   MeshViewer* viewer_;
@@ -92,6 +139,21 @@ private:
   bool userChoseView_ = false;
   bool quiet_ = false;
   QString pendingLoad_[2];  // paths being loaded, for error messages
+  PairTableModel* pairModel_ = nullptr;
+  PairPanel* pairPanel_ = nullptr;
+  PairDragTool* pairTool_ = nullptr;
+  QUndoStack* undo_ = nullptr;
+  std::optional<core::FeaturePairs> previewPairs_;  // a pair being dragged, not yet committed
+  OptionsPanel* optionsPanel_ = nullptr;
+  QString projectPath_;
+  std::optional<core::ProjectFile> pendingProject_;  // applied once its models are loaded
+  QString pendingProjectPaths_[2];
+  bool pendingCamera_ = false;
+  std::string projectView_;
+  core::ProjectCamera projectCamera_;
+  int exportParts_ = 0;  // parts of the running export still writing
+  bool exportOk_ = true;
+  QStringList exportMessages_;
 };
 
 } // namespace spheremorph::ui

@@ -6,6 +6,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QPainter>
 #include <QWheelEvent>
 #include <algorithm>
@@ -227,10 +228,9 @@ void MeshViewer::uploadPending() {
 }
 
 void MeshViewer::paintGL() {
-  const QColor bg = backgroundColor();
-  glClearColor(static_cast<float>(bg.redF()), static_cast<float>(bg.greenF()), static_cast<float>(bg.blueF()), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!glError_.isEmpty() || !surfaceProgram_) {
+    glClearColor(0.15f, 0.16f, 0.19f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     QPainter painter(this);
     painter.setPen(Qt::white);
     painter.drawText(rect().adjusted(20, 20, -20, -20), Qt::AlignCenter | Qt::TextWordWrap, glError_);
@@ -238,14 +238,25 @@ void MeshViewer::paintGL() {
     return;
   }
   uploadPending();
-
   const qreal dpr = devicePixelRatioF();
-  const QSize pixels(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  drawLayers(QSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr)),
+             static_cast<float>(width()) / static_cast<float>(std::max(1, height())));
+  if (legend_) {
+    QPainter painter(this);
+    drawLegend(painter, size());
+  }
+  emit frameRendered();
+}
+
+void MeshViewer::drawLayers(const QSize& pixels, float aspect) {
   DrawContext ctx;
   ctx.view = camera_.viewMatrix();
-  ctx.projection = camera_.projectionMatrix(static_cast<float>(width()) / static_cast<float>(std::max(1, height())));
+  ctx.projection = camera_.projectionMatrix(aspect);
   ctx.viewportPixels = pixels;
-
+  glViewport(0, 0, pixels.width(), pixels.height());
+  const QColor bg = backgroundColor();
+  glClearColor(static_cast<float>(bg.redF()), static_cast<float>(bg.greenF()), static_cast<float>(bg.blueF()), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
@@ -273,14 +284,92 @@ void MeshViewer::paintGL() {
     program->release();
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
-  if (legend_) drawLegend();
-  emit frameRendered();
 }
 
-void MeshViewer::drawLegend() {
-  QPainter painter(this);
+QImage MeshViewer::renderImage(const QSize& size) {
+  if (!context() || !glError_.isEmpty() || !surfaceProgram_ || size.isEmpty()) return {};
+  makeCurrent();
+  uploadPending();
+  QOpenGLFramebufferObjectFormat format;
+  format.setAttachment(QOpenGLFramebufferObject::Depth);
+  format.setSamples(4);
+  QOpenGLFramebufferObject fbo(size, format);
+  QImage image;
+  if (fbo.isValid() && fbo.bind()) {
+    drawLayers(size, static_cast<float>(size.width()) / static_cast<float>(std::max(1, size.height())));
+    fbo.release();
+    image = fbo.toImage(false).convertToFormat(QImage::Format_RGB32);
+  }
+  doneCurrent();
+  if (!image.isNull() && legend_) {
+    QPainter painter(&image);
+    drawLegend(painter, image.size());
+  }
+  return image;
+}
+
+QPointF MeshViewer::projectToWidget(const QVector3D& world) const {
+  const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(1, height()));
+  const QVector3D ndc = (camera_.projectionMatrix(aspect) * camera_.viewMatrix()).map(world);
+  return {(ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height()};
+}
+
+std::optional<QVector3D> MeshViewer::surfaceVertex(const QString& layer, int vertex) const {
+  auto it = layers_.find(layer);
+  if (it == layers_.end()) return std::nullopt;
+  const auto* s = std::get_if<SurfaceData>(&it->second.source);
+  if (!s || vertex < 0 || 3 * static_cast<std::size_t>(vertex) + 2 >= s->positions.size()) return std::nullopt;
+  const std::size_t i = 3 * static_cast<std::size_t>(vertex);
+  return s->transform.map(QVector3D(s->positions[i], s->positions[i + 1], s->positions[i + 2]));
+}
+
+std::optional<SurfaceHit> MeshViewer::pickSurface(const QString& layer, QPointF pos) const {
+  auto it = layers_.find(layer);
+  if (it == layers_.end() || !it->second.visible) return std::nullopt;
+  const auto* s = std::get_if<SurfaceData>(&it->second.source);
+  if (!s) return std::nullopt;
+  // The cursor's ray in world space: unproject its pixel at the near and far planes.
+  const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(1, height()));
+  const QMatrix4x4 inverse = (camera_.projectionMatrix(aspect) * camera_.viewMatrix()).inverted();
+  const float x = static_cast<float>(2.0 * pos.x() / std::max(1, width()) - 1.0);
+  const float y = static_cast<float>(1.0 - 2.0 * pos.y() / std::max(1, height()));
+  const QVector3D from = inverse.map(QVector3D(x, y, -1.0f));
+  const QVector3D dir = (inverse.map(QVector3D(x, y, 1.0f)) - from).normalized();
+  auto corner = [&](quint32 v) {
+    const std::size_t i = 3 * static_cast<std::size_t>(v);
+    return s->transform.map(QVector3D(s->positions[i], s->positions[i + 1], s->positions[i + 2]));
+  };
+  SurfaceHit best;
+  float bestT = std::numeric_limits<float>::infinity();
+  for (std::size_t f = 0; f + 2 < s->indices.size(); f += 3) {
+    const QVector3D p0 = corner(s->indices[f]), p1 = corner(s->indices[f + 1]), p2 = corner(s->indices[f + 2]);
+    // Möller–Trumbore: a display question (what is under the cursor), so floats are fine here.
+    const QVector3D e1 = p1 - p0, e2 = p2 - p0, h = QVector3D::crossProduct(dir, e2);
+    const float det = QVector3D::dotProduct(e1, h);
+    if (std::abs(det) < 1e-12f) continue;
+    const QVector3D d = from - p0;
+    const float u = QVector3D::dotProduct(d, h) / det;
+    if (u < 0.0f || u > 1.0f) continue;
+    const QVector3D q = QVector3D::crossProduct(d, e1);
+    const float v = QVector3D::dotProduct(dir, q) / det;
+    if (v < 0.0f || u + v > 1.0f) continue;
+    const float t = QVector3D::dotProduct(e2, q) / det;
+    if (t <= 0.0f || t >= bestT) continue;
+    bestT = t;
+    best.triangle = static_cast<int>(f / 3);
+    best.world = from + t * dir;
+    const float w[3] = {1.0f - u - v, u, v};
+    const int k = w[0] >= w[1] && w[0] >= w[2] ? 0 : (w[1] >= w[2] ? 1 : 2);
+    best.vertex = static_cast<int>(s->indices[f + static_cast<std::size_t>(k)]);
+  }
+  if (best.triangle < 0) return std::nullopt;
+  return best;
+}
+
+void MeshViewer::drawLegend(QPainter& painter, const QSize& size) const {
+  const int width = size.width(), height = size.height();
   painter.setRenderHint(QPainter::Antialiasing);
-  const QRect bar(width() - 60, 40, 22, std::max(60, height() - 120));
+  const QRect bar(width - 60, 40, 22, std::max(60, height - 120));
   QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
   const auto& stops = legend_->stops;
   for (std::size_t i = 0; i < stops.size(); ++i)
@@ -294,7 +383,7 @@ void MeshViewer::drawLegend() {
   const int labelRight = bar.left() - 6;
   painter.drawText(QRect(labelRight - 120, bar.top() - 8, 120, 16), Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("≥ ") + QString::number(legend_->maxValue, 'g', 3));
   painter.drawText(QRect(labelRight - 120, bar.bottom() - 8, 120, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(legend_->minValue, 'g', 3));
-  painter.drawText(QRect(10, 8, width() - 20, 24), Qt::AlignRight | Qt::AlignVCenter, legend_->title);
+  painter.drawText(QRect(10, 8, width - 20, 24), Qt::AlignRight | Qt::AlignVCenter, legend_->title);
 }
 
 std::vector<float> MeshViewer::captureMorphPositions(const QString& name, float t) {
@@ -316,6 +405,7 @@ std::vector<float> MeshViewer::captureMorphPositions(const QString& name, float 
 }
 
 void MeshViewer::mousePressEvent(QMouseEvent* event) {
+  if (tool_ && tool_->mousePress(event)) return;
   const bool pan = event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
                    (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier));
   if (pan) {
@@ -328,6 +418,7 @@ void MeshViewer::mousePressEvent(QMouseEvent* event) {
 }
 
 void MeshViewer::mouseMoveEvent(QMouseEvent* event) {
+  if (drag_ == Drag::None && tool_ && tool_->mouseMove(event)) return;
   if (drag_ == Drag::Rotate) camera_.rotateTo(event->position(), size());
   if (drag_ == Drag::Pan) camera_.panTo(event->position(), size());
   if (drag_ != Drag::None) {
@@ -336,7 +427,10 @@ void MeshViewer::mouseMoveEvent(QMouseEvent* event) {
   }
 }
 
-void MeshViewer::mouseReleaseEvent(QMouseEvent*) { drag_ = Drag::None; }
+void MeshViewer::mouseReleaseEvent(QMouseEvent* event) {
+  if (drag_ == Drag::None && tool_) tool_->mouseRelease(event);
+  drag_ = Drag::None;
+}
 
 void MeshViewer::wheelEvent(QWheelEvent* event) {
   camera_.zoom(static_cast<float>(event->angleDelta().y()) / 120.0f);

@@ -20,6 +20,23 @@ class GpuLayer;
 class GpuMorph;
 struct MorphData;
 
+// Mouse handling that goes before the camera's (e.g. dragging feature pairs); each returns true
+// when it used the event, so the camera leaves it alone.
+class ViewerTool {
+public:
+  virtual ~ViewerTool() = default;
+  virtual bool mousePress(QMouseEvent* event) = 0;
+  virtual bool mouseMove(QMouseEvent* event) = 0;
+  virtual bool mouseRelease(QMouseEvent* event) = 0;
+};
+
+// Where the cursor ray meets a surface layer.
+struct SurfaceHit {
+  int triangle = -1;  // index into the layer's triangles
+  int vertex = -1;    // the hit triangle's render vertex nearest to the hit point
+  QVector3D world;    // hit point after the layer's display transform
+};
+
 // Renders named layers; everything is drawn on the next paint after it is set.
 class MeshViewer : public QOpenGLWidget, protected QOpenGLExtraFunctions {
   Q_OBJECT
@@ -55,6 +72,18 @@ public:
 
   // Shows a colour legend over the view; an empty title hides it.
   void setLegend(const LegendData& legend);
+
+  // Gives mouse events to `tool` first (nullptr: camera only). The viewer does not own it.
+  void setTool(ViewerTool* tool) { tool_ = tool; }
+  // Where world point `world` appears, in widget pixels (origin top-left).
+  [[nodiscard]] QPointF projectToWidget(const QVector3D& world) const;
+  // The nearest hit of the ray under widget pixel `pos` on surface layer `layer`, if any.
+  [[nodiscard]] std::optional<SurfaceHit> pickSurface(const QString& layer, QPointF pos) const;
+  // Render vertex `vertex` of surface layer `layer` after its display transform, if it exists.
+  [[nodiscard]] std::optional<QVector3D> surfaceVertex(const QString& layer, int vertex) const;
+
+  // Renders the present layers off screen at `size` pixels (frame export); null on failure.
+  QImage renderImage(const QSize& size);
 
   // Frames every visible layer keeping the orientation / from the default orientation.
   void fitView();
@@ -102,7 +131,8 @@ private:
   void setLayer(const QString& name, Kind kind, decltype(Layer::source) data, const std::vector<float>& positions, const QMatrix4x4& transform);
   void uploadPending();
   void releaseGpu();
-  void drawLegend();
+  void drawLayers(const QSize& pixels, float aspect);
+  void drawLegend(QPainter& painter, const QSize& size) const;
   bool sceneBounds(QVector3D& center, float& radius) const;
   bool sceneBox(QVector3D& lo, QVector3D& hi) const;
 
@@ -119,6 +149,7 @@ private:
   QString glError_, glVersion_;
   QMetaObject::Connection contextConnection_;
   enum class Drag { None, Rotate, Pan } drag_ = Drag::None;
+  ViewerTool* tool_ = nullptr;
 };
 
 } // namespace spheremorph::ui

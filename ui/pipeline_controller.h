@@ -67,6 +67,8 @@ public:
 
   // Replaces the feature pairs (user edit): the feature map, merge and morph are recomputed.
   void setPairs(const core::FeaturePairs& pairs);
+  // True when the pairs are the user's (edited, imported or from a project), not the matcher's.
+  [[nodiscard]] bool pairsEdited() const { return pairsEdited_; }
   // Changes the options; the stages they affect are recomputed.
   void setOptions(const PipelineOptions& options);
   [[nodiscard]] const PipelineOptions& options() const { return options_; }

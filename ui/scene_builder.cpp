@@ -10,7 +10,6 @@ namespace spheremorph::ui {
 
 namespace {
 
-const QString kModel[2] = {QStringLiteral("model A"), QStringLiteral("model B")};
 
 bool sphereMatches(const SceneInputs& in, int slot) {
   return in.models[slot] && in.spheres[slot] && in.spheres[slot]->map.sphere.rows() == in.models[slot]->mesh.vertexCount();
@@ -30,7 +29,7 @@ QMatrix4x4 sideTransform(const SceneInputs& in, int slot) {
 void addModel(MeshViewer& viewer, const ModelState& model, int slot, const QMatrix4x4& transform) {
   SurfaceData s = surfaceFromMesh(model.mesh, modelColor(slot));
   s.transform = transform;
-  viewer.setSurface(kModel[slot], std::move(s));
+  viewer.setSurface(modelLayerName(slot), std::move(s));
 }
 
 void addSphere(MeshViewer& viewer, const SceneInputs& in, int slot, const QMatrix4x4& transform) {
@@ -71,7 +70,7 @@ void addRegions(MeshViewer& viewer, const SceneInputs& in) {
     }
     const QMatrix4x4 t = sideTransform(in, slot);
     s.transform = t;
-    viewer.setSurface(kModel[slot], std::move(s));
+    viewer.setSurface(modelLayerName(slot), std::move(s));
     // The reduced region graph: nodes at the regions' centroid vertices, edges between adjacent regions.
     const auto& graph = analysis.graph.reduced;
     PointData nodes;
@@ -104,9 +103,18 @@ void addRegions(MeshViewer& viewer, const SceneInputs& in) {
 }
 
 void addFeatures(MeshViewer& viewer, const SceneInputs& in) {
+  addModel(viewer, *in.models[0], 0, sideTransform(in, 0));
+  addModel(viewer, *in.models[1], 1, sideTransform(in, 1));
+  updatePairLayers(viewer, in);
+}
+
+} // namespace
+
+QString modelLayerName(int slot) { return slot == 0 ? QStringLiteral("model A") : QStringLiteral("model B"); }
+
+void updatePairLayers(MeshViewer& viewer, const SceneInputs& in) {
+  if (!in.models[0] || !in.models[1]) return;
   const QMatrix4x4 ta = sideTransform(in, 0), tb = sideTransform(in, 1);
-  addModel(viewer, *in.models[0], 0, ta);
-  addModel(viewer, *in.models[1], 1, tb);
   const auto& a = in.models[0]->mesh;
   const auto& b = in.models[1]->mesh;
   PointData ends;
@@ -138,10 +146,11 @@ void addFeatures(MeshViewer& viewer, const SceneInputs& in) {
   }
   viewer.setLines(QStringLiteral("pair lines"), std::move(lines));
   viewer.setPoints(QStringLiteral("pair ends"), std::move(ends));
-  if (!selected.positions.empty()) viewer.setPoints(QStringLiteral("selected pair"), std::move(selected));
+  if (!selected.positions.empty())
+    viewer.setPoints(QStringLiteral("selected pair"), std::move(selected));
+  else
+    viewer.removeLayer(QStringLiteral("selected pair"));
 }
-
-} // namespace
 
 QColor pairColor(bool manual, bool enabled, bool selected) {
   if (selected) return QColor(255, 255, 255);
@@ -202,7 +211,7 @@ bool buildScene(MeshViewer& viewer, View view, const SceneInputs& in) {
     for (int slot = 0; slot < 2; ++slot) {
       SurfaceData s = surfaceWithVertexValues(in.models[slot]->mesh, slot == 0 ? ca.normalised : cb.normalised, 0.0, hi, scalarColorMap());
       s.transform = sideTransform(in, slot);
-      viewer.setSurface(kModel[slot], std::move(s));
+      viewer.setSurface(modelLayerName(slot), std::move(s));
     }
     LegendData legend;
     legend.title = QCoreApplication::translate("SceneBuilder", "Distance to the convex hull / bounding-box diagonal");

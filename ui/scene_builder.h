@@ -36,6 +36,12 @@ bool viewAvailable(View view, const SceneInputs& inputs);
 // when the view's inputs are missing.
 bool buildScene(MeshViewer& viewer, View view, const SceneInputs& inputs);
 
+// Redraws only the feature view's pair lines and ends (cheap: used while a pair is dragged).
+void updatePairLayers(MeshViewer& viewer, const SceneInputs& inputs);
+
+// Name of the surface layer of model `slot` (0 = A, 1 = B) in the views that show the models.
+QString modelLayerName(int slot);
+
 // Colour of the feature-pair lines and ends: automatic, manual, disabled, selected.
 QColor pairColor(bool manual, bool enabled, bool selected);
 

@@ -1,0 +1,154 @@
+#include "ui/options_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QSettings>
+#include <QSpinBox>
+
+namespace spheremorph::ui {
+
+namespace {
+
+const core::InitialMapMethod kMethods[] = {core::InitialMapMethod::Laplace, core::InitialMapMethod::Thermal,
+                                           core::InitialMapMethod::Progressive};
+
+} // namespace
+
+PipelineOptions loadOptions(const QSettings& settings) {
+  PipelineOptions o;
+  core::InitialMapMethod method;
+  if (core::parseInitialMapMethod(settings.value(QStringLiteral("options/initialMap")).toString().toStdString(), method))
+    o.initialMap = method;
+  bool ok = false;
+  const double eps = settings.value(QStringLiteral("options/orientationEpsilon")).toDouble(&ok);
+  if (ok) o.orientationEpsilon = eps;
+  const double featureEps = settings.value(QStringLiteral("options/featureEpsilonDeg")).toDouble(&ok);
+  if (ok && featureEps > 0 && featureEps <= 90) o.featureEpsilonDeg = featureEps;
+  o.features = settings.value(QStringLiteral("options/features"), o.features).toBool();
+  o.autoPairs = settings.value(QStringLiteral("options/autoPairs"), o.autoPairs).toBool();
+  const int frames = settings.value(QStringLiteral("options/frameCount")).toInt(&ok);
+  if (ok && frames >= 2) o.frameCount = frames;
+  return o;
+}
+
+void saveOptions(QSettings& settings, const PipelineOptions& o) {
+  settings.setValue(QStringLiteral("options/initialMap"), QString::fromLatin1(core::initialMapName(o.initialMap)));
+  settings.setValue(QStringLiteral("options/orientationEpsilon"), o.orientationEpsilon);
+  settings.setValue(QStringLiteral("options/featureEpsilonDeg"), o.featureEpsilonDeg);
+  settings.setValue(QStringLiteral("options/features"), o.features);
+  settings.setValue(QStringLiteral("options/autoPairs"), o.autoPairs);
+  settings.setValue(QStringLiteral("options/frameCount"), o.frameCount);
+}
+
+OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
+  init_ = new QComboBox(this);
+  init_->setObjectName(QStringLiteral("initialMap"));
+  init_->addItem(tr("Laplacian smoothing (thesis §2.2.1)"));
+  init_->addItem(tr("Brechbühler thermal latitude/longitude"));
+  init_->addItem(tr("Progressive embedding (always valid)"));
+  init_->setToolTip(tr("Start of the sphere map; a start that folds falls back to the progressive embedding"));
+  autoEpsilon_ = new QCheckBox(tr("automatic"), this);
+  epsilon_ = new QDoubleSpinBox(this);
+  epsilon_->setObjectName(QStringLiteral("orientationEpsilon"));
+  epsilon_->setDecimals(6);
+  epsilon_->setRange(1e-6, 0.1);
+  epsilon_->setSingleStep(1e-4);
+  epsilon_->setToolTip(tr("Margin of the orientation constraint (eq. 2.5): larger keeps triangles fatter"));
+  featureEpsilon_ = new QDoubleSpinBox(this);
+  featureEpsilon_->setObjectName(QStringLiteral("featureEpsilon"));
+  featureEpsilon_->setRange(0.01, 90.0);
+  featureEpsilon_->setDecimals(2);
+  featureEpsilon_->setSingleStep(0.1);
+  featureEpsilon_->setSuffix(QStringLiteral("°"));
+  featureEpsilon_->setToolTip(tr("How far each edge's arc may change in the feature optimisation (eq. 3.3)"));
+  features_ = new QCheckBox(tr("Feature-based correspondence"), this);
+  features_->setObjectName(QStringLiteral("features"));
+  autoPairs_ = new QCheckBox(tr("Pair feature points automatically"), this);
+  autoPairs_->setObjectName(QStringLiteral("autoPairs"));
+  frames_ = new QSpinBox(this);
+  frames_->setObjectName(QStringLiteral("frameCount"));
+  frames_->setRange(2, 10000);
+  language_ = new QComboBox(this);
+  language_->setObjectName(QStringLiteral("language"));
+  language_->addItem(tr("System language"), QString());
+  language_->addItem(QStringLiteral("English"), QStringLiteral("en"));
+  language_->addItem(QStringLiteral("Ελληνικά"), QStringLiteral("el"));
+
+  auto* form = new QFormLayout(this);
+  form->setContentsMargins(6, 6, 6, 6);
+  form->addRow(tr("Initial map"), init_);
+  auto* epsRow = new QWidget(this);
+  auto* epsLayout = new QHBoxLayout(epsRow);
+  epsLayout->setContentsMargins(0, 0, 0, 0);
+  epsLayout->addWidget(epsilon_, 1);
+  epsLayout->addWidget(autoEpsilon_);
+  form->addRow(tr("Orientation ε"), epsRow);
+  form->addRow(tr("Feature ε"), featureEpsilon_);
+  form->addRow(features_);
+  form->addRow(autoPairs_);
+  form->addRow(tr("Frames"), frames_);
+  form->addRow(tr("Language"), language_);
+  auto* note = new QLabel(tr("The language applies at the next start."), this);
+  note->setWordWrap(true);
+  form->addRow(note);
+
+  connect(init_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
+  connect(autoEpsilon_, &QCheckBox::toggled, this, [this](bool on) {
+    epsilon_->setEnabled(!on);
+    emitChanged();
+  });
+  connect(epsilon_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
+  connect(featureEpsilon_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
+  connect(features_, &QCheckBox::toggled, this, [this](bool on) {
+    autoPairs_->setEnabled(on);
+    emitChanged();
+  });
+  connect(autoPairs_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
+  connect(frames_, &QSpinBox::valueChanged, this, &OptionsPanel::emitChanged);
+  connect(language_, &QComboBox::currentIndexChanged, this, [this](int) {
+    if (!updating_) emit languageChanged(language_->currentData().toString());
+  });
+  setOptions(PipelineOptions{});
+}
+
+void OptionsPanel::setOptions(const PipelineOptions& o) {
+  updating_ = true;
+  for (int i = 0; i < 3; ++i)
+    if (kMethods[i] == o.initialMap) init_->setCurrentIndex(i);
+  autoEpsilon_->setChecked(o.orientationEpsilon < 0);
+  epsilon_->setEnabled(o.orientationEpsilon >= 0);
+  if (o.orientationEpsilon >= 0) epsilon_->setValue(o.orientationEpsilon);
+  featureEpsilon_->setValue(o.featureEpsilonDeg);
+  features_->setChecked(o.features);
+  autoPairs_->setChecked(o.autoPairs);
+  autoPairs_->setEnabled(o.features);
+  frames_->setValue(o.frameCount);
+  updating_ = false;
+}
+
+PipelineOptions OptionsPanel::options() const {
+  PipelineOptions o;
+  o.initialMap = kMethods[std::clamp(init_->currentIndex(), 0, 2)];
+  o.orientationEpsilon = autoEpsilon_->isChecked() ? -1.0 : epsilon_->value();
+  o.featureEpsilonDeg = featureEpsilon_->value();
+  o.features = features_->isChecked();
+  o.autoPairs = autoPairs_->isChecked();
+  o.frameCount = frames_->value();
+  return o;
+}
+
+void OptionsPanel::setLanguage(const QString& language) {
+  updating_ = true;
+  const int i = language_->findData(language);
+  language_->setCurrentIndex(i < 0 ? 0 : i);
+  updating_ = false;
+}
+
+void OptionsPanel::emitChanged() {
+  if (!updating_) emit optionsChanged(options());
+}
+
+} // namespace spheremorph::ui

@@ -1,0 +1,50 @@
+#pragma once
+// The side panel of pipeline parameters (initial map, the two epsilons, automatic features,
+// frame count) and the interface language; remembered with QSettings.
+#include "ui/pipeline_results.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QCheckBox;
+class QSpinBox;
+class QSettings;
+
+namespace spheremorph::ui {
+
+// Reads the options saved by saveOptions() (defaults for what is missing or malformed).
+PipelineOptions loadOptions(const QSettings& settings);
+// Saves the options under "options/".
+void saveOptions(QSettings& settings, const PipelineOptions& options);
+
+// Edits PipelineOptions; every change is emitted at once.
+class OptionsPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit OptionsPanel(QWidget* parent = nullptr);
+  // Shows `options` without emitting optionsChanged.
+  void setOptions(const PipelineOptions& options);
+  [[nodiscard]] PipelineOptions options() const;
+  // Shows the chosen interface language ("" = system).
+  void setLanguage(const QString& language);
+
+signals:
+  void optionsChanged(const PipelineOptions& options);
+  // The user picked an interface language ("" = follow the system); applies at the next start.
+  void languageChanged(const QString& language);
+
+private:
+  void emitChanged();
+  QComboBox* init_;
+  QCheckBox* autoEpsilon_;
+  QDoubleSpinBox* epsilon_;
+  QDoubleSpinBox* featureEpsilon_;
+  QCheckBox* features_;
+  QCheckBox* autoPairs_;
+  QSpinBox* frames_;
+  QComboBox* language_;
+  bool updating_ = false;
+};
+
+} // namespace spheremorph::ui
