@@ -67,7 +67,7 @@ void Json::dumpTo(std::string& out, int indent, int depth) const {
   auto newline = [&](int d) {
     if (indent <= 0) return;
     out += '\n';
-    out.append(static_cast<std::size_t>(indent * d), ' ');
+    out.append(static_cast<std::size_t>(indent) * static_cast<std::size_t>(d), ' ');
   };
   if (isNull()) {
     out += "null";
