@@ -1,65 +1,150 @@
 // Time per step of the feature pipeline (thesis §3.2, Algorithm 4) on pairs of CGAL samples:
-// analysis of both models, alignment, pairing, and the feature-constrained map of B.
-// usage: bench_features [--no-map] [A B ...]   (pairs of file names in the sample folder)
+// concavity, regions, region graph, matching, alignment, feature points, pairing and the
+// feature-constrained map of B, each stage called as the pipeline calls it. Every figure is the
+// process CPU time (steadier than wall time on a shared machine), summed over both models where a
+// step runs per model; the wall time of the whole pipeline is printed too. The two independent
+// sphere maps the map step starts from are not part of the feature pipeline (the plain morph needs
+// them as well) and are timed apart.
+// usage: bench_features [--solver barrier|ipopt|both] [--no-map] [A B ...]  (sample file names, in pairs)
 #include "core/features/feature_correspondence.h"
 #include "core/io/load_mesh.h"
+#include "core/sphere/certify.h"
 #include "core/sphere/sphere_map.h"
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
 using namespace spheremorph::core;
 
+namespace {
+
+struct Clock {
+  std::clock_t cpu = std::clock();
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  [[nodiscard]] double cpuSeconds() const { return double(std::clock() - cpu) / CLOCKS_PER_SEC; }
+  [[nodiscard]] double wallSeconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+  }
+};
+
+// CPU seconds of one call.
+template <class F>
+double cpuOf(F&& f) {
+  const Clock c;
+  f();
+  return c.cpuSeconds();
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
   bool map = true;
+  std::vector<FeatureMapSolver> solvers{FeatureMapSolver::Barrier};
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--no-map")) map = false;
-    else names.push_back(argv[i]);
+    else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) {
+      const std::string s = argv[++i];
+      if (s == "ipopt") solvers = {FeatureMapSolver::Ipopt};
+      else if (s == "both") solvers = {FeatureMapSolver::Barrier, FeatureMapSolver::Ipopt};
+      else solvers = {FeatureMapSolver::Barrier};
+    } else names.push_back(argv[i]);
   }
-  if (names.empty()) names = {"cow.off", "bull.off", "cow.off", "triceratops.off", "camel.off", "elephant.off", "head.off", "mannequin-devil.off"};
+  if (names.empty()) names = {"cow.off", "bull.off", "cow.off", "triceratops.off", "camel.off", "bear_bis.off"};
   if (names.size() % 2) {
     std::fprintf(stderr, "bench_features: give mesh names in pairs\n");
     return 1;
   }
   const std::string dir = SPHEREMORPH_DATA_DIR;
-  std::printf("%-34s %7s %7s | %8s %8s %8s %8s %8s %8s | %8s | %6s %5s | %7s %7s %6s %9s %8s\n", "pair", "FA", "FB", "concav",
-              "regions", "graph", "points", "align", "pairing", "total(a)", "pairs", "unm.B", "before", "after", "iters", "flipped", "map(b)");
+  std::printf("%-28s %6s %6s | %7s %7s %7s %7s %7s %7s %7s | %7s %-7s %7s | %7s %7s | %5s %5s | %7s %7s %7s %7s | %5s %4s %3s\n",
+              "pair", "FA", "FB", "concav", "regions", "graph", "match", "align", "points", "pairing", "map", "solver",
+              "total", "wall", "spheres", "pairs", "unmB", "mean0", "max0", "mean1", "max1", "steps", "conv", "ok");
   for (std::size_t i = 0; i < names.size(); i += 2) {
     const Mesh a = loadMesh(dir + "/" + names[i]).mesh, b = loadMesh(dir + "/" + names[i + 1]).mesh;
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::string pair = names[i] + " / " + names[i + 1];
     FeatureCorrespondenceOptions o;
-    const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, o, nullProgress());
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r.status != Status::Ok) {
-      std::printf("%s / %s: %s\n", names[i].c_str(), names[i + 1].c_str(), r.message.c_str());
+    const Clock whole;
+    // Steps 1–3 and 6 per model, as computeFeatureAnalysis() runs them.
+    double tConc = 0, tReg = 0, tGraph = 0, tPts = 0;
+    FeatureAnalysis an[2];
+    const Mesh* m[2] = {&a, &b};
+    bool failed = false;
+    for (int k = 0; k < 2 && !failed; ++k) {
+      FeatureAnalysis& x = an[k];
+      tConc += cpuOf([&] { x.concavity = computeConcavity(*m[k], o.analysis.concavity, nullProgress()); });
+      tReg += cpuOf([&] { x.regions = computeFeatureRegions(*m[k], x.concavity, o.analysis.regions, nullProgress()); });
+      tGraph += cpuOf([&] { x.graph = computeRegionGraph(*m[k], x.regions, o.analysis.graph, nullProgress()); });
+      tPts += cpuOf([&] { x.points = computeFeaturePoints(*m[k], x.concavity, o.analysis.points, nullProgress()); });
+      failed = x.concavity.status != Status::Ok || x.regions.status != Status::Ok || x.graph.status != Status::Ok ||
+               x.points.status != Status::Ok;
+    }
+    if (failed) {
+      std::printf("%s: the analysis failed\n", pair.c_str());
       continue;
     }
-    const Json& s = r.report.at("seconds");
-    double before = 0, after = 0, mapSeconds = 0;
-    int iters = 0, flipped = -1;
-    if (map) {
-      const SphereMapResult sa = computeSphereMap(a, {}, nullProgress()), sb = computeSphereMap(b, {}, nullProgress());
-      if (sa.status == Status::Ok && sb.status == Status::Ok) {
-        const FeatureMapResult m = computeFeatureCorrespondenceMap(b.F, sa.sphere, sb.sphere, r.pairs, o, nullProgress());
-        before = m.meanBeforeDeg;
-        after = m.meanAfterDeg;
-        iters = m.iterations;
-        flipped = m.flipped;
-        mapSeconds = m.seconds;
-      }
+    // Steps 4–5: matching inside the alignment (its share measured there, in wall time).
+    AlignmentResult al;
+    const double tAlign = cpuOf([&] {
+      al = computeAlignment(a, an[0].graph.reduced, an[0].graph.reducedRegions, b, an[1].graph.reduced,
+                            an[1].graph.reducedRegions, o.alignment, nullProgress());
+    });
+    if (al.status != Status::Ok) {
+      std::printf("%s: %s\n", pair.c_str(), al.message.c_str());
+      continue;
     }
-    const std::string pair = names[i] + " / " + names[i + 1];
-    std::printf("%-34s %7d %7d | %8.3f %8.3f %8.3f %8.3f %8.3f %8.4f | %8.3f | %6d %5d | %7.2f %7.2f %6d %9d %8.2f\n", pair.c_str(),
-                a.faceCount(), b.faceCount(), s.at("concavity").asNumber(), s.at("regions").asNumber(), s.at("graph").asNumber(),
-                s.at("points").asNumber(), s.at("alignment").asNumber(), s.at("pairing").asNumber(), total,
-                static_cast<int>(r.pairs.pairs.size()), static_cast<int>(r.report.at("unmatched_regions_b").asNumber()), before,
-                after, iters, flipped, mapSeconds);
-    std::fflush(stdout);
+    FeaturePairs pairs;
+    const double tPair = cpuOf([&] {
+      pairs = computeFeaturePointPairs(a, an[0].points, an[0].graph.reducedRegions, b, an[1].points,
+                                       an[1].graph.reducedRegions, al.matching, al.transform, o.pairing);
+    });
+    const double before = tConc + tReg + tGraph + tPts + tAlign + tPair;
+    const double wallBefore = whole.wallSeconds();
+    // The map step starts from the two independent sphere maps (B's in the aligned frame, as the morph does).
+    SphereMapResult sa, sb;
+    double tSpheres = 0;
+    if (map) {
+      const Mesh bAligned = transformedMesh(b, al.transform);
+      tSpheres = cpuOf([&] {
+        sa = computeSphereMap(a, {}, nullProgress());
+        sb = computeSphereMap(bAligned, {}, nullProgress());
+      });
+    }
+    for (FeatureMapSolver solver : solvers) {
+      double tMap = 0, wallMap = 0, mean0 = 0, max0 = 0, mean1 = 0, max1 = 0;
+      int steps = 0;
+      bool conv = false, ok = false;
+      if (map && sa.status == Status::Ok && sb.status == Status::Ok) {
+        FeatureCorrespondenceOptions mo = o;
+        mo.map.solver = solver;
+        FeatureMapResult r;
+        const Clock c;
+        r = computeFeatureCorrespondenceMap(b.F, sa.sphere, sb.sphere, pairs, mo, nullProgress());
+        tMap = c.cpuSeconds();
+        wallMap = c.wallSeconds();
+        mean0 = r.meanBeforeDeg;
+        max0 = r.maxBeforeDeg;
+        mean1 = r.meanAfterDeg;
+        max1 = r.maxAfterDeg;
+        steps = r.iterations;
+        conv = r.converged;
+        ok = r.status == Status::Ok && certifySphereMap(r.sphere, b.F).valid() && r.maxEdgeChangeDeg <= o.epsilonDeg;
+      }
+      std::printf("%-28s %6d %6d | %7.2f %7.2f %7.2f %7.3f %7.2f %7.2f %7.3f | %7.2f %-7s %7.2f | %7.2f %7.2f | %5d %5d | %7.2f %7.2f %7.2f %7.2f | %5d %4s %3s\n",
+                  pair.c_str(), a.faceCount(), b.faceCount(), tConc, tReg, tGraph, al.matchingSeconds, tAlign, tPts, tPair,
+                  tMap, solver == FeatureMapSolver::Ipopt ? "ipopt" : "barrier", before + tMap, wallBefore + wallMap,
+                  tSpheres, static_cast<int>(pairs.pairs.size()), al.matching.unmatchedB, mean0, max0, mean1, max1, steps,
+                  conv ? "yes" : "no", ok ? "yes" : "NO");
+      std::fflush(stdout);
+    }
   }
-  std::printf("times in seconds; before/after: mean paired angle on the spheres (degrees); total(a): steps before mapping\n");
+  std::printf("CPU seconds per step (both models where a step runs per model); match: wall seconds of the region\n"
+              "matching inside align (included there); total: CPU of every feature step incl. the map; wall: the same\n"
+              "steps in wall-clock time; spheres: CPU of the two independent sphere maps the map step starts from (not\n"
+              "in total); mean0/max0 -> mean1/max1: paired angle on the spheres (degrees) before -> after the map step;\n"
+              "ok: status Ok, exact certificate valid and every edge within epsilon\n");
   return 0;
 }

@@ -1,6 +1,9 @@
 // The feature-constrained map of B (thesis §3.2.4): exact synthetic maps with known pairs, the
-// derivatives Ipopt is given, epsilon limits, and a real pair of CGAL samples.
+// derivatives Ipopt is given, epsilon limits, the barrier solver against Ipopt, and real pairs of
+// CGAL samples (the optimisation itself must halve the distance left by the free rotation).
 #include "core/features/feature_correspondence.h"
+#include "core/merge/merge_maps.h"
+#include "core/merge/merged_check.h"
 #include "core/mesh/primitives.h"
 #include "core/sphere/certify.h"
 #include "core/sphere/sphere_map.h"
@@ -9,6 +12,10 @@
 #include <Eigen/Geometry>
 #include <QtTest>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 using namespace spheremorph;
 using namespace spheremorph::core;
 
@@ -16,6 +23,40 @@ namespace {
 
 // A valid sphere map made exactly: the normalised icosphere (convex, so projection is fold-free).
 MatX3d icosphereMap(const Mesh& ico) { return ico.V.rowwise().normalized(); }
+
+// The largest change of an edge's arc between two maps, in degrees.
+double maxArcChangeDeg(const MatX3i& F, const MatX3d& before, const MatX3d& after) {
+  double worst = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int i = F(f, k), j = F(f, (k + 1) % 3);
+      worst = std::max(worst, std::abs(angleDeg(after.row(i).transpose(), after.row(j).transpose()) -
+                                       angleDeg(before.row(i).transpose(), before.row(j).transpose())));
+    }
+  return worst;
+}
+
+// The vertex of `sphere` nearest to the unit vector p.
+int nearestVertex(const MatX3d& sphere, const Eigen::Vector3d& p) {
+  Eigen::Index best = 0;
+  (sphere.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return static_cast<int>(best);
+}
+
+// Pairs on one real map that pull six spread vertices 6 degrees away in different directions: the
+// pulls disagree, so no rotation meets them and the epsilon band decides how close they come.
+FeaturePairs spreadPulls(const MatX3d& sphere) {
+  FeaturePairs pairs;
+  const int n = static_cast<int>(sphere.rows());
+  for (int k = 0; k < 6; ++k) {
+    const int b = (k * n) / 6 + 7;
+    const Eigen::Vector3d p = sphere.row(b).transpose();
+    const Eigen::Vector3d axis = p.cross(Eigen::Vector3d::Unit(k % 3)).normalized();
+    const Eigen::Vector3d q = Eigen::AngleAxisd((k % 2 ? 6.0 : -6.0) * M_PI / 180, axis) * p;
+    pairs.pairs.push_back({nearestVertex(sphere, q), b, PairOrigin::Manual, true, "pull " + std::to_string(k)});
+  }
+  return pairs;
+}
 
 } // namespace
 
@@ -102,24 +143,116 @@ private slots:
     QCOMPARE(computeFeatureMap(ico.F, A, A, pairs, {}, cancel).status, Status::Cancelled);
   }
 
-  void realQuadrupedsGetCloserAndStayFoldFree() {
-    const Mesh a = test::loadSample("cow.off"), b = test::loadSample("triceratops.off");
+  void barrierAgreesWithIpoptOnARealMap() {
+    // The same constrained problem on a real map (hand, 2390 faces), solved by both optimisers:
+    // the barrier path stops at mu = 1e-9, so its objective is within #constraints x mu (about
+    // 1e-5) of the optimum; Ipopt is converged to 1e-7. Both must certify and honour epsilon.
+    const Mesh hand = test::loadSample("hand.off");
+    const SphereMapResult map = computeSphereMap(hand, {}, nullProgress());
+    QVERIFY2(map.status == Status::Ok, map.message.c_str());
+    const FeaturePairs pairs = spreadPulls(map.sphere);
+    FeatureMapOptions o;
+    o.preRotate = false;
+    o.solver = FeatureMapSolver::Barrier;
+    const FeatureMapResult bar = computeFeatureMap(hand.F, map.sphere, map.sphere, pairs, o, nullProgress());
+    o.solver = FeatureMapSolver::Ipopt;
+    o.maxIterations = 300;
+    const FeatureMapResult ipo = computeFeatureMap(hand.F, map.sphere, map.sphere, pairs, o, nullProgress());
+    qInfo("barrier: objective %.9g, mean %.4f max %.4f deg, %d steps, %.2f s; Ipopt: objective %.9g, mean %.4f max %.4f deg, "
+          "%d iterations, %.2f s",
+          bar.objective, bar.meanAfterDeg, bar.maxAfterDeg, bar.iterations, bar.seconds, ipo.objective, ipo.meanAfterDeg,
+          ipo.maxAfterDeg, ipo.iterations, ipo.seconds);
+    qInfo("largest arc change: barrier %.9f deg, Ipopt %.9f deg (epsilon %.1f)", maxArcChangeDeg(hand.F, map.sphere, bar.sphere),
+          maxArcChangeDeg(hand.F, map.sphere, ipo.sphere), o.epsilonDeg);
+    for (const FeatureMapResult* r : {&bar, &ipo}) {
+      QVERIFY2(r->status == Status::Ok, r->message.c_str());
+      QVERIFY2(r->converged, r->message.c_str());
+      QVERIFY(certifySphereMap(r->sphere, hand.F).valid());
+      QVERIFY(r->meanAfterDeg < 0.5 * r->meanBeforeDeg);
+    }
+    // The barrier iterates never leave the band; Ipopt may overshoot it by its constraint tolerance.
+    QVERIFY(maxArcChangeDeg(hand.F, map.sphere, bar.sphere) <= o.epsilonDeg);
+    QVERIFY2(bar.objective <= ipo.objective + 2e-5, qPrintable(QString::number(bar.objective - ipo.objective, 'g', 6)));
+    QVERIFY2(std::abs(bar.meanAfterDeg - ipo.meanAfterDeg) < 0.05, bar.message.c_str());
+  }
+
+  void optimisationHalvesWhatTheRotationLeavesOnARealPair() {
+    // cow -> bull as the morph runs it: B aligned to A, both mapped, then B's map optimised. The
+    // free rigid rotation alone must not be what halves the distance: the optimisation has to
+    // halve the mean left after the rotation, keep the map fold-free (exact), honour epsilon, and
+    // the merged mesh of the two maps must be valid.
+    const Mesh a = test::loadSample("cow.off"), b0 = test::loadSample("bull.off");
     FeatureCorrespondenceOptions o;
-    const FeatureCorrespondenceResult corr = computeFeatureCorrespondence(a, b, o, nullProgress());
+    const FeatureCorrespondenceResult corr = computeFeatureCorrespondence(a, b0, o, nullProgress());
     QVERIFY2(corr.status == Status::Ok, corr.message.c_str());
     QVERIFY(corr.pairs.pairs.size() >= 3);
+    const Mesh b = transformedMesh(b0, corr.bTransform);
     const SphereMapResult sa = computeSphereMap(a, {}, nullProgress());
     const SphereMapResult sb = computeSphereMap(b, {}, nullProgress());
     QVERIFY2(sa.status == Status::Ok && sb.status == Status::Ok, (sa.message + " / " + sb.message).c_str());
-    o.map.maxIterations = 60;
     const FeatureMapResult r = computeFeatureCorrespondenceMap(b.F, sa.sphere, sb.sphere, corr.pairs, o, nullProgress());
+    qInfo("%d pairs: mean %.3f deg (max %.3f) on the input maps, %.3f (max %.3f) after the rotation, %.3f (max %.3f) "
+          "optimised; %d steps, %.2f s",
+          r.pairsUsed, r.meanBeforeDeg, r.maxBeforeDeg, r.meanStartDeg, r.maxStartDeg, r.meanAfterDeg, r.maxAfterDeg,
+          r.iterations, r.seconds);
     QVERIFY2(r.status == Status::Ok, r.message.c_str());
-    QVERIFY2(r.meanAfterDeg <= 0.5 * r.meanBeforeDeg, r.message.c_str());
-    QVERIFY(r.maxEdgeChangeDeg <= o.epsilonDeg + 1e-4);
+    QVERIFY(r.meanStartDeg > 1.0);  // the rotation leaves real work to do
+    QVERIFY2(r.meanAfterDeg <= 0.5 * r.meanStartDeg, r.message.c_str());
     QVERIFY(certifySphereMap(r.sphere, b.F).valid());
+    QVERIFY(maxArcChangeDeg(b.F, sb.sphere, r.sphere) <= o.epsilonDeg);
+    const MergeResult merged = mergeSphereMaps(a, sa.sphere, b, r.sphere, {}, nullProgress());
+    QVERIFY2(merged.status == Status::Ok, merged.message.c_str());
+    const std::string problem = mergedMeshProblem(merged.merged.F, merged.merged.vertexCount());
+    QVERIFY2(problem.empty(), problem.c_str());
     const Json report = featureMapReportJson(r, corr.pairs, o.epsilonDeg);
     QCOMPARE(report.at("flipped").asNumber(), 0.0);
-    QVERIFY(report.at("mean_angle_after_deg").asNumber() < report.at("mean_angle_before_deg").asNumber());
+    QCOMPARE(report.at("mean_angle_rotated_deg").asNumber(), r.meanStartDeg);
+  }
+
+  void manualPairsEndWithinHalfADegreeOrAreReported() {
+    // Manual pairs only, on a real map: every pair ends within 0.5 degrees, or it is listed as
+    // unreachable (and the message names epsilon). With a wide epsilon all are reached.
+    const Mesh hand = test::loadSample("hand.off");
+    const SphereMapResult map = computeSphereMap(hand, {}, nullProgress());
+    QVERIFY2(map.status == Status::Ok, map.message.c_str());
+    const FeaturePairs pairs = spreadPulls(map.sphere);
+    for (double eps : {0.5, 5.0}) {
+      FeatureMapOptions o;
+      o.epsilonDeg = eps;
+      const FeatureMapResult r = computeFeatureMap(hand.F, map.sphere, map.sphere, pairs, o, nullProgress());
+      QVERIFY2(r.status == Status::Ok, r.message.c_str());
+      QVERIFY(certifySphereMap(r.sphere, hand.F).valid());
+      QVERIFY(maxArcChangeDeg(hand.F, map.sphere, r.sphere) <= eps);
+      for (std::size_t i = 0; i < pairs.pairs.size(); ++i) {
+        const bool listed = std::find(r.unreachable.begin(), r.unreachable.end(), static_cast<int>(i)) != r.unreachable.end();
+        QVERIFY2(r.afterDeg[i] <= 0.5 || listed, qPrintable(QString("pair %1 ends %2 deg apart, not reported").arg(i).arg(r.afterDeg[i])));
+        QCOMPARE(listed, r.afterDeg[i] > 0.5);
+      }
+      if (!r.unreachable.empty()) QVERIFY(r.message.find("epsilon") != std::string::npos);
+      if (eps == 5.0) QVERIFY2(r.unreachable.empty() && r.maxAfterDeg <= 0.5, r.message.c_str());
+    }
+  }
+
+  void cancelStopsTheBarrierSolverPromptly() {
+    // Cancel from another thread while the barrier solver runs on a ~20k-face model: it must
+    // return Cancelled within 0.5 s of the request.
+    const Mesh camel = test::loadSample("camel.off");
+    const SphereMapResult map = computeSphereMap(camel, {}, nullProgress());
+    QVERIFY2(map.status == Status::Ok, map.message.c_str());
+    const FeaturePairs pairs = spreadPulls(map.sphere);
+    FlagProgress progress;
+    std::atomic<double> cancelledAt{0};
+    std::thread canceller([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      cancelledAt = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+      progress.cancel();
+    });
+    const FeatureMapResult r = computeFeatureMap(camel.F, map.sphere, map.sphere, pairs, {}, progress);
+    const double returned = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    canceller.join();
+    QCOMPARE(r.status, Status::Cancelled);
+    qInfo("cancel latency %.3f s", returned - cancelledAt.load());
+    QVERIFY2(returned - cancelledAt.load() < 0.5, qPrintable(QString::number(returned - cancelledAt.load())));
   }
 };
 

@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -237,7 +238,9 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
     }
     std::vector<std::pair<Similarity, bool>> candidates{{starts[h], false}};
     // The matched region centroids give a second start for this hypothesis.
+    const auto tm = std::chrono::steady_clock::now();
     const RegionMatching m = computeRegionMatching(graphA, graphB, starts[h].matrix(), {}, options.matching);
+    res.matchingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
     std::vector<int> pairs;
     for (std::size_t j = 0; j < m.matchOfB.size(); ++j)
       if (m.matchOfB[j] >= 0) pairs.push_back(static_cast<int>(j));
@@ -313,7 +316,9 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
     }
     for (int j = 0; j < kb; ++j)
       if (rowSum(j) > 0) res.overlap.row(j) /= rowSum(j);
+    const auto tm = std::chrono::steady_clock::now();
     res.matching = computeRegionMatching(graphA, graphB, res.transform, res.overlap, options.matching);
+    res.matchingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
   }
   std::ostringstream msg;
   msg << "aligned with scale " << res.scale << ", RMS distance " << res.rmsDistance * 100 << "% of A's diagonal";

@@ -88,8 +88,8 @@ FeatureMapResult computeFeatureCorrespondenceMap(const MatX3i& FB, const MatX3d&
                                                  const FeaturePairs& pairs, const FeatureCorrespondenceOptions& options,
                                                  Progress& progress);
 
-// The report of (b): epsilon_deg, pairs_used, mean/max_angle_before_deg, mean/max_angle_after_deg,
-// iterations, converged, flipped, degenerate, max_edge_change_deg, unreachable_manual_pairs
+// The report of (b): epsilon_deg, pairs_used, mean/max_angle_before_deg, mean/max_angle_rotated_deg
+// (after the free rotation), mean/max_angle_after_deg, solver, objective, iterations, converged, flipped, degenerate, max_edge_change_deg, unreachable_manual_pairs
 // [{a, b, name, angle_deg}], seconds, message.
 Json featureMapReportJson(const FeatureMapResult& result, const FeaturePairs& pairs, double epsilonDeg);
 

@@ -277,6 +277,8 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
                                         " flipped faces): compute a valid map first");
   if (used.empty()) {
     measure(sphereB, r.meanAfterDeg, r.maxAfterDeg, true);
+    r.meanStartDeg = r.meanAfterDeg;
+    r.maxStartDeg = r.maxAfterDeg;
     r.converged = true;
     r.minDet = inCert.minDet;
     return finish(Status::Ok, "no enabled pairs: B's map is unchanged");
@@ -306,6 +308,7 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
     if (!c.flipped && !c.degenerate) start = rotated;
   }
   r.sphere = start;
+  measure(start, r.meanStartDeg, r.maxStartDeg, false);
 
   // Constraint data from B's own map.
   const VertexGraph g = buildVertexGraph(sphereB, FB);
@@ -327,51 +330,82 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
   std::vector<std::pair<int, Eigen::Vector3d>> targets;
   for (int i : used) targets.emplace_back(pairs.pairs[i].b, sphereA.row(pairs.pairs[i].a).transpose().normalized());
 
-  Ipopt::SmartPtr<FeatureMapNlp> nlp =
-      new FeatureMapNlp(FB, g.edges, start, lo, hi, detScale, options.minDetFraction, targets, options.maxIterations, progress);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", options.derivativeTest ? 4 : 0);
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetIntegerValue("max_iter", options.maxIterations);
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-  if (options.maxSeconds > 0) app->Options()->SetNumericValue("max_cpu_time", options.maxSeconds);  // Ipopt 3.11 has no wall-time limit
-  if (options.verbose) app->Options()->SetIntegerValue("print_level", 5);
-  app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetStringValue("hessian_approximation", "exact");
-  const std::string derivativeLog =
-      (std::filesystem::temp_directory_path() / ("spheremorph-derivative-test-" + std::to_string(::getpid()) + ".txt")).string();
-  if (options.derivativeTest) {
-    app->Options()->SetStringValue("derivative_test", "second-order");
-    app->Options()->SetNumericValue("derivative_test_tol", 1e-4);  // Ipopt's default relative tolerance
-    app->Options()->SetStringValue("derivative_test_print_all", "no");
-    app->Options()->SetIntegerValue("max_iter", 0);
-    app->Options()->SetStringValue("output_file", derivativeLog);
-    app->Options()->SetIntegerValue("file_print_level", 4);
-  }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) return finish(Status::Failed, "Ipopt could not be initialised");
-  progress.report(0.0, "feature map: optimising");
-  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
-  r.iterations = nlp->iterations;
-  if (nlp->cancelled) {
-    r.sphere = sphereB;
-    return finish(Status::Cancelled, "cancelled");
-  }
-  r.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
-  if (options.derivativeTest) {
-    app->Jnlst()->FlushBuffer();
-    std::ifstream in(derivativeLog);
-    std::stringstream text;
-    text << in.rdbuf();
-    r.derivativeTestPassed = text.str().find("No errors detected by derivative checker") != std::string::npos;
-    std::filesystem::remove(derivativeLog);
-    r.sphere = start;
-    measure(start, r.meanAfterDeg, r.maxAfterDeg, true);
-    return finish(Status::Ok, "derivative test run");
+  FeatureMapProblem problem;
+  problem.F = &FB;
+  problem.edges = &g.edges;
+  problem.edgeLo = lo;
+  problem.edgeHi = hi;
+  problem.detScale = detScale;
+  problem.detLo = options.minDetFraction;
+  problem.targets = targets;
+  r.solver = options.solver;
+
+  MatX3d solution;
+  std::string notConverged;
+  if (options.solver == FeatureMapSolver::Barrier && !options.derivativeTest) {
+    FeatureBarrierSettings bs = options.barrier;
+    bs.maxSeconds = options.maxSeconds;
+    progress.report(0.0, "feature map: optimising");
+    const FeatureBarrierResult br = solveFeatureMapBarrier(problem, start, bs, progress);
+    r.iterations = br.newtonSteps;
+    if (br.cancelled) {
+      r.sphere = sphereB;
+      return finish(Status::Cancelled, "cancelled");
+    }
+    if (!br.feasibleStart) return finish(Status::Failed, "the start of the feature map violates its own constraints");
+    r.converged = br.converged;
+    if (!r.converged)
+      notConverged = br.timedOut ? " (stopped at the time limit before converging)" : " (stopped before converging)";
+    solution = br.X;
+  } else {
+    Ipopt::SmartPtr<FeatureMapNlp> nlp =
+        new FeatureMapNlp(FB, g.edges, start, lo, hi, detScale, options.minDetFraction, targets, options.maxIterations, progress);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", options.derivativeTest ? 4 : 0);
+    app->Options()->SetStringValue("sb", "yes");
+    app->Options()->SetIntegerValue("max_iter", options.maxIterations);
+    app->Options()->SetNumericValue("tol", options.tolerance);
+    app->Options()->SetNumericValue("acceptable_tol", 1e-4);
+    if (options.maxSeconds > 0) app->Options()->SetNumericValue("max_cpu_time", options.maxSeconds);  // Ipopt 3.11 has no wall-time limit
+    if (options.verbose) app->Options()->SetIntegerValue("print_level", 5);
+    app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
+    app->Options()->SetStringValue("mu_strategy", "adaptive");
+    app->Options()->SetStringValue("hessian_approximation", "exact");
+    const std::string derivativeLog =
+        (std::filesystem::temp_directory_path() / ("spheremorph-derivative-test-" + std::to_string(::getpid()) + ".txt")).string();
+    if (options.derivativeTest) {
+      app->Options()->SetStringValue("derivative_test", "second-order");
+      app->Options()->SetNumericValue("derivative_test_tol", 1e-4);  // Ipopt's default relative tolerance
+      app->Options()->SetStringValue("derivative_test_print_all", "no");
+      app->Options()->SetIntegerValue("max_iter", 0);
+      app->Options()->SetStringValue("output_file", derivativeLog);
+      app->Options()->SetIntegerValue("file_print_level", 4);
+    }
+    if (app->Initialize() != Ipopt::Solve_Succeeded) return finish(Status::Failed, "Ipopt could not be initialised");
+    progress.report(0.0, "feature map: optimising");
+    const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+    r.iterations = nlp->iterations;
+    if (nlp->cancelled) {
+      r.sphere = sphereB;
+      return finish(Status::Cancelled, "cancelled");
+    }
+    r.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+    if (options.derivativeTest) {
+      app->Jnlst()->FlushBuffer();
+      std::ifstream in(derivativeLog);
+      std::stringstream text;
+      text << in.rdbuf();
+      r.derivativeTestPassed = text.str().find("No errors detected by derivative checker") != std::string::npos;
+      std::filesystem::remove(derivativeLog);
+      r.sphere = start;
+      measure(start, r.meanAfterDeg, r.maxAfterDeg, true);
+      return finish(Status::Ok, "derivative test run");
+    }
+    if (!r.converged) notConverged = " (Ipopt stopped before converging, status " + std::to_string(static_cast<int>(st)) + ")";
+    solution = nlp->solution;
   }
 
-  MatX3d result = nlp->solution.rows() == nv ? MatX3d(nlp->solution.rowwise().normalized()) : start;
+  MatX3d result = solution.rows() == nv ? MatX3d(solution.rowwise().normalized()) : start;
   const SphereCertificate cert = certifySphereMap(result, FB);
   if (cert.flipped || cert.degenerate || !result.allFinite()) {
     // Never hand on a folded map: keep the (valid) rotated start.
@@ -395,14 +429,15 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
     r.maxEdgeChangeDeg = std::max(r.maxEdgeChangeDeg, std::abs(after - before));
   }
   measure(result, r.meanAfterDeg, r.maxAfterDeg, true);
+  r.objective = featureMapObjective(problem, result);
   for (int i : used)
     if (pairs.pairs[i].origin == PairOrigin::Manual && r.afterDeg[i] > options.reachDeg) r.unreachable.push_back(i);
 
   std::ostringstream msg;
   msg.precision(3);
   msg << "paired points " << r.meanBeforeDeg << "° -> " << r.meanAfterDeg << "° apart on average (max " << r.maxAfterDeg
-      << "°), " << r.iterations << " Ipopt iterations";
-  if (!r.converged) msg << " (Ipopt stopped before converging, status " << static_cast<int>(st) << ")";
+      << "°), " << r.iterations << (options.solver == FeatureMapSolver::Ipopt ? " Ipopt iterations" : " barrier Newton steps")
+      << notConverged;
   if (!r.unreachable.empty()) {
     msg << "; " << r.unreachable.size() << " manual pair(s) end more than " << options.reachDeg
         << "° apart: epsilon " << options.epsilonDeg
