@@ -36,6 +36,10 @@ foreach(src ${SPHEREMORPH_GUI_TESTS})
     add_test(NAME ${name} COMMAND ${name})
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # It measures the event loop's responsiveness: no other test may compete for the two cores.
+  if(name STREQUAL "gui_test_editing")
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endforeach()
 
 # core must not see Qt: this object library includes a Qt header with core's usage requirements
@@ -46,16 +50,7 @@ add_test(NAME core_has_no_qt
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_qt_probe)
 set_tests_properties(core_has_no_qt PROPERTIES WILL_FAIL TRUE)
 
-# libFuzzer targets (clang, -DSPHEREMORPH_FUZZ=ON; run by scripts/fuzz): every mesh loader entry
-# point through loadMesh(), and the pair / landmark / JSON readers.
+# libFuzzer targets (clang, -DSPHEREMORPH_FUZZ=ON; run by scripts/fuzz).
 if(SPHEREMORPH_FUZZ)
-  foreach(ext off ply obj wrl stl gltf 3ds)
-    add_executable(fuzz_load_${ext} fuzz/fuzz_load.cpp)
-    target_compile_definitions(fuzz_load_${ext} PRIVATE FUZZ_EXT="${ext}")
-    target_link_libraries(fuzz_load_${ext} PRIVATE spheremorph_core)
-    target_link_options(fuzz_load_${ext} PRIVATE -fsanitize=fuzzer)
-  endforeach()
-  add_executable(fuzz_text_readers fuzz/fuzz_text_readers.cpp)
-  target_link_libraries(fuzz_text_readers PRIVATE spheremorph_core)
-  target_link_options(fuzz_text_readers PRIVATE -fsanitize=fuzzer)
+  add_subdirectory(fuzz)
 endif()

@@ -8,3 +8,8 @@ target_include_directories(spheremorph_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spheremorph_ui PUBLIC spheremorph_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 file(GLOB SPHEREMORPH_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag)
 qt_add_resources(spheremorph_ui spheremorph_shaders PREFIX "/" BASE ${PROJECT_SOURCE_DIR} FILES ${SPHEREMORPH_SHADERS})
+# Translations: translations/spheremorph_<lang>.ts compiled into the library as :/i18n/*.qm.
+# `cmake --build build --target update_translations` refreshes the .ts files from the sources.
+file(GLOB SPHEREMORPH_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)
+qt_add_translations(spheremorph_ui TS_FILES ${SPHEREMORPH_TS_FILES} RESOURCE_PREFIX /i18n
+                    LUPDATE_OPTIONS -no-obsolete -locations none)

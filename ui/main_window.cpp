@@ -16,6 +16,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -74,8 +75,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     stageLabel_->setText(stage);
     progress_->setValue(0);
   });
-  connect(controller_, &PipelineController::progressChanged, this,
-          [this](double fraction, const QString&) { progress_->setValue(static_cast<int>(fraction * 1000.0)); });
+  // Every repaint of the window composes it again with the GL view, so the bar moves in whole
+  // percent steps and at most five times a second.
+  connect(controller_, &PipelineController::progressChanged, this, [this](double fraction, const QString&) {
+    const int value = static_cast<int>(fraction * 100.0) * 10;
+    if (value == progress_->value() || (progressClock_.isValid() && progressClock_.elapsed() < 200 && value < 1000)) return;
+    progressClock_.start();
+    progress_->setValue(value);
+  });
   connect(controller_, &PipelineController::busyChanged, this, [this](bool busy) {
     progress_->setVisible(busy);
     cancelButton_->setVisible(busy);

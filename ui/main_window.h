@@ -6,6 +6,7 @@
 #include "ui/scene_builder.h"
 #include "ui/views.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <map>
 #include <optional>
@@ -130,6 +131,7 @@ private:
   std::map<View, QAction*> viewActions_;
   QMenu* recentMenu_ = nullptr;
   QProgressBar* progress_ = nullptr;
+  QElapsedTimer progressClock_;  // throttles progress-bar repaints
   QLabel* stageLabel_ = nullptr;
   QToolButton* cancelButton_ = nullptr;
   MorphBar* morphBar_ = nullptr;

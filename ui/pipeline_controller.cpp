@@ -7,6 +7,12 @@
 #include <QPromise>
 #include <QtConcurrent>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace spheremorph::ui {
 
 namespace {
@@ -25,6 +31,16 @@ public:
 private:
   QPromise<PipelineController::Outcome>& promise_;
 };
+
+// Worker threads run at a lower priority than the GUI thread (Linux: a per-thread nice value,
+// inherited by the solver's own threads), so a stage that keeps every core busy never makes
+// the window wait for the CPU.
+void lowerWorkerPriority() {
+#ifdef __linux__
+  const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+  if (getpriority(PRIO_PROCESS, tid) < 5) setpriority(PRIO_PROCESS, tid, 5);
+#endif
+}
 
 } // namespace
 
@@ -66,6 +82,7 @@ void PipelineController::startNext() {
           [this](int v) { emit progressChanged(v / 1000.0, running_ ? running_->progressText() : QString()); });
   connect(running_, &QFutureWatcher<Outcome>::finished, this, &PipelineController::onFinished);
   QFuture<Outcome> future = QtConcurrent::run([work = std::move(job.work)](QPromise<Outcome>& promise) {
+    lowerWorkerPriority();
     promise.setProgressRange(0, 1000);
     PromiseProgress progress(promise);
     Outcome out;

@@ -1,0 +1,350 @@
+// GUI tests of editing and keeping work, driving the real window on real CGAL samples (cactus,
+// hand): the pair table edits a pair and the feature optimisation reruns and lowers its angular
+// error; undo and redo; dragging a pair's end and Shift-clicks in the feature view; cancelling a
+// running stage keeps the previous result and the window never stalls; exporting PNG and OBJ
+// frames; a saved project reopens to the same morph.
+#include "gui_test_support.h"
+#include "test_support.h"
+
+#include "core/features/feature_map.h"
+#include "ui/frame_exporter.h"
+#include "ui/main_window.h"
+#include "ui/mesh_viewer.h"
+#include "ui/morph_bar.h"
+#include "ui/options_panel.h"
+#include "ui/pair_drag_tool.h"
+#include "ui/pair_panel.h"
+#include "ui/pair_table_model.h"
+#include "ui/pipeline_controller.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QSpinBox>
+#include <QTableView>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolButton>
+#include <QUndoStack>
+#include <cmath>
+#include <ctime>
+
+using namespace spheremorph;
+using spheremorph::test::measure;
+
+namespace {
+
+QString sample(const char* name) { return QString::fromStdString(test::samplePath(name)); }
+
+bool pipelineDone(const ui::MainWindow& w) {
+  return w.controller()->morph() && w.controller()->isCurrent(ui::Stage::Morph) && !w.controller()->isBusy();
+}
+
+constexpr int kPipelineTimeoutMs = 900000;
+
+// CPU time the calling thread has used, in seconds.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The vertex of B whose point on `sphere` lies closest to `angleDeg` degrees from vertex `from`'s.
+int vertexAtAngle(const core::MatX3d& sphere, int from, double angleDeg) {
+  int best = -1;
+  double bestGap = 1e9;
+  for (int v = 0; v < sphere.rows(); ++v) {
+    const double gap = std::abs(core::angleDeg(sphere.row(from).transpose(), sphere.row(v).transpose()) - angleDeg);
+    if (gap < bestGap) bestGap = gap, best = v;
+  }
+  return best;
+}
+
+} // namespace
+
+class GuiEditingTest : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase();
+  void tableShowsPairsWithErrors();
+  void editingAPairRerunsAndLowersItsError();
+  void undoAndRedoThePairEdit();
+  void dragAndShiftClickEditPairsInTheFeatureView();
+  void cancelKeepsResultsAndWindowStaysResponsive();
+  void exportWritesPngAndObjFrames();
+  void savedProjectReopensToTheSameMorph();
+  void optionsAreRememberedInSettings();
+  void cleanupTestCase() { window_.reset(); }
+
+private:
+  std::unique_ptr<ui::MainWindow> window_;
+  QTemporaryDir dir_;
+};
+
+void GuiEditingTest::initTestCase() {
+  QVERIFY(dir_.isValid());
+  window_ = std::make_unique<ui::MainWindow>();
+  window_->setQuiet(true);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  window_->openModels({sample("cactus.off"), sample("hand.off")});
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(*window_), kPipelineTimeoutMs);
+  QVERIFY2(window_->controller()->lastError().isEmpty(), qPrintable(window_->controller()->lastError()));
+  QVERIFY(window_->controller()->featureMap());
+}
+
+void GuiEditingTest::tableShowsPairsWithErrors() {
+  ui::MainWindow& w = *window_;
+  const ui::PairTableModel& model = *w.pairModel();
+  QVERIFY(w.controller()->pairs());
+  QCOMPARE(model.rowCount(), static_cast<int>(w.controller()->pairs()->pairs.size()));
+  QVERIFY(model.rowCount() > 0);
+  QCOMPARE(model.columnCount(), static_cast<int>(ui::PairTableModel::ColumnCount));
+  // The error column is the angle between the pair's points on A's map and on B's feature map.
+  const auto pairs = *w.controller()->pairs();
+  const auto errors = ui::pairErrorsDeg(pairs, w.controller()->sphere(0)->map.sphere, w.controller()->featureMap()->sphere);
+  for (int row = 0; row < model.rowCount(); ++row) {
+    QVERIFY(std::isfinite(model.errorDeg(row)));
+    QCOMPARE(model.errorDeg(row), errors[static_cast<std::size_t>(row)]);
+    QCOMPARE(model.data(model.index(row, ui::PairTableModel::ColumnA), Qt::DisplayRole).toInt(), pairs.pairs[static_cast<std::size_t>(row)].a);
+  }
+  // Selecting a row highlights that pair in the feature view.
+  w.setView(ui::View::Features);
+  w.pairPanel()->table()->selectRow(0);
+  QVERIFY(w.viewer()->hasLayer(QStringLiteral("selected pair")));
+  test::keepImage(w.grab().toImage(), QStringLiteral("editing-window-features.png"));
+}
+
+void GuiEditingTest::editingAPairRerunsAndLowersItsError() {
+  ui::MainWindow& w = *window_;
+  ui::PairTableModel& model = *w.pairModel();
+  const core::FeaturePairs before = *w.controller()->pairs();
+  const auto oldMap = w.controller()->featureMap();
+  // Move pair 1's B end to a vertex 25° away on B's optimised map: a pair the optimisation has
+  // not seen, far apart on the spheres.
+  const int newB = vertexAtAngle(oldMap->sphere, before.pairs[0].b, 25.0);
+  QVERIFY(newB >= 0 && newB != before.pairs[0].b);
+  QSignalSpy started(w.controller(), &ui::PipelineController::stageStarted);
+  QVERIFY(model.setData(model.index(0, ui::PairTableModel::ColumnB), newB, Qt::EditRole));
+  QCOMPARE(w.controller()->pairs()->pairs[0].b, newB);
+  QCOMPARE(w.controller()->pairs()->pairs[0].origin, core::PairOrigin::Manual);
+  QCOMPARE(w.undoStack()->count(), 1);
+  QCOMPARE(w.undoStack()->undoText(), QStringLiteral("Edit pair 1"));
+  // Out-of-range indices are refused without an edit.
+  QVERIFY(!model.setData(model.index(0, ui::PairTableModel::ColumnB), w.controller()->model(1)->mesh.vertexCount(), Qt::EditRole));
+  QCOMPARE(w.undoStack()->count(), 1);
+  // The error before the rerun: the new pair on the maps the merge used so far.
+  const double errorBefore = core::angleDeg(w.controller()->sphere(0)->map.sphere.row(before.pairs[0].a).transpose(),
+                                            oldMap->sphere.row(newB).transpose());
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
+  QVERIFY(w.controller()->featureMap() != oldMap);  // the optimisation reran
+  bool featureStageRan = false;
+  for (const auto& args : started) featureStageRan = featureStageRan || args[0].toString().contains(QStringLiteral("Feature-constrained"));
+  QVERIFY(featureStageRan);
+  const double errorAfter = model.errorDeg(0);
+  qInfo("edited pair: %.2f° before the rerun, %.2f° after", errorBefore, errorAfter);
+  QVERIFY2(errorAfter < errorBefore - 1.0, qPrintable(QStringLiteral("%1 -> %2").arg(errorBefore).arg(errorAfter)));
+  QCOMPARE(w.controller()->featureMap()->flipped, 0);
+}
+
+void GuiEditingTest::undoAndRedoThePairEdit() {
+  ui::MainWindow& w = *window_;
+  const core::FeaturePairs edited = *w.controller()->pairs();
+  QAction* undo = w.findChild<QAction*>(QStringLiteral("actionUndo"));
+  QAction* redo = w.findChild<QAction*>(QStringLiteral("actionRedo"));
+  QVERIFY(undo && redo);
+  QCOMPARE(undo->shortcut(), QKeySequence(QKeySequence::Undo));
+  QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+  undo->trigger();
+  QVERIFY(w.controller()->pairs()->pairs[0].b != edited.pairs[0].b);
+  QCOMPARE(w.pairModel()->pairs(), *w.controller()->pairs());  // the table follows
+  redo->trigger();
+  QCOMPARE(*w.controller()->pairs(), edited);
+  undo->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
+  QVERIFY(undo->isEnabled() == false && redo->isEnabled());
+}
+
+void GuiEditingTest::dragAndShiftClickEditPairsInTheFeatureView() {
+  ui::MainWindow& w = *window_;
+  w.setView(ui::View::Features);
+  ui::MeshViewer* viewer = w.viewer();
+  QTRY_VERIFY(viewer->hasLayer(ui::modelLayerName(1)));
+  const core::FeaturePairs before = *w.controller()->pairs();
+  const int undoIndex = w.undoStack()->index();
+  // Find a visible B end (a front-facing point the ray hits on model B near its vertex).
+  int pair = -1;
+  QPointF from;
+  for (int i = 0; i < static_cast<int>(before.pairs.size()) && pair < 0; ++i)
+    if (const auto at = w.pairTool()->endPosition(i, 1); at && viewer->rect().contains(at->toPoint()))
+      if (const auto hit = viewer->pickSurface(ui::modelLayerName(1), *at); hit && (hit->world - *viewer->surfaceVertex(ui::modelLayerName(1), before.pairs[static_cast<std::size_t>(i)].b)).length() < 0.05f)
+        pair = i, from = *at;
+  QVERIFY2(pair >= 0, "no pair end of B is visible");
+  // Drag it 25 pixels towards the middle of B's half of the view: it follows the vertex under the cursor.
+  const QPointF middleB(viewer->width() * 0.75, viewer->height() * 0.5);
+  const QPointF to = from + 25.0 * (middleB - from) / std::max(1.0, std::hypot(middleB.x() - from.x(), middleB.y() - from.y()));
+  const auto target = viewer->pickSurface(ui::modelLayerName(1), to);
+  QVERIFY2(target, "the drag target is not on model B");
+  QTest::mousePress(viewer, Qt::LeftButton, Qt::NoModifier, from.toPoint());
+  QTest::mouseMove(viewer, ((from + to) / 2).toPoint());
+  QTest::mouseMove(viewer, to.toPoint());
+  QTest::mouseRelease(viewer, Qt::LeftButton, Qt::NoModifier, to.toPoint());
+  const auto pickedAtRelease = viewer->pickSurface(ui::modelLayerName(1), to.toPoint());
+  QVERIFY(pickedAtRelease);
+  QCOMPARE(w.undoStack()->index(), undoIndex + 1);
+  QCOMPARE(w.controller()->pairs()->pairs[static_cast<std::size_t>(pair)].b, pickedAtRelease->vertex);
+  QCOMPARE(w.controller()->pairs()->pairs[static_cast<std::size_t>(pair)].a, before.pairs[static_cast<std::size_t>(pair)].a);
+  QCOMPARE(w.pairModel()->pairs(), *w.controller()->pairs());
+  // Shift-click on A, then on B, adds a manual pair of the vertices under the cursor.
+  const QPoint onA(viewer->width() / 4, viewer->height() / 2), onB(3 * viewer->width() / 4, viewer->height() / 2);
+  const auto hitA = viewer->pickSurface(ui::modelLayerName(0), onA), hitB = viewer->pickSurface(ui::modelLayerName(1), onB);
+  QVERIFY(hitA && hitB);
+  QTest::mouseClick(viewer, Qt::LeftButton, Qt::ShiftModifier, onA);
+  QTest::mouseClick(viewer, Qt::LeftButton, Qt::ShiftModifier, onB);
+  const auto& after = w.controller()->pairs()->pairs;
+  QCOMPARE(after.size(), before.pairs.size() + 1);
+  QCOMPARE(after.back().a, hitA->vertex);
+  QCOMPARE(after.back().b, hitB->vertex);
+  QCOMPARE(after.back().origin, core::PairOrigin::Manual);
+  QCOMPARE(w.undoStack()->index(), undoIndex + 2);
+  // Both edits undo back to the pairs we started with.
+  w.undoStack()->undo();
+  w.undoStack()->undo();
+  QCOMPARE(*w.controller()->pairs(), before);
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
+}
+
+void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
+  ui::MainWindow& w = *window_;
+  const auto morph = w.controller()->morph();
+  const auto featureMap = w.controller()->featureMap();
+  // A new ε reruns the feature optimisation (tens of seconds on this pair).
+  ui::PipelineOptions options = w.controller()->options();
+  const ui::PipelineOptions original = options;
+  options.featureEpsilonDeg = 0.7;
+  QSignalSpy started(w.controller(), &ui::PipelineController::stageStarted);
+  w.controller()->setOptions(options);
+  QTRY_VERIFY(w.controller()->isBusy() && w.controller()->currentStage().contains(QStringLiteral("Feature-constrained")));
+  // While it runs, a 10 ms timer must never wait more than 100 ms: the event loop is free.
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, worst = 0;
+  QTimer tick;
+  tick.setInterval(10);
+  connect(&tick, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    worst = std::max(worst, now - last);
+    last = now;
+  });
+  const double cpuStart = threadCpuSeconds();
+  tick.start();
+  QTest::qWait(3000);
+  tick.stop();
+  qInfo("worst event-loop gap while the feature map runs: %lld ms (GUI thread busy %.0f ms of 3000)", static_cast<long long>(worst),
+        1000.0 * (threadCpuSeconds() - cpuStart));
+  QVERIFY2(worst < 100, qPrintable(QString::number(worst)));
+  QVERIFY(w.controller()->isBusy());  // still running: the measurement saw a running stage
+  // Cancel from the status bar: the stage stops within 0.5 s and the old results stay.
+  QToolButton* cancel = w.findChild<QToolButton*>(QStringLiteral("cancelButton"));
+  QVERIFY(cancel && cancel->isVisible());
+  QSignalSpy cancelled(w.controller(), &ui::PipelineController::stageCancelled);
+  clock.restart();
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!cancelled.isEmpty(), 5000);
+  qInfo("cancel took %lld ms", static_cast<long long>(clock.elapsed()));
+  QVERIFY(clock.elapsed() < 500);
+  QVERIFY(!w.controller()->isBusy());
+  QCOMPARE(w.controller()->morph(), morph);
+  QCOMPARE(w.controller()->featureMap(), featureMap);
+  QVERIFY(w.viewer()->hasLayer(ui::modelLayerName(0)) || !w.viewer()->layerNames().isEmpty());
+  // Back to the original ε: the morph is recomputed for it.
+  w.controller()->setOptions(original);
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
+}
+
+void GuiEditingTest::exportWritesPngAndObjFrames() {
+  ui::MainWindow& w = *window_;
+  ui::ExportRequest request;
+  request.folder = dir_.filePath(QStringLiteral("frames"));
+  request.frames = 10;
+  request.png = true;
+  request.size = QSize(320, 240);
+  request.meshes = true;
+  request.meshFormat = core::FrameFormat::Obj;
+  QSignalSpy finished(&w, &ui::MainWindow::exportFinished);
+  QVERIFY(w.exportMorph(request));
+  QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), 120000);
+  QVERIFY2(finished[0][0].toBool(), qPrintable(finished[0][1].toString()));
+  const QDir out(request.folder);
+  QCOMPARE(out.entryList({QStringLiteral("frame_*.png")}, QDir::Files).size(), 10);
+  QCOMPARE(out.entryList({QStringLiteral("frame_*.obj")}, QDir::Files).size(), 10);
+  QVERIFY(out.entryList({QStringLiteral("*.tmp*"), QStringLiteral(".*")}, QDir::Files | QDir::Hidden).isEmpty());
+  const QImage first(out.filePath(ui::pngFrameName(0))), last(out.filePath(ui::pngFrameName(9)));
+  QCOMPARE(first.size(), QSize(320, 240));
+  const auto s = measure(first, ui::MeshViewer::backgroundColor());
+  QVERIFY2(s.coverage() > 0.03 && s.meanLuma > 40, qPrintable(QString::number(s.coverage())));
+  QVERIFY(test::differingFraction(first, last) > 0.02);  // A at frame 0, B at frame 9
+  test::keepImage(first, QStringLiteral("export-frame-0.png"));
+}
+
+void GuiEditingTest::savedProjectReopensToTheSameMorph() {
+  ui::MainWindow& w = *window_;
+  // A manual edit, so the project holds edited pairs.
+  core::FeaturePairs pairs = *w.controller()->pairs();
+  pairs.pairs.back().enabled = false;
+  w.editPairs(pairs, QStringLiteral("Disable last"));
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
+  w.setView(ui::View::Morph);
+  w.morphBar()->setT(0.25);
+  const QString path = dir_.filePath(QStringLiteral("cactus-hand.smproj"));
+  QVERIFY(w.saveProject(path));
+  QVERIFY(!QFile::exists(path + QStringLiteral(".tmp")));
+
+  ui::MainWindow reopened;
+  reopened.setQuiet(true);
+  reopened.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&reopened));
+  QVERIFY(reopened.openProject(path));
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(reopened), kPipelineTimeoutMs);
+  QCOMPARE(reopened.controller()->model(0)->path, w.controller()->model(0)->path);
+  QCOMPARE(reopened.controller()->model(1)->path, w.controller()->model(1)->path);
+  QVERIFY(reopened.controller()->options() == w.controller()->options());
+  QCOMPARE(*reopened.controller()->pairs(), *w.controller()->pairs());
+  QVERIFY(reopened.controller()->pairsEdited());
+  QCOMPARE(reopened.currentView(), ui::View::Morph);
+  QCOMPARE(reopened.morphBar()->t(), 0.25);
+  const auto& m0 = w.controller()->morph()->merge.merged;
+  const auto& m1 = reopened.controller()->morph()->merge.merged;
+  QCOMPARE(m1.vertexCount(), m0.vertexCount());
+  QCOMPARE(m1.F.rows(), m0.F.rows());
+  const double diffA = (m1.VA - m0.VA).cwiseAbs().maxCoeff(), diffB = (m1.VB - m0.VB).cwiseAbs().maxCoeff();
+  qInfo("reopened morph: max vertex difference %.3g on A, %.3g on B", diffA, diffB);
+  QVERIFY(diffA < 1e-9 && diffB < 1e-9);
+  // A broken project is refused and the open models stay.
+  const QString broken = dir_.filePath(QStringLiteral("broken.smproj"));
+  QFile f(broken);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write("{\"format\": \"spheremorph-project\", \"version\": 1}");
+  f.close();
+  const auto keptA = reopened.controller()->model(0);
+  QVERIFY(!reopened.openProject(broken));
+  QCOMPARE(reopened.controller()->model(0), keptA);
+}
+
+void GuiEditingTest::optionsAreRememberedInSettings() {
+  ui::MainWindow& w = *window_;
+  // The side panel's widgets change the controller's options at once ...
+  w.optionsPanel()->findChild<QSpinBox*>(QStringLiteral("frameCount"))->setValue(17);
+  w.optionsPanel()->findChild<QComboBox*>(QStringLiteral("initialMap"))->setCurrentIndex(1);
+  QCOMPARE(w.controller()->options().frameCount, 17);
+  QCOMPARE(w.controller()->options().initialMap, core::InitialMapMethod::Thermal);
+  w.controller()->cancel();
+  // ... and a new window starts with them.
+  ui::MainWindow fresh;
+  QCOMPARE(fresh.controller()->options().frameCount, 17);
+  QCOMPARE(fresh.controller()->options().initialMap, core::InitialMapMethod::Thermal);
+}
+
+SPHEREMORPH_GUI_TEST_MAIN(GuiEditingTest)
+#include "gui_test_editing.moc"
