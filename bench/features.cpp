@@ -5,7 +5,8 @@
 // step runs per model; the wall time of the whole pipeline is printed too. The two independent
 // sphere maps the map step starts from are not part of the feature pipeline (the plain morph needs
 // them as well) and are timed apart.
-// usage: bench_features [--solver barrier|ipopt|both] [--no-map] [A B ...]  (sample file names, in pairs)
+// usage: bench_features [--solver barrier|ipopt|both] [--no-map] [--stage-steps N] [--mu-end X] [A B ...]
+//        (sample file names, in pairs; --stage-steps / --mu-end set the barrier path's settings)
 #include "core/features/feature_correspondence.h"
 #include "core/io/load_mesh.h"
 #include "core/sphere/certify.h"
@@ -13,6 +14,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
@@ -43,10 +45,13 @@ double cpuOf(F&& f) {
 
 int main(int argc, char** argv) {
   bool map = true;
+  FeatureBarrierSettings barrier;
   std::vector<FeatureMapSolver> solvers{FeatureMapSolver::Barrier};
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--no-map")) map = false;
+    else if (!std::strcmp(argv[i], "--stage-steps") && i + 1 < argc) barrier.newtonPerStage = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--mu-end") && i + 1 < argc) barrier.muEnd = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) {
       const std::string s = argv[++i];
       if (s == "ipopt") solvers = {FeatureMapSolver::Ipopt};
@@ -120,6 +125,7 @@ int main(int argc, char** argv) {
       if (map && sa.status == Status::Ok && sb.status == Status::Ok) {
         FeatureCorrespondenceOptions mo = o;
         mo.map.solver = solver;
+        mo.map.barrier = barrier;
         FeatureMapResult r;
         const Clock c;
         r = computeFeatureCorrespondenceMap(b.F, sa.sphere, sb.sphere, pairs, mo, nullProgress());

@@ -73,21 +73,41 @@ private slots:
     QCOMPARE(fm["flipped"].toInt(), 0);
   }
   void manualPairsFromCsv() {
+    // Manual pairs only (hand -> cactus, 36 degrees apart after the free rotation): with room to
+    // bend (epsilon 15) each pair ends within 0.5 degrees; with epsilon 5 (measured: both solvers
+    // stop at 4.11 degrees) and 0.01 they cannot, and every pair left farther apart is named.
     const std::string dir = test::makeTempDir("morph-pairs");
     {
       QFile f(QString::fromStdString(dir + "/pairs.csv"));
       QVERIFY(f.open(QIODevice::WriteOnly));
       f.write("a_vertex,b_vertex,name\n10,40,one\n500,600,two\n");
     }
-    const QString json = QString::fromStdString(dir + "/report.json");
-    const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("hand.off")),
-                                         QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
-                                         QString::fromStdString(dir + "/frames"), "--features",
-                                         QString::fromStdString(dir + "/pairs.csv"), "--epsilon-deg", "5", "--json", json},
-                                        0);
-    const QJsonObject fm = report["feature_map"].toObject();
-    QCOMPARE(fm["pairs_used"].toInt(), 2);
-    QVERIFY(fm["mean_angle_after_deg"].toDouble() < fm["mean_angle_before_deg"].toDouble());
+    for (const char* eps : {"15", "5", "0.01"}) {
+      const QString json = QString::fromStdString(dir + "/report.json");
+      const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("hand.off")),
+                                           QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
+                                           QString::fromStdString(dir + "/frames"), "--features",
+                                           QString::fromStdString(dir + "/pairs.csv"), "--epsilon-deg", eps, "--json", json},
+                                          0);
+      const QJsonObject fm = report["feature_map"].toObject();
+      QCOMPARE(fm["pairs_used"].toInt(), 2);
+      QCOMPARE(fm["flipped"].toInt(), 0);
+      QVERIFY(fm["max_edge_change_deg"].toDouble() <= QString(eps).toDouble());
+      const QJsonArray unreachable = fm["unreachable_manual_pairs"].toArray();
+      for (const auto& u : unreachable) QVERIFY(u.toObject()["angle_deg"].toDouble() > 0.5);
+      if (QString(eps) == "15") {
+        QVERIFY2(unreachable.isEmpty(), qPrintable(fm["message"].toString()));
+        QVERIFY2(fm["max_angle_after_deg"].toDouble() <= 0.5, qPrintable(fm["message"].toString()));
+      } else {
+        // Pairs not listed are within 0.5 degrees: the largest angle is a listed one, or within 0.5.
+        double listedMax = 0;
+        for (const auto& u : unreachable) listedMax = std::max(listedMax, u.toObject()["angle_deg"].toDouble());
+        QVERIFY(fm["max_angle_after_deg"].toDouble() <= 0.5 || fm["max_angle_after_deg"].toDouble() == listedMax);
+        QVERIFY(!unreachable.isEmpty());
+        qInfo("epsilon %s: %d of 2 pairs reported unreachable, max %.3f deg", eps, int(unreachable.size()),
+              fm["max_angle_after_deg"].toDouble());
+      }
+    }
   }
   void badPairsFileIsBadInput() {
     const std::string dir = test::makeTempDir("morph-badpairs");
