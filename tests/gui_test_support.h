@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QColor>
 #include <QImage>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QtTest>
 #include <cmath>
@@ -89,6 +90,7 @@ inline void keepImage(const QImage& image, const QString& name) {
     QStandardPaths::setTestModeEnabled(true);                        \
     QCoreApplication::setOrganizationName(QStringLiteral("SpheremorphTest")); \
     QCoreApplication::setApplicationName(QStringLiteral(#TestClass)); \
+    QSettings().clear(); /* every run starts from the defaults */      \
     TestClass test;                                                  \
     return QTest::qExec(&test, argc, argv);                          \
   }

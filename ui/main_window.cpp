@@ -375,7 +375,7 @@ void MainWindow::onModelChanged(int slot) {
   pendingLoad_[slot].clear();
   if (model) {
     const QString name = QFileInfo(model->path).fileName();
-    statusBar()->showMessage(model->report.genus0 ? tr("%1 loaded.").arg(name)
+    statusBar()->showMessage(morphable(model->report) ? tr("%1 loaded.").arg(name)
                                                   : tr("%1 loaded, but it cannot be morphed yet: %2")
                                                         .arg(name, QString::fromStdString(core::morphabilityProblem(model->report))));
   }

@@ -86,7 +86,7 @@ void MainWindow::refreshPairs() {
     errors = pairErrorsDeg(pairs, sa->map.sphere, *mapB);
   pairModel_->setPairs(pairs, std::move(errors), a ? a->mesh.vertexCount() : 0, b ? b->mesh.vertexCount() : 0);
   pairTool_->setPairs(pairs);
-  pairPanel_->setEditable(a && b && a->report.genus0 && b->report.genus0);
+  pairPanel_->setEditable(a && b && morphable(a->report) && morphable(b->report));
   pairPanel_->selectRow(selectedPair_);
 }
 

@@ -35,7 +35,7 @@ QString reportHtml(const ModelState& s) {
           QStringLiteral("<br>");
   html += ModelPanel::tr("closed: %1, manifold: %2, oriented: %3").arg(yesNo(r.closed), yesNo(r.manifold), yesNo(r.consistentlyOriented)) +
           QStringLiteral("<br>");
-  if (r.genus0)
+  if (morphable(r))
     html += QStringLiteral("<span style='color:#2a8a2a'><b>%1</b></span>").arg(ModelPanel::tr("Ready: a closed genus-0 surface."));
   else
     html += QStringLiteral("<span style='color:#c03030'><b>%1</b></span>")

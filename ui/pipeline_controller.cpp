@@ -44,8 +44,10 @@ void lowerWorkerPriority() {
 
 } // namespace
 
+bool morphable(const core::ValidationReport& r) { return core::morphabilityProblem(r).empty(); }
+
 bool repairMayHelp(const core::ValidationReport& r) {
-  if (r.genus0 || r.invalidCoordinates > 0 || r.faces == 0) return false;
+  if (morphable(r) || r.invalidCoordinates > 0 || r.faces == 0) return false;
   const bool closedManifoldOneComponent = r.closed && r.manifold && r.components == 1 && r.consistentlyOriented;
   // A closed, manifold, oriented single surface with handles stays a torus whatever we do.
   if (closedManifoldOneComponent && r.genus > 0) return false;

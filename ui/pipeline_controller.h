@@ -34,6 +34,8 @@ struct ModelState {
 // duplicates, degenerate faces, several components); false when only a different model helps
 // (genus > 0 of a closed surface, invalid numbers).
 bool repairMayHelp(const core::ValidationReport& report);
+// True when the pipeline can take this model: closed, genus 0 and facing outwards (the CLI's test).
+bool morphable(const core::ValidationReport& report);
 
 // Runs stages one at a time in a worker thread and keeps their results.
 class PipelineController : public QObject {

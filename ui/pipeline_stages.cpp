@@ -70,7 +70,7 @@ void PipelineController::setOptions(const PipelineOptions& options) {
   if (old.featureEpsilonDeg != options.featureEpsilonDeg) invalidate({Stage::FeatureMap, Stage::Merge, Stage::Morph});
 }
 
-bool PipelineController::ready(int slot) const { return models_[slot] && models_[slot]->report.genus0; }
+bool PipelineController::ready(int slot) const { return models_[slot] && morphable(models_[slot]->report); }
 
 void PipelineController::schedule() {
   if (!autoRun_ || paused_ || running_ || !queue_.empty()) return;
