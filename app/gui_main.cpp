@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     return app.exec();
   }
   window.show();
-  if (!options.view.isEmpty()) window.setView(*spheremorph::ui::viewFromKey(options.view));
+  if (!options.views.isEmpty()) window.setView(*spheremorph::ui::viewFromKey(options.views.front()));
   window.openModels(options.models);
   return app.exec();
 }

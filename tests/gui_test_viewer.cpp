@@ -270,7 +270,15 @@ void GuiViewerTest::commandLineOptions() {
                                QStringLiteral("640x480"), QStringLiteral("a.off"), QStringLiteral("b.off")},
                               o, error, help));
   QCOMPARE(o.screenshot, QStringLiteral("x.png"));
-  QCOMPARE(o.view, QStringLiteral("side"));
+  QCOMPARE(o.views, QStringList{QStringLiteral("side")});
+  // Several views in one run need %v in the file name.
+  ui::GuiOptions several;
+  QVERIFY(ui::parseGuiOptions({QStringLiteral("spheremorph"), QStringLiteral("--screenshot"), QStringLiteral("s/%v.png"), QStringLiteral("--view"),
+                               QStringLiteral("side,a"), QStringLiteral("a.off")}, several, error, help));
+  QCOMPARE(several.views, (QStringList{QStringLiteral("side"), QStringLiteral("a")}));
+  QVERIFY(!ui::parseGuiOptions({QStringLiteral("spheremorph"), QStringLiteral("--screenshot"), QStringLiteral("s.png"), QStringLiteral("--view"),
+                                QStringLiteral("side,a"), QStringLiteral("a.off")}, several, error, help));
+  QVERIFY(error.contains(QStringLiteral("%v")));
   QCOMPARE(o.t, 0.25);
   QCOMPARE(o.size, QSize(640, 480));
   ui::GuiOptions bad;
@@ -285,8 +293,8 @@ void GuiViewerTest::screenshotRunnerWritesPng() {
   QTemporaryDir dir;
   ui::GuiOptions o;
   o.models = {sample("cow.off"), sample("camel.off")};
-  o.screenshot = dir.filePath(QStringLiteral("shot.png"));
-  o.view = QStringLiteral("side");
+  o.screenshot = dir.filePath(QStringLiteral("shot-%v.png"));
+  o.views = {QStringLiteral("side"), QStringLiteral("a")};
   o.size = QSize(640, 360);
   ui::MainWindow w;
   ui::ScreenshotRunner runner(w, o);
@@ -295,11 +303,13 @@ void GuiViewerTest::screenshotRunnerWritesPng() {
   runner.start();
   QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
   QCOMPARE(done.at(0).at(0).toInt(), 0);
-  QImage img(o.screenshot);
+  QImage img(dir.filePath(QStringLiteral("shot-side.png"))), onlyA(dir.filePath(QStringLiteral("shot-a.png")));
   QCOMPARE(img.size(), QSize(640, 360));
+  QCOMPARE(onlyA.size(), QSize(640, 360));
   test::keepImage(img, QStringLiteral("screenshot-side.png"));
   const auto s = measure(img, ui::MeshViewer::backgroundColor());
   QVERIFY(s.coverage() > 0.05 && s.meanLuma > 70);
+  QVERIFY(test::differingFraction(img, onlyA) > 0.02);  // two views, two different pictures
 
   // A model that fails to load gives exit code 2.
   ui::GuiOptions missing = o;

@@ -7,14 +7,6 @@
         <translation>Spheremorph: μεταμόρφωση δύο πλεγμάτων γένους 0 βάσει χαρακτηριστικών.</translation>
     </message>
     <message>
-        <source>Render one view to a PNG file and exit.</source>
-        <translation>Απόδοση μίας όψης σε αρχείο PNG και έξοδος.</translation>
-    </message>
-    <message>
-        <source>View to show: %1.</source>
-        <translation>Όψη προς εμφάνιση: %1.</translation>
-    </message>
-    <message>
         <source>Morph parameter in [0, 1] for the morph view.</source>
         <translation>Παράμετρος μεταμόρφωσης στο [0, 1] για την όψη μεταμόρφωσης.</translation>
     </message>
@@ -53,6 +45,18 @@
     <message>
         <source>--screenshot needs at least one model</source>
         <translation>το --screenshot θέλει τουλάχιστον ένα μοντέλο</translation>
+    </message>
+    <message>
+        <source>Render the view to a PNG file and exit (%v in FILE: the view's name).</source>
+        <translation>Απόδοση της όψης σε αρχείο PNG και έξοδος (%v στο FILE: το όνομα της όψης).</translation>
+    </message>
+    <message>
+        <source>View to show: %1 (several, comma-separated, with --screenshot FILE containing %v).</source>
+        <translation>Όψη προς εμφάνιση: %1 (πολλές, χωρισμένες με κόμμα, με --screenshot FILE που περιέχει %v).</translation>
+    </message>
+    <message>
+        <source>several views need --screenshot FILE with %v in it (e.g. shots/%v.png)</source>
+        <translation>πολλές όψεις θέλουν --screenshot FILE με %v μέσα (π.χ. shots/%v.png)</translation>
     </message>
 </context>
 <context>

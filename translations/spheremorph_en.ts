@@ -8,14 +8,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Render one view to a PNG file and exit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>View to show: %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Morph parameter in [0, 1] for the morph view.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -53,6 +45,18 @@
     </message>
     <message>
         <source>--screenshot needs at least one model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Render the view to a PNG file and exit (%v in FILE: the view&apos;s name).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>View to show: %1 (several, comma-separated, with --screenshot FILE containing %v).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>several views need --screenshot FILE with %v in it (e.g. shots/%v.png)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

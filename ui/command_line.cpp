@@ -13,10 +13,12 @@ bool parseGuiOptions(const QStringList& arguments, GuiOptions& options, QString&
   parser.setApplicationDescription(QCoreApplication::translate("CommandLine", "Spheremorph: feature-based morphing of two genus-0 meshes."));
   const QCommandLineOption help = parser.addHelpOption();
   const QCommandLineOption version = parser.addVersionOption();
-  const QCommandLineOption shot(QStringLiteral("screenshot"), QCoreApplication::translate("CommandLine", "Render one view to a PNG file and exit."),
+  const QCommandLineOption shot(QStringLiteral("screenshot"),
+                                QCoreApplication::translate("CommandLine", "Render the view to a PNG file and exit (%v in FILE: the view's name)."),
                                 QStringLiteral("FILE"));
   const QCommandLineOption view(QStringLiteral("view"),
-                                QCoreApplication::translate("CommandLine", "View to show: %1.").arg(viewKeys().join(QStringLiteral(", "))),
+                                QCoreApplication::translate("CommandLine", "View to show: %1 (several, comma-separated, with --screenshot FILE containing %v).")
+                                    .arg(viewKeys().join(QStringLiteral(", "))),
                                 QStringLiteral("NAME"));
   const QCommandLineOption t(QStringLiteral("t"), QCoreApplication::translate("CommandLine", "Morph parameter in [0, 1] for the morph view."),
                              QStringLiteral("T"), QStringLiteral("0.5"));
@@ -45,9 +47,14 @@ bool parseGuiOptions(const QStringList& arguments, GuiOptions& options, QString&
     return false;
   }
   options.screenshot = parser.value(shot);
-  options.view = parser.value(view);
-  if (!options.view.isEmpty() && !viewFromKey(options.view)) {
-    error = QCoreApplication::translate("CommandLine", "unknown view '%1'; choose one of %2").arg(options.view, viewKeys().join(QStringLiteral(", ")));
+  options.views = parser.value(view).split(QLatin1Char(','), Qt::SkipEmptyParts);
+  for (const QString& key : options.views)
+    if (!viewFromKey(key)) {
+      error = QCoreApplication::translate("CommandLine", "unknown view '%1'; choose one of %2").arg(key, viewKeys().join(QStringLiteral(", ")));
+      return false;
+    }
+  if (options.views.size() > 1 && !options.screenshot.contains(QStringLiteral("%v"))) {
+    error = QCoreApplication::translate("CommandLine", "several views need --screenshot FILE with %v in it (e.g. shots/%v.png)");
     return false;
   }
   bool ok = false;

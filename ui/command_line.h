@@ -9,8 +9,9 @@ namespace spheremorph::ui {
 // What the command line asked for.
 struct GuiOptions {
   QStringList models;        // up to two mesh files: A, then B
-  QString screenshot;        // render one view to this PNG and exit
-  QString view;              // view key (see viewKeys()); empty: the default view
+  QString screenshot;        // render to this PNG and exit; "%v" in it stands for the view key
+  QStringList views;         // view keys (see viewKeys()); empty: the default view. Several
+                             // (--view a,b,...) need "%v" in the screenshot path: one pipeline run, one PNG each
   double t = 0.5;            // morph parameter for the morph view
   QSize size{1024, 768};     // viewer size for screenshots
   QString language;          // "en", "el" or "" (system / settings)

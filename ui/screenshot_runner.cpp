@@ -28,11 +28,14 @@ ScreenshotRunner::ScreenshotRunner(MainWindow& window, GuiOptions options, QObje
 void ScreenshotRunner::start() {
   window_.setQuiet(true);
   window_.viewer()->setFixedSize(options_.size);
-  const auto view = options_.view.isEmpty() ? std::nullopt : viewFromKey(options_.view);
   // The model views need no pipeline stage; every other view waits for the stages it shows.
-  const bool modelsOnly = !view || *view == View::ModelA || *view == View::ModelB || *view == View::SideBySide;
-  window_.controller()->setAutoRun(!modelsOnly);
-  if (view) window_.setView(*view);
+  bool modelsOnly = true;
+  for (const QString& key : options_.views) {
+    const View v = *viewFromKey(key);
+    modelsOnly = modelsOnly && (v == View::ModelA || v == View::ModelB || v == View::SideBySide);
+  }
+  window_.controller()->setAutoRun(!modelsOnly || options_.views.isEmpty());
+  if (!options_.views.isEmpty()) window_.setView(*viewFromKey(options_.views.front()));
   window_.openModels(options_.models);
 }
 
@@ -43,25 +46,29 @@ void ScreenshotRunner::onIdle() {
     emit finished(2, failure_);
     return;
   }
-  if (!options_.view.isEmpty()) window_.setView(*viewFromKey(options_.view));
   window_.viewer()->setMorphT(static_cast<float>(options_.t));
-  if (!window_.controller()->lastError().isEmpty() && window_.viewer()->layerNames().isEmpty()) {
-    emit finished(3, window_.controller()->lastError());
-    return;
-  }
-  if (window_.viewer()->layerNames().isEmpty()) {
-    emit finished(3, tr("the view '%1' has nothing to show for these models").arg(viewKey(window_.currentView())));
-    return;
-  }
   if (!window_.viewer()->glError().isEmpty()) {
     emit finished(3, window_.viewer()->glError());
     return;
   }
-  if (!window_.saveScreenshot(options_.screenshot)) {
-    emit finished(3, tr("could not write %1").arg(options_.screenshot));
-    return;
+  const QStringList keys = options_.views.isEmpty() ? QStringList{viewKey(window_.currentView())} : options_.views;
+  QStringList written;
+  for (const QString& key : keys) {
+    window_.setView(*viewFromKey(key));
+    if (window_.viewer()->layerNames().isEmpty()) {
+      const QString error = window_.controller()->lastError();
+      emit finished(3, !error.isEmpty() ? error : tr("the view '%1' has nothing to show for these models").arg(key));
+      return;
+    }
+    QString path = options_.screenshot;
+    path.replace(QStringLiteral("%v"), key);
+    if (!window_.saveScreenshot(path)) {
+      emit finished(3, tr("could not write %1").arg(path));
+      return;
+    }
+    written << QFileInfo(path).absoluteFilePath();
   }
-  emit finished(0, tr("wrote %1").arg(QFileInfo(options_.screenshot).absoluteFilePath()));
+  emit finished(0, tr("wrote %1").arg(written.join(QStringLiteral(", "))));
 }
 
 } // namespace spheremorph::ui
