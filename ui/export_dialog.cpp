@@ -21,6 +21,8 @@ ExportDialog::ExportDialog(const ExportRequest& initial, QWidget* parent) : QDia
     if (!dir.isEmpty()) folder_->setText(dir);
   });
   frames_ = new QSpinBox(this);
+  folder_->setObjectName(QStringLiteral("exportFolder"));
+  frames_->setObjectName(QStringLiteral("exportFrames"));
   frames_->setRange(2, 10000);
   frames_->setValue(initial.frames);
   png_ = new QCheckBox(tr("Rendered images (PNG)"), this);
@@ -40,6 +42,9 @@ ExportDialog::ExportDialog(const ExportRequest& initial, QWidget* parent) : QDia
   meshes_->setCurrentIndex(!initial.meshes ? 0 : initial.meshFormat == core::FrameFormat::Obj ? 1 : 2);
   gltf_ = new QCheckBox(tr("glTF morph file (morph.glb)"), this);
   gltf_->setChecked(initial.gltf);
+  png_->setObjectName(QStringLiteral("exportPng"));
+  meshes_->setObjectName(QStringLiteral("exportMeshes"));
+  gltf_->setObjectName(QStringLiteral("exportGltf"));
 
   auto* folderRow = new QHBoxLayout;
   folderRow->addWidget(folder_, 1);

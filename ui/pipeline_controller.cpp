@@ -3,9 +3,11 @@
 #include "core/common/status.h"
 #include "core/io/load_mesh.h"
 
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QPromise>
 #include <QtConcurrent>
+#include <atomic>
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -18,18 +20,30 @@ namespace spheremorph::ui {
 namespace {
 
 // Adapts core's Progress to the worker's QPromise: reports become progress value and text,
-// cancellation is the future's cancel flag.
+// cancellation is the future's cancel flag. Solvers may report from several threads thousands
+// of times a second; each forward takes the future's mutex, which the GUI thread needs too, so
+// at most one report per 20 ms gets through (lock-free), and the last one (1.0) always does.
 class PromiseProgress : public core::Progress {
 public:
   explicit PromiseProgress(QPromise<PipelineController::Outcome>& promise) : promise_(promise) {}
   void report(double fraction, std::string_view stage) override {
     const int value = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000.0);
+    const qint64 now = clock_.nsecsElapsed();
+    qint64 last = last_.load(std::memory_order_relaxed);
+    if (value < 1000 && now - last < 20'000'000) return;
+    if (!last_.compare_exchange_strong(last, now)) return;  // another thread forwards this one
     promise_.setProgressValueAndText(value, QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size())));
   }
   [[nodiscard]] bool cancelled() const override { return promise_.isCanceled(); }
 
 private:
   QPromise<PipelineController::Outcome>& promise_;
+  QElapsedTimer clock_ = [] {
+    QElapsedTimer t;
+    t.start();
+    return t;
+  }();
+  std::atomic<qint64> last_{-20'000'000};
 };
 
 // Worker threads run at a lower priority than the GUI thread (Linux: a per-thread nice value,

@@ -189,7 +189,10 @@ bool buildScene(MeshViewer& viewer, View view, const SceneInputs& in) {
   case View::SphereOverlay: {
     // A's map as a light surface, A's edges (orange) and B's edges (blue) just above it. B's map
     // is the one the merge used: the feature-constrained one when it exists.
-    SurfaceData s = surfaceFromMesh(core::Mesh{in.spheres[0]->map.sphere, in.models[0]->mesh.F}, QColor(235, 235, 235));
+    core::Mesh sphereA;
+    sphereA.V = in.spheres[0]->map.sphere;
+    sphereA.F = in.models[0]->mesh.F;
+    SurfaceData s = surfaceFromMesh(sphereA, QColor(235, 235, 235));
     s.normals.assign(s.positions.begin(), s.positions.end());
     viewer.setSurface(QStringLiteral("sphere A"), std::move(s));
     const bool useFeature = in.featureMap && in.featureMap->sphere.rows() == in.models[1]->mesh.vertexCount() && in.morph &&
