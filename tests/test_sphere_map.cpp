@@ -176,7 +176,7 @@ private slots:
 
   void cancelStopsPromptly() {
     // Tailored: during the start or the sweeps of a large mesh. Ipopt: inside its iterations on
-    // hand (whose start takes milliseconds), through the intermediate callback.
+    // hand (whose start takes milliseconds), through its evaluation callbacks.
     for (SphereSolver solver : {SphereSolver::Tailored, SphereSolver::Ipopt}) {
       const Mesh m = test::loadSample(solver == SphereSolver::Ipopt ? "hand.off" : "armadillo.off");
       FlagProgress progress;
@@ -194,14 +194,9 @@ private slots:
       QCOMPARE(r.status, Status::Cancelled);
       const double lag = std::chrono::duration<double>(returnedAt - cancelledAt).count();
       qInfo("%s: returned %.3f s after cancel", sphereSolverName(solver), lag);
-      if (solver == SphereSolver::Tailored) {
-        QVERIFY2(lag < 0.5, std::to_string(lag).c_str());
-      } else {
-        // Known limitation (issue 7 stays open for it): Ipopt honours a cancel only in its
-        // intermediate callback, between iterations, and one iteration plus its set-up can take
-        // longer than 0.5 s on a loaded machine. What is asserted here is that it does stop.
-        QVERIFY2(lag < 5.0, std::to_string(lag).c_str());
-      }
+      // Ipopt: every evaluation callback polls and throws on cancel, which Ipopt's catch-all turns
+      // into an immediate return, so the wait is at most one linear solve.
+      QVERIFY2(lag < 0.5, std::to_string(lag).c_str());
     }
   }
 

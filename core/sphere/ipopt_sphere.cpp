@@ -35,24 +35,27 @@ inline void cross(const Number* a, const Number* b, Number* out) {
 
 inline Number dot(const Number* a, const Number* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Both formulations: variables x (3#V), #V sphere equalities, #F orientation inequalities, and
-// (Brechbühler) #F-1 area equalities. The thesis formulation has exact Hessians.
+// Thrown from a callback when the user cancels: Ipopt's catch-all ends the solve at once, so a
+// cancel lands within one linear solve instead of at the next iteration boundary.
+struct Cancelled {};
+
+// Variables x (3#V), #V sphere equalities, #F orientation inequalities; exact Hessians.
 class SphereNlp : public Ipopt::TNLP {
 public:
-  SphereNlp(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, bool brechbuhler, Progress& progress)
-      : X0_(X0), F_(F), P_(P), eps_(eps), brech_(brechbuhler), progress_(progress) {
+  SphereNlp(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, Progress& progress)
+      : X0_(X0), F_(F), P_(P), eps_(eps), progress_(progress) {
     nV_ = static_cast<int>(X0.rows());
     nF_ = static_cast<int>(F.rows());
-    if (!brech_) buildHessianStructure();
+    buildHessianStructure();
   }
 
   IpoptSphereResult result;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = 3 * nV_;
-    m = nV_ + nF_ + (brech_ ? nF_ - 1 : 0);
-    nnz_jac = 3 * nV_ + 9 * nF_ + (brech_ ? 9 * (nF_ - 1) : 0);
-    nnz_h = brech_ ? 0 : static_cast<Index>(3 * nV_ + 6 * edgeBase_.size());
+    m = nV_ + nF_;
+    nnz_jac = 3 * nV_ + 9 * nF_;
+    nnz_h = static_cast<Index>(3 * nV_ + 6 * edgeBase_.size());
     style = C_STYLE;
     return true;
   }
@@ -67,8 +70,6 @@ public:
       gl[nV_ + f] = eps_[f];
       gu[nV_ + f] = 2e19;
     }
-    if (brech_)
-      for (int f = 0; f + 1 < nF_; ++f) gl[nV_ + nF_ + f] = gu[nV_ + nF_ + f] = 4.0 * M_PI / nF_;
     return true;
   }
 
@@ -81,50 +82,33 @@ public:
   }
 
   bool eval_f(Index, const Number* x, bool, Number& obj) override {
+    poll();
     obj = 0;
-    if (!brech_) {
-      for (int v = 0; v < nV_; ++v) obj -= P_(v, 0) * x[3 * v] + P_(v, 1) * x[3 * v + 1] + P_(v, 2) * x[3 * v + 2];
-    } else {
-      for (int f = 0; f < nF_; ++f)
-        for (int k = 0; k < 3; ++k) obj -= dot(x + 3 * F_(f, k), x + 3 * F_(f, (k + 1) % 3));
-    }
+    for (int v = 0; v < nV_; ++v) obj -= P_(v, 0) * x[3 * v] + P_(v, 1) * x[3 * v + 1] + P_(v, 2) * x[3 * v + 2];
     return true;
   }
 
-  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
-    if (!brech_) {
-      for (int v = 0; v < nV_; ++v)
-        for (int k = 0; k < 3; ++k) g[3 * v + k] = -P_(v, k);
-    } else {
-      for (Index i = 0; i < n; ++i) g[i] = 0;
-      for (int f = 0; f < nF_; ++f)
-        for (int k = 0; k < 3; ++k) {
-          const int a = F_(f, k), b = F_(f, (k + 1) % 3);
-          for (int d = 0; d < 3; ++d) {
-            g[3 * a + d] -= x[3 * b + d];
-            g[3 * b + d] -= x[3 * a + d];
-          }
-        }
-    }
+  bool eval_grad_f(Index, const Number*, bool, Number* g) override {
+    poll();
+    for (int v = 0; v < nV_; ++v)
+      for (int k = 0; k < 3; ++k) g[3 * v + k] = -P_(v, k);
     return true;
   }
 
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    poll();
     for (int v = 0; v < nV_; ++v) g[v] = dot(x + 3 * v, x + 3 * v);
     for (int f = 0; f < nF_; ++f) {
       const Number *a = x + 3 * F_(f, 0), *b = x + 3 * F_(f, 1), *c = x + 3 * F_(f, 2);
       Number bc[3];
       cross(b, c, bc);
       g[nV_ + f] = dot(a, bc);
-      if (brech_ && f + 1 < nF_) {
-        const Number D = 1 + dot(a, b) + dot(b, c) + dot(c, a);
-        g[nV_ + nF_ + f] = 2 * std::atan2(g[nV_ + f], D);
-      }
     }
     return true;
   }
 
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol, Number* values) override {
+    poll();
     Index at = 0;
     if (!values) {
       for (int v = 0; v < nV_; ++v)
@@ -132,14 +116,12 @@ public:
           iRow[at] = v;
           jCol[at] = 3 * v + k;
         }
-      const int rowsets = brech_ ? 2 : 1;
-      for (int set = 0; set < rowsets; ++set)
-        for (int f = 0; f < nF_ - set; ++f)
-          for (int j = 0; j < 3; ++j)
-            for (int k = 0; k < 3; ++k, ++at) {
-              iRow[at] = nV_ + set * nF_ + f;
-              jCol[at] = 3 * F_(f, j) + k;
-            }
+      for (int f = 0; f < nF_; ++f)
+        for (int j = 0; j < 3; ++j)
+          for (int k = 0; k < 3; ++k, ++at) {
+            iRow[at] = nV_ + f;
+            jCol[at] = 3 * F_(f, j) + k;
+          }
       return true;
     }
     for (int v = 0; v < nV_; ++v)
@@ -152,30 +134,12 @@ public:
         for (int k = 0; k < 3; ++k) values[at++] = d[k];
       }
     }
-    if (brech_) {
-      for (int f = 0; f + 1 < nF_; ++f) {
-        const Number* p[3] = {x + 3 * F_(f, 0), x + 3 * F_(f, 1), x + 3 * F_(f, 2)};
-        Number bc[3];
-        cross(p[1], p[2], bc);
-        const Number N = dot(p[0], bc);
-        const Number D = 1 + dot(p[0], p[1]) + dot(p[1], p[2]) + dot(p[2], p[0]);
-        const Number s = 2 / (N * N + D * D);
-        for (int j = 0; j < 3; ++j) {
-          Number dN[3];
-          cross(p[(j + 1) % 3], p[(j + 2) % 3], dN);
-          for (int k = 0; k < 3; ++k) {
-            const Number dD = p[(j + 1) % 3][k] + p[(j + 2) % 3][k];
-            values[at++] = s * (D * dN[k] - N * dD);
-          }
-        }
-      }
-    }
     return true;
   }
 
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
               Index* iRow, Index* jCol, Number* values) override {
-    if (brech_) return false;
+    poll();
     (void)obj_factor;  // the objective is linear
     const Index nDiag = 3 * nV_;
     if (!values) {
@@ -222,11 +186,8 @@ public:
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number, Number,
                              Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result.iterations = iter;
-    progress_.report(std::min(0.99, iter / 200.0), brech_ ? "Brechbühler optimisation (Ipopt)" : "optimising the map (Ipopt)");
-    if (progress_.cancelled()) {
-      result.cancelled = true;
-      return false;
-    }
+    progress_.report(std::min(0.99, iter / 200.0), "optimising the map (Ipopt)");
+    poll();
     return true;
   }
 
@@ -237,19 +198,18 @@ public:
     for (int v = 0; v < nV_; ++v)
       for (int k = 0; k < 3; ++k) result.X(v, k) = x[3 * v + k];
     result.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-    switch (status) {
-    case Ipopt::SUCCESS: result.message = "converged"; break;
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: result.message = "converged to an acceptable point"; break;
-    case Ipopt::MAXITER_EXCEEDED: result.message = "iteration limit reached before convergence"; break;
-    case Ipopt::USER_REQUESTED_STOP: result.message = "cancelled"; break;
-    case Ipopt::LOCAL_INFEASIBILITY: result.message = "converged to a point of local infeasibility"; break;
-    default: result.message = "stopped without convergence (status " + std::to_string(static_cast<int>(status)) + ")";
-    }
+    result.message = ipoptStatusText(static_cast<int>(status));
   }
 
 private:
   static std::uint64_t key(int hi, int lo) { return (static_cast<std::uint64_t>(hi) << 32) | static_cast<std::uint32_t>(lo); }
   static int slot(int i, int k) { return i * 2 + (k > i ? k - 1 : k); }
+  void poll() {
+    if (progress_.cancelled()) {
+      result.cancelled = true;
+      throw Cancelled{};
+    }
+  }
 
   void buildHessianStructure() {
     int next = 3 * nV_;
@@ -265,22 +225,36 @@ private:
   const MatX3i& F_;
   const MatX3d& P_;
   const Eigen::VectorXd& eps_;
-  bool brech_;
   Progress& progress_;
   int nV_ = 0, nF_ = 0;
   std::unordered_map<std::uint64_t, int> edgeBase_;
 };
 
-IpoptSphereResult runIpopt(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, int maxIterations,
-                           bool brechbuhler, Progress& progress) {
-  Ipopt::SmartPtr<SphereNlp> nlp = new SphereNlp(X0, F, P, eps, brechbuhler, progress);
+} // namespace
+
+std::string ipoptStatusText(int solverReturn) {
+  switch (static_cast<Ipopt::SolverReturn>(solverReturn)) {
+  case Ipopt::SUCCESS: return "converged";
+  case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "converged to an acceptable point";
+  case Ipopt::MAXITER_EXCEEDED: return "iteration limit reached before convergence";
+  case Ipopt::CPUTIME_EXCEEDED: return "CPU time limit reached before convergence";
+  case Ipopt::USER_REQUESTED_STOP: return "cancelled";
+  case Ipopt::LOCAL_INFEASIBILITY: return "converged to a point of local infeasibility";
+  case Ipopt::RESTORATION_FAILURE: return "the restoration phase failed";
+  default: return "stopped without convergence (status " + std::to_string(solverReturn) + ")";
+  }
+}
+
+IpoptSphereResult ipoptThesisMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, int maxIterations,
+                                 Progress& progress) {
+  Ipopt::SmartPtr<SphereNlp> nlp = new SphereNlp(X0, F, P, eps, progress);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("max_iter", maxIterations);
   app->Options()->SetNumericValue("tol", 1e-8);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetStringValue("hessian_approximation", brechbuhler ? "limited-memory" : "exact");
+  app->Options()->SetStringValue("hessian_approximation", "exact");
   IpoptSphereResult out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.X = X0;
@@ -289,6 +263,12 @@ IpoptSphereResult runIpopt(const MatX3d& X0, const MatX3i& F, const MatX3d& P, c
   }
   app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   out = nlp->result;
+  if (out.cancelled) {
+    out.X = X0;
+    out.converged = false;
+    out.message = "cancelled";
+    return out;
+  }
   if (out.X.rows() != X0.rows()) {
     out.X = X0;
     out.converged = false;
@@ -296,18 +276,6 @@ IpoptSphereResult runIpopt(const MatX3d& X0, const MatX3i& F, const MatX3d& P, c
   normaliseRows(out.X);
   out.objective = sphereObjective(out.X, P);
   return out;
-}
-
-} // namespace
-
-IpoptSphereResult ipoptThesisMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps, int maxIterations,
-                                 Progress& progress) {
-  return runIpopt(X0, F, P, eps, maxIterations, false, progress);
-}
-
-IpoptSphereResult ipoptBrechbuhlerMap(const MatX3d& X0, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& eps,
-                                      int maxIterations, Progress& progress) {
-  return runIpopt(X0, F, P, eps, maxIterations, true, progress);
 }
 
 } // namespace spheremorph::core

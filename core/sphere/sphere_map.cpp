@@ -69,6 +69,7 @@ std::string cacheSalt(const SphereMapOptions& o) {
   os.precision(17);
   os << "spheremap-v1|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
      << o.maxIterations << '|' << o.initIterations << '|' << o.areaMargin;
+  if (o.solver == SphereSolver::Brechbuhler) os << '|' << o.brechbuhlerAreaTolerance;
   return os.str();
 }
 
@@ -194,9 +195,13 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   }
   case SphereSolver::Ipopt:
   case SphereSolver::Brechbuhler: {
+    BrechbuhlerSettings bs;
+    bs.epsilon = r.epsilon;  // uniform: the faces are to have equal areas
+    bs.areaTolerance = options.brechbuhlerAreaTolerance;
+    bs.maxIterations = options.maxIterations;
     const IpoptSphereResult ir = options.solver == SphereSolver::Ipopt
                                      ? ipoptThesisMap(X, mesh.F, P, faceEps, options.maxIterations, optProgress)
-                                     : ipoptBrechbuhlerMap(X, mesh.F, P, faceEps, options.maxIterations, optProgress);
+                                     : ipoptBrechbuhlerMap(X, mesh.F, bs, optProgress);
     r.iterations = ir.iterations;
     r.converged = ir.converged;
     if (ir.cancelled) {
@@ -204,6 +209,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
       r.message = "cancelled";
       return r;
     }
+    r.solverMessage = ir.message;
     if (!ir.converged) logTo(options.log, LogLevel::Warning, name + ": Ipopt: " + ir.message);
     X = ir.X;
     break;
@@ -233,7 +239,9 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   }
   std::ostringstream os;
   os << name << ": fold-free spherical map (" << initialMapName(r.initUsed) << " start, "
-     << sphereSolverName(r.solver) << ", objective " << r.objective << ")";
+     << sphereSolverName(r.solver) << ", objective " << r.objective;
+  if (!r.solverMessage.empty()) os << "; Ipopt " << r.solverMessage;
+  os << ")";
   r.message = os.str();
   if (!cachePath.empty() && !storeCachedSphere(cachePath, r.sphere, nF))
     logTo(options.log, LogLevel::Warning, name + ": could not write the cache file " + cachePath);
@@ -258,6 +266,7 @@ Json sphereMapReportJson(const SphereMapResult& r, const Mesh& mesh) {
   j.set("optimize_seconds", r.optimizeSeconds);
   j.set("iterations", r.iterations);
   j.set("converged", r.converged);
+  if (!r.solverMessage.empty()) j.set("solver_message", r.solverMessage);
   j.set("epsilon", r.epsilon);
   j.set("margin", r.areaMargin ? "area" : "uniform");
   j.set("margin_reached", r.marginReached);

@@ -34,6 +34,7 @@ struct SphereMapOptions {
   int maxIterations = 400;   // Tailored: Gauss–Seidel sweeps; Ipopt: iterations
   int initIterations = 2000; // Laplacian smoothing iterations before the start counts as failed
   int threads = 2;           // worker threads of the tailored solver
+  double brechbuhlerAreaTolerance = 0.2;  // Brechbühler: face areas within (1 ± this)·4π/#F
   std::string cacheDir;      // folder for cached maps; empty: no cache
   LogSink log;
 };
@@ -55,6 +56,7 @@ struct SphereMapResult {
   double optimizeSeconds = 0;
   int iterations = 0;          // sweeps (Tailored) or Ipopt iterations
   bool converged = true;       // Ipopt: whether it reported success
+  std::string solverMessage;   // Ipopt: its return status in words ("converged", ...)
   double epsilon = 0;          // the mean margin requested
   bool areaMargin = true;      // whether margins were proportional to face areas
   double marginReached = 1;    // min(1, min_f det_f / margin_f): 1 when every margin holds
