@@ -26,7 +26,7 @@ struct FeatureMapOptions {
   double minDetFraction = 0.25; // orientation constraints: det[a b c] >= this share of the face's initial det
   int maxIterations = 100;      // Ipopt iterations (Ipopt solver only) (the last feasible iterate is used when reached)
   double tolerance = 1e-7;      // Ipopt's convergence tolerance (Ipopt solver only)
-  double maxSeconds = 60;       // time limit of the solve (<= 0: none; Ipopt: CPU time, Barrier: wall clock); the last iterate is then used
+  double maxSeconds = 60;       // CPU-time limit of the solve (<= 0: none); the last iterate is then used
   bool verbose = false;         // let Ipopt print its iteration log (debugging)
   double reachDeg = 0.5;        // manual pairs ending farther apart than this are reported as not reached
   bool preRotate = true;        // first rotate B's map rigidly onto the pairs (free: rotations keep every constraint)

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <unordered_map>
 
@@ -17,6 +17,14 @@ using Vec3 = Eigen::Vector3d;
 using Mat2 = Eigen::Matrix2d;
 using Mat23 = Eigen::Matrix<double, 2, 3>;
 using SpMat = Eigen::SparseMatrix<double>;
+
+// CPU seconds used by the calling thread (the solver runs on one thread), so the time limit does
+// not shrink on a loaded machine; Ipopt's limit is CPU time too.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // An orthonormal basis (rows) of the tangent plane at the unit vector x.
 Mat23 tangentBasis(const Vec3& x) {
@@ -274,7 +282,6 @@ double featureMapObjective(const FeatureMapProblem& p, const MatX3d& X) {
 
 FeatureBarrierResult solveFeatureMapBarrier(const FeatureMapProblem& problem, const MatX3d& start,
                                             const FeatureBarrierSettings& settings, Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
   FeatureBarrierResult r;
   r.X = start;
   const int nv = static_cast<int>(start.rows());
@@ -299,7 +306,8 @@ FeatureBarrierResult solveFeatureMapBarrier(const FeatureMapProblem& problem, co
   MatX3d Y(nv, 3);
   Eigen::VectorXd g, d;
   const double decades = std::max(1.0, std::log10(st.muStart / st.muEnd));
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const double cpu0 = threadCpuSeconds();
+  auto elapsed = [&] { return threadCpuSeconds() - cpu0; };
   while (r.newtonSteps < st.maxNewton) {
     ++r.stages;
     bool centred = false;

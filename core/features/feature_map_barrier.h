@@ -33,7 +33,7 @@ struct FeatureBarrierSettings {
   int maxNewton = 400;       // Newton steps over all stages
   int newtonPerStage = 30;   // at most this many Newton steps per barrier weight
   double centring = 0.2;     // a stage ends when the Newton decrement² / mu falls below this
-  double maxSeconds = 60;    // wall-clock limit (<= 0: none); the last (feasible) iterate is kept
+  double maxSeconds = 60;    // CPU-time limit of the solving thread (<= 0: none); the last (feasible) iterate is kept
 };
 
 // What solveFeatureMapBarrier() did.
