@@ -79,6 +79,7 @@ private slots:
   void cancelKeepsResultsAndWindowStaysResponsive();
   void exportWritesPngAndObjFrames();
   void savedProjectReopensToTheSameMorph();
+  void pairsExportAndImportAsCsv();
   void optionsAreRememberedInSettings();
   void cleanupTestCase() { window_.reset(); }
 
@@ -375,6 +376,11 @@ void GuiEditingTest::savedProjectReopensToTheSameMorph() {
   QVERIFY(reopened.controller()->pairsEdited());
   QCOMPARE(reopened.currentView(), ui::View::Morph);
   QCOMPARE(reopened.morphBar()->t(), 0.25);
+  qInfo("sphereA diff %.3g sphereB diff %.3g featureMap diff %.3g transform diff %.3g",
+        (w.controller()->sphere(0)->map.sphere - reopened.controller()->sphere(0)->map.sphere).cwiseAbs().maxCoeff(),
+        (w.controller()->sphere(1)->map.sphere - reopened.controller()->sphere(1)->map.sphere).cwiseAbs().maxCoeff(),
+        (w.controller()->featureMap()->sphere - reopened.controller()->featureMap()->sphere).cwiseAbs().maxCoeff(),
+        (w.controller()->sphere(1)->transform - reopened.controller()->sphere(1)->transform).cwiseAbs().maxCoeff());
   const auto& m0 = w.controller()->morph()->merge.merged;
   const auto& m1 = reopened.controller()->morph()->merge.merged;
   QCOMPARE(m1.vertexCount(), m0.vertexCount());
@@ -391,6 +397,34 @@ void GuiEditingTest::savedProjectReopensToTheSameMorph() {
   const auto keptA = reopened.controller()->model(0);
   QVERIFY(!reopened.openProject(broken));
   QCOMPARE(reopened.controller()->model(0), keptA);
+}
+
+void GuiEditingTest::pairsExportAndImportAsCsv() {
+  ui::MainWindow& w = *window_;
+  const core::FeaturePairs original = *w.controller()->pairs();
+  const QString csv = dir_.filePath(QStringLiteral("pairs.csv"));
+  QVERIFY(w.exportPairsTo(csv));
+  // Import a different set, then the exported one: each is one undoable edit.
+  const QString other = dir_.filePath(QStringLiteral("other.csv"));
+  QFile f(other);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write("a_vertex,b_vertex,name\n5,7,tip\n");
+  f.close();
+  const int index = w.undoStack()->index();
+  QVERIFY(w.importPairsFrom({other}));
+  QCOMPARE(w.controller()->pairs()->pairs.size(), std::size_t(1));
+  QCOMPARE(w.controller()->pairs()->pairs[0].name, std::string("tip"));
+  QCOMPARE(w.pairModel()->rowCount(), 1);
+  QVERIFY(w.importPairsFrom({csv}));
+  QCOMPARE(*w.controller()->pairs(), original);
+  QCOMPARE(w.undoStack()->index(), index + 2);
+  // A malformed file is refused with its line, and the pairs stay.
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write("1,2\n3,x\n");
+  f.close();
+  QVERIFY(!w.importPairsFrom({other}));
+  QCOMPARE(*w.controller()->pairs(), original);
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
 }
 
 void GuiEditingTest::optionsAreRememberedInSettings() {

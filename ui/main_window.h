@@ -68,6 +68,12 @@ public:
   // Replaces the feature pairs by `pairs` as one undoable edit named `description`.
   void editPairs(const core::FeaturePairs& pairs, const QString& description);
 
+  // Replaces the pairs by those of one CSV file, or of the landmark files of A and B (two paths),
+  // as one undoable edit; false (and an error shown) when they cannot be read.
+  bool importPairsFrom(const QStringList& files);
+  // Writes the present pairs as CSV (atomically); false (and an error shown) on failure.
+  bool exportPairsTo(const QString& path);
+
   // Writes the project (models, options, pairs, view) to `path` atomically; false (and an error
   // shown) on failure.
   bool saveProject(const QString& path);

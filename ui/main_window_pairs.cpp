@@ -123,12 +123,15 @@ void MainWindow::deletePairs(const QList<int>& rows) {
 }
 
 void MainWindow::importPairs() {
-  const auto a = controller_->model(0), b = controller_->model(1);
-  if (!a || !b) return;
   const QStringList files = QFileDialog::getOpenFileNames(
       this, tr("Import pairs: one CSV file, or the landmark files of A and B (in that order)"), QString(),
       tr("Pairs and landmarks (*.csv *.pp *.txt *.lmk);;All files (*)"));
-  if (files.isEmpty()) return;
+  if (!files.isEmpty()) importPairsFrom(files);
+}
+
+bool MainWindow::importPairsFrom(const QStringList& files) {
+  const auto a = controller_->model(0), b = controller_->model(1);
+  if (!a || !b) return false;
   try {
     core::FeaturePairs imported;
     if (files.size() == 1)
@@ -138,19 +141,27 @@ void MainWindow::importPairs() {
     else
       throw core::Error(core::Status::BadInput, tr("choose one CSV file or two landmark files").toStdString());
     editPairs(imported, tr("Import %n pair(s)", nullptr, static_cast<int>(imported.pairs.size())));
+    return true;
   } catch (const core::Error& e) {
     showError(tr("Import pairs"), QString::fromStdString(e.what()));
+    statusBar()->showMessage(QString::fromStdString(e.what()), 15000);
+    return false;
   }
 }
 
 void MainWindow::exportPairs() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export pairs"), QStringLiteral("pairs.csv"), tr("CSV files (*.csv)"));
-  if (path.isEmpty()) return;
+  if (!path.isEmpty()) exportPairsTo(path);
+}
+
+bool MainWindow::exportPairsTo(const QString& path) {
   try {
     core::writePairsCsv(currentPairs(), path.toStdString());
     statusBar()->showMessage(tr("Wrote %1.").arg(QFileInfo(path).fileName()), 5000);
+    return true;
   } catch (const core::Error& e) {
     showError(tr("Export pairs"), QString::fromStdString(e.what()));
+    return false;
   }
 }
 
