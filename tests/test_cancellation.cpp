@@ -52,6 +52,18 @@ double cancelLatency(const std::function<core::Status(core::Progress&)>& stage, 
   return std::chrono::duration<double>(finished - cancelledAt).count();
 }
 
+// The 0.5 s bound is asserted in the release build. Under ASan + UBSan every memory access is
+// checked (several times slower), so the sanitizer run measures the instrumentation, not the poll
+// gaps: there the latency is printed and everything else (Cancelled, whole files only) is asserted.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kLatencyAsserted = false;
+#else
+constexpr bool kLatencyAsserted = true;
+#endif
+
+// Fails when `latency` (seconds) misses the 0.5 s bound in a build where it is asserted.
+bool withinBound(double latency) { return !kLatencyAsserted || latency < 0.5; }
+
 } // namespace
 
 class TestCancellation : public QObject {
@@ -66,7 +78,7 @@ private slots:
     QVERIFY2(latency >= 0, "the sphere map finished before it could be cancelled");
     QCOMPARE(status, core::Status::Cancelled);
     qInfo("sphere map of man.off: cancelled after %.3f s", latency);
-    QVERIFY(latency < 0.5);
+    QVERIFY(withinBound(latency));
   }
   void featureCorrespondence() {
     const core::Mesh a = test::loadSample("bunny00.off");
@@ -78,7 +90,7 @@ private slots:
     QVERIFY2(latency >= 0, "the feature stage finished before it could be cancelled");
     QCOMPARE(status, core::Status::Cancelled);
     qInfo("features of bunny00 + armadillo: cancelled after %.3f s", latency);
-    QVERIFY(latency < 0.5);
+    QVERIFY(withinBound(latency));
   }
   void mergeAndExport() {
     const core::Mesh a = test::loadSample("camel.off");
@@ -96,6 +108,16 @@ private slots:
     stopped.cancel();
     QCOMPARE(core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {}, stopped).status, core::Status::Cancelled);
 
+    // A merge cancelled as soon as it reports (while it walks the edges) stops within 0.5 s.
+    core::Status mergeStatus = core::Status::Ok;
+    const double mergeLatency = cancelLatency(
+        [&](core::Progress& p) { return core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {}, p).status; },
+        std::chrono::milliseconds(0), mergeStatus);
+    QVERIFY2(mergeLatency >= 0, "the merge finished before it could be cancelled");
+    QCOMPARE(mergeStatus, core::Status::Cancelled);
+    qInfo("merge of camel + bear: cancelled after %.3f s", mergeLatency);
+    QVERIFY(withinBound(mergeLatency));
+
     const auto merged = core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {});
     QCOMPARE(merged.status, core::Status::Ok);
     const std::string dir = test::makeTempDir("cancel-export");
@@ -112,7 +134,7 @@ private slots:
     QCOMPARE(status, core::Status::Cancelled);
     qInfo("export of 400 frames (%d faces): cancelled after %.3f s, %zu frames written", merged.merged.faceCount(),
           latency, written);
-    QVERIFY(latency < 0.5);
+    QVERIFY(withinBound(latency));
     QVERIFY(written < 400);
     // Every file in the folder is a complete frame: no temporary or partial file is left.
     std::size_t files = 0;
