@@ -37,14 +37,11 @@
 
 using namespace spheremorph;
 using spheremorph::test::measure;
+using spheremorph::test::pipelineDone;
+using spheremorph::test::sample;
 
 namespace {
 
-QString sample(const char* name) { return QString::fromStdString(test::samplePath(name)); }
-
-bool pipelineDone(const ui::MainWindow& w) {
-  return w.controller()->morph() && w.controller()->isCurrent(ui::Stage::Morph) && !w.controller()->isBusy();
-}
 
 constexpr int kPipelineTimeoutMs = 900000;
 

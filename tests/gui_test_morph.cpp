@@ -19,15 +19,11 @@
 
 using namespace spheremorph;
 using spheremorph::test::measure;
+using spheremorph::test::pipelineDone;
+using spheremorph::test::sample;
 
 namespace {
 
-QString sample(const char* name) { return QString::fromStdString(test::samplePath(name)); }
-
-// Waits until the controller has a current morph and nothing runs (the whole pipeline).
-bool pipelineDone(const ui::MainWindow& w) {
-  return w.controller()->morph() && w.controller()->isCurrent(ui::Stage::Morph) && !w.controller()->isBusy();
-}
 
 // An icosphere OBJ with per-vertex texture coordinates, an MTL and a one-colour PNG texture.
 QString writeTexturedObj(const QString& dir, const QString& name, const QColor& color, double squash) {

@@ -1,7 +1,10 @@
 #pragma once
 // Pixel statistics for the GUI tests: which pixels are mesh (not background), how bright, what hue.
 #include "core/mesh/mesh.h"
+#include "test_support.h"
 #include "ui/app_setup.h"
+#include "ui/main_window.h"
+#include "ui/pipeline_controller.h"
 
 #include <QApplication>
 #include <QColor>
@@ -71,6 +74,14 @@ inline double differingFraction(const QImage& a, const QImage& b, int tolerance 
     for (int x = 0; x < a.width(); ++x)
       if (colorDistance(a.pixelColor(x, y), b.pixelColor(x, y)) > tolerance) ++diff;
   return static_cast<double>(diff) / (static_cast<double>(a.width()) * a.height());
+}
+
+// Absolute path of a CGAL sample mesh as a QString.
+inline QString sample(const char* name) { return QString::fromStdString(samplePath(name)); }
+
+// The whole pipeline has run: a current morph exists and nothing is running.
+inline bool pipelineDone(const ui::MainWindow& w) {
+  return w.controller()->morph() && w.controller()->isCurrent(ui::Stage::Morph) && !w.controller()->isBusy();
 }
 
 // Writes `image` next to the test's other outputs so failures can be looked at.

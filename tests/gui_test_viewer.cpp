@@ -18,10 +18,9 @@
 
 using namespace spheremorph;
 using spheremorph::test::measure;
+using spheremorph::test::sample;
 
 namespace {
-
-QString sample(const char* name) { return QString::fromStdString(test::samplePath(name)); }
 
 bool bothLoaded(const ui::MainWindow& w) { return w.controller()->model(0) && w.controller()->model(1) && !w.controller()->isBusy(); }
 
