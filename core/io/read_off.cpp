@@ -63,7 +63,7 @@ PolygonSoup readOff(const std::string& path) {
   std::string_view magic = head[0];
   if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF")
     fail("not an OFF file (it does not start with OFF)");
-  if (magic.find("4") != std::string_view::npos || magic.find("n") != std::string_view::npos)
+  if (magic.find('4') != std::string_view::npos || magic.find('n') != std::string_view::npos)
     fail("only 3-D OFF files are supported (found " + std::string(magic) + ")");
   const bool hasNormals = magic.find('N') != std::string_view::npos;
   std::vector<std::string_view> counts(head.begin() + 1, head.end());
@@ -78,7 +78,7 @@ PolygonSoup readOff(const std::string& path) {
   const long long available = static_cast<long long>(lines.size() - li - 1);
   if (nv > available) fail("the file is truncated in the vertex list (header says " + std::to_string(nv) +
                            " vertices, the file has only " + std::to_string(available) + " more lines)");
-  if (nv + nf > available)
+  if (nf > available - nv)  // (not nv + nf > available: that overflows for absurd counts)
     fail("the file is truncated in the face list (header says " + std::to_string(nf) + " faces, found " +
          std::to_string(available - nv) + ")");
 
@@ -107,7 +107,7 @@ PolygonSoup readOff(const std::string& path) {
     long long n = 0;
     if (t.empty() || !parseInt(t[0], n)) fail("face " + std::to_string(i) + " does not start with its vertex count");
     if (n < 3) fail("face " + std::to_string(i) + " has " + std::to_string(n) + " vertices (a face needs at least 3)");
-    if (static_cast<long long>(t.size()) < n + 1)
+    if (static_cast<long long>(t.size()) - 1 < n)
       fail("face " + std::to_string(i) + " lists fewer vertex indices than its count " + std::to_string(n));
     std::vector<long long> poly(static_cast<std::size_t>(n));
     for (long long k = 0; k < n; ++k)

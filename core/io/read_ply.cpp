@@ -2,6 +2,7 @@
 #include "core/io/polygon_soup.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -160,14 +161,14 @@ PolygonSoup readPly(const std::string& path) {
     const bool isVertex = e.name == "vertex";
     const bool isFace = e.name == "face";
     const char* what = isVertex ? "vertex" : isFace ? "face" : "other element";
-    // Each binary record needs at least its fixed-size part: catch absurd counts before allocating.
-    if (format != Format::Ascii) {
-      std::size_t minRecord = 0;
-      for (const auto& p : e.properties) minRecord += p.isList ? typeSize(p.countType) : typeSize(p.type);
-      if (minRecord > 0 && static_cast<unsigned long long>(e.count) > body.remaining() / minRecord)
-        fail(std::string("the file is truncated in the ") + what + " data (header promises " +
-             std::to_string(e.count) + " " + e.name + " records)");
-    }
+    // Each record needs at least its fixed-size part (binary) or one character per value (ASCII):
+    // catch absurd counts before allocating or looping over them.
+    std::size_t minRecord = 0;
+    for (const auto& p : e.properties)
+      minRecord += format == Format::Ascii ? 1 : p.isList ? typeSize(p.countType) : typeSize(p.type);
+    if (minRecord > 0 && static_cast<unsigned long long>(e.count) > body.remaining() / minRecord)
+      fail(std::string("the file is truncated in the ") + what + " data (header promises " +
+           std::to_string(e.count) + " " + e.name + " records)");
     int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, iu = -1, iv = -1, iface = -1;
     for (int k = 0; k < static_cast<int>(e.properties.size()); ++k) {
       const std::string& n = e.properties[static_cast<std::size_t>(k)].name;
@@ -185,6 +186,7 @@ PolygonSoup readPly(const std::string& path) {
     if (isFace && iface < 0) fail("the face element has no vertex_indices list");
     const bool normals = isVertex && inx >= 0 && iny >= 0 && inz >= 0;
     const bool uvs = isVertex && iu >= 0 && iv >= 0;
+    if (e.properties.empty()) continue;  // records without properties hold no bytes
     if (isVertex) soup.positions.reserve(static_cast<std::size_t>(e.count));
     if (isFace) soup.polygons.reserve(static_cast<std::size_t>(e.count));
     std::vector<double> scalars(e.properties.size());
@@ -194,11 +196,15 @@ PolygonSoup readPly(const std::string& path) {
         const Property& p = e.properties[k];
         if (p.isList) {
           const double n = body.read(p.countType, what);
-          if (n < 0 || n > 1e6) fail(std::string("a list in the ") + what + " data has an invalid length");
+          if (!(n >= 0 && n <= 1e6)) fail(std::string("a list in the ") + what + " data has an invalid length");
           const bool keep = isFace && static_cast<int>(k) == iface;
           for (long long j = 0; j < static_cast<long long>(n); ++j) {
             const double idx = body.read(p.type, what);
-            if (keep) poly.push_back(static_cast<long long>(idx));
+            if (!keep) continue;
+            // (a NaN or 1e300 index would make the conversion undefined)
+            if (!(std::fabs(idx) < 1e15) || idx != std::floor(idx))
+              fail("a vertex index in the face data is not an integer");
+            poly.push_back(static_cast<long long>(idx));
           }
         } else {
           scalars[k] = body.read(p.type, what);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <iterator>
 
@@ -75,6 +76,13 @@ std::vector<double> readNumberList(Tokenizer& tok, const char* what) {
   return values;
 }
 
+// An index list entry as an integer; NaN, 1e300 or 2.5 are errors (their conversion is undefined).
+long long toIndex(double v, const char* what) {
+  if (!(std::fabs(v) < 1e15) || v != std::floor(v))
+    fail(std::string("a value in a ") + what + " list is not an integer index");
+  return static_cast<long long>(v);
+}
+
 struct FaceSet {
   std::vector<double> coordIndex, texCoordIndex;
   std::vector<double> points, texPoints, normals;
@@ -97,19 +105,28 @@ PolygonSoup readVrml(const std::string& path) {
   PolygonSoup soup;
   bool textureSkipped = false;
 
+  // VRML 1.0 face sets share the Coordinate3 in scope: its points are added once, not once per set
+  // (thousands of small sets over one big point list would otherwise multiply memory).
+  long long sharedBase = -1;  // where lastCoordinate3's points start in soup.positions; -1: not added
   auto emit = [&](FaceSet& fs) {
-    const std::vector<double>& pts = fs.hasOwnCoords ? fs.points : lastCoordinate3;
+    if (fs.coordIndex.empty()) return;  // no faces: its points are not needed
+    const bool shared = !fs.hasOwnCoords;
+    const std::vector<double>& pts = shared ? lastCoordinate3 : fs.points;
     if (pts.size() % 3 != 0) fail("a Coordinate point list does not hold whole xyz triples");
-    const long long base = static_cast<long long>(soup.positions.size());
     const long long n = static_cast<long long>(pts.size() / 3);
-    for (long long i = 0; i < n; ++i)
-      soup.positions.emplace_back(pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]);
+    long long base = shared ? sharedBase : -1;
+    if (base < 0) {
+      base = static_cast<long long>(soup.positions.size());
+      for (long long i = 0; i < n; ++i)
+        soup.positions.emplace_back(pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]);
+      if (shared) sharedBase = base;
+    }
     std::vector<long long> poly;
     const std::vector<double>& tex = fs.texPoints.empty() ? lastTexture2 : fs.texPoints;
-    std::vector<Eigen::Vector2d> uv(static_cast<std::size_t>(n), Eigen::Vector2d::Zero());
     const bool useTex = !tex.empty() && tex.size() % 2 == 0;
+    if (useTex) soup.uvs.resize(soup.positions.size(), Eigen::Vector2d::Zero());
     for (std::size_t i = 0; i <= fs.coordIndex.size(); ++i) {
-      const bool end = i == fs.coordIndex.size() || fs.coordIndex[i] < 0;
+      const bool end = i == fs.coordIndex.size() || toIndex(fs.coordIndex[i], "coordIndex") < 0;
       if (end) {
         if (!poly.empty()) {
           if (poly.size() < 3) fail("an IndexedFaceSet face has fewer than 3 vertices");
@@ -125,17 +142,13 @@ PolygonSoup readVrml(const std::string& path) {
         poly.clear();
         continue;
       }
-      const long long v = static_cast<long long>(fs.coordIndex[i]);
+      const long long v = toIndex(fs.coordIndex[i], "coordIndex");
       poly.push_back(v);
       if (useTex && v >= 0 && v < n) {
-        const long long t = fs.texCoordIndex.size() == fs.coordIndex.size() ? static_cast<long long>(fs.texCoordIndex[i]) : v;
+        const long long t = fs.texCoordIndex.size() == fs.coordIndex.size() ? toIndex(fs.texCoordIndex[i], "texCoordIndex") : v;
         if (t >= 0 && 2 * t + 1 < static_cast<long long>(tex.size()))
-          uv[static_cast<std::size_t>(v)] = Eigen::Vector2d(tex[2 * t], tex[2 * t + 1]);
+          soup.uvs[static_cast<std::size_t>(base + v)] = Eigen::Vector2d(tex[2 * t], tex[2 * t + 1]);
       }
-    }
-    if (useTex) {
-      soup.uvs.resize(static_cast<std::size_t>(base));
-      soup.uvs.insert(soup.uvs.end(), uv.begin(), uv.end());
     }
   };
 
@@ -175,6 +188,7 @@ PolygonSoup readVrml(const std::string& path) {
           open.back().hasOwnCoords = true;
         } else {
           lastCoordinate3 = std::move(values);
+          sharedBase = -1;
         }
       } else if (field == "point" && (node == "TextureCoordinate" || node == "TextureCoordinate2")) {
         if (!open.empty()) open.back().texPoints = std::move(values);
