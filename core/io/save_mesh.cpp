@@ -157,12 +157,12 @@ void saveMesh(const Mesh& mesh, const std::string& path, Progress& progress) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".obj") {
-    std::string mtl;
-    if (!mesh.materials.empty()) {
-      mtl = fs::path(path).stem().string() + ".mtl";
-      writeFileAtomically((fs::path(path).parent_path() / mtl).string(), encodeMtl(mesh));
-    }
-    writeFileAtomically(path, encodeObj(mesh, mtl, progress));
+    // Both files are encoded before either is written: a cancel during the (long) OBJ encoding
+    // must not leave a new .mtl beside the old .obj.
+    const std::string mtl = mesh.materials.empty() ? std::string() : fs::path(path).stem().string() + ".mtl";
+    const std::string obj = encodeObj(mesh, mtl, progress);
+    if (!mtl.empty()) writeFileAtomically((fs::path(path).parent_path() / mtl).string(), encodeMtl(mesh));
+    writeFileAtomically(path, obj);
   } else if (ext == ".ply") {
     writeFileAtomically(path, encodePly(mesh, progress));
   } else if (ext == ".off") {

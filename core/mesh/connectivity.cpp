@@ -87,14 +87,16 @@ std::vector<int> Connectivity::oneRing(int v) const {
   std::vector<int> ring;
   const int start = outgoing[v];
   if (start < 0) return ring;
-  int h = start;
-  int last = start;
-  do {
+  for (int h = start;;) {
     ring.push_back(to(h));
-    last = h;
-    h = rotateCcw(h);
-  } while (h >= 0 && h != start);
-  if (h < 0) ring.push_back(from(prev(last)));  // open fan: add the last spoke
+    const int next = rotateCcw(h);
+    if (next < 0) {
+      ring.push_back(from(prev(h)));  // open fan: add the last spoke
+      break;
+    }
+    if (next == start) break;
+    h = next;
+  }
   return ring;
 }
 
