@@ -94,7 +94,9 @@ void GuiEditingTest::initTestCase() {
   window_->openModels({sample("cactus.off"), sample("hand.off")});
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(*window_), kPipelineTimeoutMs);
   QVERIFY2(window_->controller()->lastError().isEmpty(), qPrintable(window_->controller()->lastError()));
-  QVERIFY(window_->controller()->featureMap());
+  const auto fm = window_->controller()->featureMap();
+  QVERIFY(fm);
+  qInfo("feature map: %s", fm->message.c_str());
 }
 
 void GuiEditingTest::tableShowsPairsWithErrors() {
@@ -107,6 +109,10 @@ void GuiEditingTest::tableShowsPairsWithErrors() {
   // The error column is the angle between the pair's points on A's map and on B's feature map.
   const auto pairs = *w.controller()->pairs();
   const auto errors = ui::pairErrorsDeg(pairs, w.controller()->sphere(0)->map.sphere, w.controller()->featureMap()->sphere);
+  double mean = 0;
+  for (int row = 0; row < model.rowCount(); ++row) mean += model.errorDeg(row) / model.rowCount();
+  qInfo("table mean %.3f, feature map mean after %.3f before %.3f", mean, w.controller()->featureMap()->meanAfterDeg,
+        w.controller()->featureMap()->meanBeforeDeg);
   for (int row = 0; row < model.rowCount(); ++row) {
     QVERIFY(std::isfinite(model.errorDeg(row)));
     QCOMPARE(model.errorDeg(row), errors[static_cast<std::size_t>(row)]);
