@@ -24,6 +24,11 @@ void writeText(const std::string& path, const std::string& text) {
   out << text;
 }
 
+std::string writeAndPath(const std::string& dir, const std::string& name, const std::string& text) {
+  writeText(dir + "/" + name, text);
+  return dir + "/" + name;
+}
+
 // A minimal 3DS file: MAIN3DS > EDIT3DS > NAMED_OBJECT > TRIMESH > VERTICES + FACES.
 std::string make3ds(const core::Mesh& m) {
   auto u16 = [](std::string& s, std::uint16_t v) { s.append(reinterpret_cast<const char*>(&v), 2); };
@@ -225,6 +230,53 @@ private slots:
       core::saveMesh(m, dir + name);
       expectSameGeometry(m, core::loadMesh(dir + name).mesh, 0.0);
     }
+  }
+  // Headers promising absurd counts are rejected before anything is allocated, and indices whose
+  // conversion to an integer would be undefined (NaN, 1e300, 2.5) are named errors (found while
+  // preparing the fuzz targets).
+  void absurdCountsAndIndicesAreNamedErrors() {
+    const std::string dir = test::makeTempDir("io-hostile");
+    auto message = [&](const std::string& name, const std::string& text) -> std::string {
+      writeText(dir + "/" + name, text);
+      try {
+        core::loadMesh(dir + "/" + name);
+      } catch (const core::Error& e) {
+        return e.status() == core::Status::BadInput ? e.what() : "wrong status";
+      }
+      return "accepted";
+    };
+    const std::string plyHead = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                "property float z\nelement face 1\n";
+    const std::string tri = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+    const std::string wrl = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, "
+                            "0 1 0 ] } coordIndex [ 0 1 ";
+    const std::pair<std::string, std::string> cases[] = {
+        {message("count_overflow.off", "OFF\n1 9223372036854775807 0\n0 0 0\n"), "truncated in the face list"},
+        {message("face_size_overflow.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n"),
+         "lists fewer vertex indices than its count"},
+        {message("billion_vertices.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\n"
+                                         "property float y\nproperty float z\nend_header\n0 0 0\n"),
+         "header promises 1000000000 vertex records"},
+        {message("nan_index.ply", plyHead + "property list uchar float vertex_indices\n" + tri + "3 0 nan 1e300\n"),
+         "a vertex index in the face data is not an integer"},
+        {message("nan_list_length.ply", plyHead + "property list float int vertex_indices\n" + tri + "nan 0 1 2\n"),
+         "a list in the face data has an invalid length"},
+        {message("huge_index.wrl", wrl + "1e300 -1 ] } }\n"), "a value in a coordIndex list is not an integer index"},
+        {message("fractional_index.wrl", wrl + "2.5 -1 ] } }\n"), "a value in a coordIndex list is not an integer index"},
+    };
+    for (const auto& [got, expected] : cases) QVERIFY2(got.find(expected) != std::string::npos, got.c_str());
+
+    // An element without properties holds no bytes, however many records it claims.
+    const auto junk = core::loadMesh(writeAndPath(dir, "junk.ply",
+        "ply\nformat ascii 1.0\nelement junk 1000000000000000000\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n" + tri + "3 0 1 2\n"));
+    QCOMPARE(junk.mesh.F.rows(), Eigen::Index(1));
+    // VRML 1.0 face sets over one Coordinate3 share its points rather than copying them per set.
+    std::string shared = "#VRML V1.0 ascii\nSeparator { Coordinate3 { point [ 1 1 1, 1 -1 -1, -1 1 -1, -1 -1 1 ] }\n";
+    for (int i = 0; i < 4; ++i) shared += " IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] }\n";
+    const auto s = core::loadMesh(writeAndPath(dir, "shared.wrl", shared + " IndexedFaceSet { }\n}\n"));
+    QCOMPARE(s.mesh.V.rows(), Eigen::Index(4));
+    QCOMPARE(s.mesh.F.rows(), Eigen::Index(4));
   }
   void saveIsAtomicAndReportsFailure() {
     const core::Mesh m = core::makeOctahedron();
