@@ -1,5 +1,7 @@
 #include "core/sphere/vertex_barrier.h"
 
+#include "core/sphere/global_newton.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -181,6 +183,12 @@ BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const 
     }
     lastT = t;
     barrierSweep(X, stars, colours, P, muOne, eff, 1.0, s.threads, progress);
+    if (s.globalSteps && stall > 0) {
+      // A global step moves whole regions, which single-vertex sweeps only do by diffusion.
+      const Eigen::VectorXd safe = eff.cwiseMax(kMinSafeDet);
+      globalBarrierStep(X, F, P, muOne, safe);
+      ++stats.globalSteps;
+    }
     ++stats.sweeps;
     progress.report(std::min(0.99, static_cast<double>(stats.sweeps) / s.maxSweeps), "optimising the map");
   }

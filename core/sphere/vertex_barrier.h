@@ -28,12 +28,18 @@ struct BarrierSettings {
   int phaseOneSweeps = 40;   // sweeps allowed for bringing every face up to its margin
   double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
   int threads = 2;           // worker threads for colour-parallel sweeps
+  // Phase one: a global Gauss–Newton step (globalBarrierStep) after each stalled sweep. Off: on
+  // bull/camel/man it brings every face to its margin, but the raised barrier weight inflates
+  // other faces (area ratio p99 10 -> 14, 4 -> 21, 11 -> 24), so p99/p1 gets worse (116 -> 188,
+  // 124 -> 213, 332 -> 415) and the objective drops 0.4-3 %.
+  bool globalSteps = false;
 };
 
 // What optimizeBarrier() did.
 struct BarrierStats {
   int sweeps = 0;            // Gauss–Seidel sweeps over all vertices
   int stages = 0;            // barrier weights used
+  int globalSteps = 0;       // global Gauss–Newton steps
   double marginReached = 0;  // min(1, min_f det_f / margin_f) at the end: 1 when every margin holds
   double objective = 0;      // Σ P·X at the end
   bool cancelled = false;
