@@ -65,13 +65,12 @@ ValidationReport validateMesh(const Mesh& mesh) {
     const int a = F(f, 0), b = F(f, 1), c = F(f, 2);
     referenced[static_cast<std::size_t>(a)] = referenced[static_cast<std::size_t>(b)] =
         referenced[static_cast<std::size_t>(c)] = 1;
-    if (a == b || b == c || a == c) {
+    // Degenerate: a repeated vertex, or three collinear points (exact predicate).
+    if (a == b || b == c || a == c ||
+        (V.row(a).allFinite() && V.row(b).allFinite() && V.row(c).allFinite() &&
+         CGAL::collinear(Kernel::Point_3(V(a, 0), V(a, 1), V(a, 2)), Kernel::Point_3(V(b, 0), V(b, 1), V(b, 2)),
+                         Kernel::Point_3(V(c, 0), V(c, 1), V(c, 2)))))
       ++r.degenerateFaces;
-    } else if (V.row(a).allFinite() && V.row(b).allFinite() && V.row(c).allFinite() &&
-               CGAL::collinear(Kernel::Point_3(V(a, 0), V(a, 1), V(a, 2)), Kernel::Point_3(V(b, 0), V(b, 1), V(b, 2)),
-                               Kernel::Point_3(V(c, 0), V(c, 1), V(c, 2)))) {
-      ++r.degenerateFaces;
-    }
     for (int k = 0; k < 3; ++k) ++directed[key(F(f, k), F(f, (k + 1) % 3))];
   }
   // Duplicate faces: exact vertex-set comparison.
