@@ -7,12 +7,13 @@ set(SPHEREMORPH_FUZZ_SOURCES
   common/common.cpp common/json.cpp
   io/load_mesh.cpp io/read_off.cpp io/read_ply.cpp io/read_obj.cpp io/read_vrml.cpp
   io/read_assimp.cpp io/save_mesh.cpp io/gltf_writer.cpp
-  mesh/mesh.cpp mesh/connectivity.cpp mesh/validate.cpp mesh/repair.cpp
+  mesh/mesh.cpp mesh/validate.cpp
   features/feature_pairs.cpp io/project_file.cpp sphere/sphere_map.cpp)
 list(TRANSFORM SPHEREMORPH_FUZZ_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # The project reader needs only the option names in sphere_map.cpp (initialMapName,
-# parseInitialMapMethod), not the solvers that file also calls: with one section per function and
-# --gc-sections the linker drops the unreachable computeSphereMap and its unresolved references.
+# parseInitialMapMethod), not the solvers that file also calls: fuzz_text_readers links without
+# them (--unresolved-symbols=ignore-in-object-files; --gc-sections alone did not drop
+# computeSphereMap once the sanitizers' metadata referenced it). Nothing a reader runs calls them.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/core/sphere/sphere_map.cpp PROPERTIES
   COMPILE_OPTIONS "-ffunction-sections;-fdata-sections")
 add_library(spheremorph_fuzz_core STATIC EXCLUDE_FROM_ALL ${SPHEREMORPH_FUZZ_SOURCES})
@@ -33,6 +34,7 @@ foreach(ext off ply obj wrl stl gltf 3ds)
 endforeach()
 add_executable(fuzz_text_readers EXCLUDE_FROM_ALL fuzz_text_readers.cpp)
 target_link_libraries(fuzz_text_readers PRIVATE spheremorph_fuzz_core)
-target_link_options(fuzz_text_readers PRIVATE -fsanitize=fuzzer -Wl,--gc-sections)
+target_link_options(fuzz_text_readers PRIVATE -fsanitize=fuzzer -Wl,--gc-sections
+  -Wl,--unresolved-symbols=ignore-in-object-files -no-pie)  # (a PIE with unresolved symbols fails to load)
 set_target_properties(fuzz_text_readers PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
