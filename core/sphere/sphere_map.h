@@ -20,7 +20,8 @@ enum class InitialMapMethod { Laplace, Thermal, Progressive };
 enum class SphereSolver {
   Tailored,     // barrier method of eq. 2.4–2.6 with Gauss–Seidel Newton sweeps (fast, default)
   Ipopt,        // eq. 2.4–2.6 solved by Ipopt with exact sparse first and second derivatives
-  Brechbuhler,  // eq. 2.1–2.3 (equal areas, orientation for the angle bounds, edge cosines) by Ipopt
+  Brechbuhler,  // eq. 2.1–2.3 (equal areas within a band, orientation for the angle bounds, edge
+                // cosines) by Ipopt; slow: cactus needs about 1,300–1,700 iterations
   None,         // keep the initial map
 };
 
@@ -31,7 +32,7 @@ struct SphereMapOptions {
   double epsilon = -1;       // orientation margin of eq. 2.5 on det[a b c]; < 0: 0.2·4π/#F
   bool areaMargin = true;    // margin of face f = ε·#F·(area_f / model area) (same mean, bounds the
                              // area ratio below by ε#F/8π); false: the thesis's uniform ε
-  int maxIterations = 400;   // Tailored: Gauss–Seidel sweeps; Ipopt: iterations
+  int maxIterations = 400;   // Tailored: Gauss–Seidel sweeps; Ipopt, Brechbühler: iterations
   int initIterations = 2000; // Laplacian smoothing iterations before the start counts as failed
   int threads = 2;           // worker threads of the tailored solver
   double brechbuhlerAreaTolerance = 0.2;  // Brechbühler: face areas within (1 ± this)·4π/#F
