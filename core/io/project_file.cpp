@@ -98,6 +98,8 @@ std::string encodeProject(const ProjectFile& p) {
   for (const auto& pair : p.pairs.pairs) pairs.push(encodePair(pair));
   Json root = Json::object();
   root.set("format", kFormat).set("version", kVersion).set("model_a", p.modelA).set("model_b", p.modelB);
+  // (cppcheck takes the one std::move(options) for a use after the move.)
+  // cppcheck-suppress accessMoved
   root.set("options", std::move(options)).set("pairs_edited", p.pairsEdited).set("pairs", std::move(pairs));
   Json view = Json::object();
   view.set("name", p.view).set("t", p.t);
