@@ -254,22 +254,33 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
     return {};
   });
   QTRY_VERIFY(running.load());
+  QTest::qWait(300);  // the status bar has shown the stage (a one-time repaint of the window)
+  // Gaps between consecutive ticks of a 10 ms timer, in the application's own event loop
+  // (QTest::qWait would poll and sleep instead of waiting in it).
   QElapsedTimer clock;
   clock.start();
-  qint64 last = 0, worst = 0;
+  qint64 last = -1, worst = 0;
+  int ticks = 0;
   QTimer tick;
   tick.setInterval(10);
+  tick.setTimerType(Qt::PreciseTimer);
   connect(&tick, &QTimer::timeout, [&] {
     const qint64 now = clock.elapsed();
-    worst = std::max(worst, now - last);
+    if (last >= 0) worst = std::max(worst, now - last);
     last = now;
+    ++ticks;
   });
   const double cpuStart = threadCpuSeconds();
   tick.start();
-  QTest::qWait(4000);
+  {
+    QEventLoop loop;
+    QTimer::singleShot(4000, &loop, &QEventLoop::quit);
+    loop.exec();
+  }
   tick.stop();
-  qInfo("worst event-loop gap during a stage using both cores: %lld ms (GUI thread busy %.0f ms of 4000)",
-        static_cast<long long>(worst), 1000.0 * (threadCpuSeconds() - cpuStart));
+  qInfo("worst event-loop gap during a stage using both cores: %lld ms over %d ticks (GUI thread busy %.0f ms of 4000)",
+        static_cast<long long>(worst), ticks, 1000.0 * (threadCpuSeconds() - cpuStart));
+  QVERIFY(ticks > 100);
   QVERIFY(running.load() && w.controller()->isBusy());  // the measurement saw the stage running
   QVERIFY2(worst < 100, qPrintable(QString::number(worst)));
   // Cancel from the status bar: it stops within 0.5 s and nothing is replaced.
