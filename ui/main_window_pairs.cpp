@@ -28,20 +28,13 @@ void MainWindow::createPairDock() {
   addDockWidget(Qt::RightDockWidgetArea, dock);
 
   connect(pairModel_, &PairTableModel::editRequested, this, &MainWindow::editPairs);
-  connect(pairPanel_, &PairPanel::rowSelected, this, [this](int row) {
-    selectedPair_ = row;
-    if (view_ == View::Features) updatePairLayers(*viewer_, sceneInputs());
-  });
+  connect(pairPanel_, &PairPanel::rowSelected, this, &MainWindow::setSelectedPair);
   connect(pairPanel_, &PairPanel::addRequested, this, &MainWindow::addPair);
   connect(pairPanel_, &PairPanel::deleteRequested, this, &MainWindow::deletePairs);
   connect(pairPanel_, &PairPanel::importRequested, this, &MainWindow::importPairs);
   connect(pairPanel_, &PairPanel::exportRequested, this, &MainWindow::exportPairs);
 
-  connect(pairTool_, &PairDragTool::pairGrabbed, this, [this](int pair) {
-    selectedPair_ = pair;
-    pairPanel_->selectRow(pair);
-    updatePairLayers(*viewer_, sceneInputs());
-  });
+  connect(pairTool_, &PairDragTool::pairGrabbed, this, &MainWindow::setSelectedPair);
   connect(pairTool_, &PairDragTool::endMoved, this, &MainWindow::onPairEndMoved);
   connect(pairTool_, &PairDragTool::endDropped, this, [this](int pair, int side, int vertex) {
     onPairEndMoved(pair, side, vertex);

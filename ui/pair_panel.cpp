@@ -78,6 +78,4 @@ void PairPanel::setEditable(bool on) {
   for (QPushButton* b : {add_, delete_, import_, export_}) b->setEnabled(on);
 }
 
-void PairPanel::setHint(const QString& text) { hint_->setText(text); }
-
 } // namespace spheremorph::ui

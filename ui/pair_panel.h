@@ -23,8 +23,6 @@ public:
   [[nodiscard]] int selectedRow() const;
   // Enables the editing buttons (pairs exist to edit).
   void setEditable(bool on);
-  // A one-line hint or status under the table.
-  void setHint(const QString& text);
 
 signals:
   void rowSelected(int row);
