@@ -44,14 +44,12 @@ Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
     c.edgeOf[h] = e;
     if (c.twin[h] >= 0) c.edgeOf[c.twin[h]] = e;
   }
-  // One outgoing half-edge per vertex; prefer one with no twin of its previous (boundary start)
-  // so that a ccw walk covers the whole fan.
+  // One outgoing half-edge per vertex; on a boundary, the fan's first one (no twin: nothing
+  // rotates ccw onto it, since rotateCcw(g) = twin[prev(g)]) so that a ccw walk covers the fan.
   for (int h = 0; h < nh; ++h) {
     const int v = c.from(h);
     if (c.outgoing[v] < 0) c.outgoing[v] = h;
-    if (c.twin[Connectivity::prev(h)] < 0) {
-      c.outgoing[v] = h;  // fan start: cw neighbour missing
-    }
+    if (c.twin[h] < 0) c.outgoing[v] = h;  // fan start: cw neighbour missing
   }
   // Manifold vertex check: the fan walked from outgoing[v] must reach every face around v.
   std::vector<int> degree(vertexCount, 0);
