@@ -130,6 +130,23 @@ private slots:
     QVERIFY(r.closed);
     QCOMPARE(r.genus, 3);
   }
+  void openFansHaveTheirWholeRing() {
+    // An icosphere without one face: the hole's three vertices have an open fan, whose ccw walk
+    // must start at the boundary half-edge to reach every neighbour (and not be called non-manifold).
+    const core::Mesh sphere = core::makeIcosphere(1);
+    core::MatX3i F = sphere.F;
+    F.conservativeResize(F.rows() - 1, 3);
+    const auto c = core::buildConnectivity(F, sphere.vertexCount());
+    for (int v = 0; v < sphere.vertexCount(); ++v) {
+      int degree = 0, boundary = 0;
+      for (int h = 0; h < 3 * static_cast<int>(F.rows()); ++h)
+        if (c.from(h) == v) {
+          ++degree;
+          boundary += c.twin[h] < 0;
+        }
+      QCOMPARE(static_cast<int>(c.oneRing(v).size()), degree + boundary);
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestValidate)
