@@ -5,7 +5,6 @@
 #include <QBuffer>
 #include <QDir>
 #include <QSaveFile>
-#include <QTimer>
 
 namespace spheremorph::ui {
 
@@ -24,7 +23,7 @@ void FrameExporter::start() {
     emit finished(false, tr("Could not create the folder %1.").arg(folder_));
     return;
   }
-  QTimer::singleShot(0, this, &FrameExporter::next);
+  QMetaObject::invokeMethod(this, &FrameExporter::next, Qt::QueuedConnection);
 }
 
 void FrameExporter::next() {
@@ -55,7 +54,7 @@ void FrameExporter::next() {
     emit finished(true, tr("Wrote %1 frames to %2.").arg(frames_).arg(folder_));
     return;
   }
-  QTimer::singleShot(0, this, &FrameExporter::next);
+  QMetaObject::invokeMethod(this, &FrameExporter::next, Qt::QueuedConnection);
 }
 
 } // namespace spheremorph::ui

@@ -83,7 +83,7 @@ ModelPanel::ModelPanel(int slot, QWidget* parent) : QWidget(parent), slot_(slot)
   });
 }
 
-void ModelPanel::setModel(std::shared_ptr<const ModelState> state) {
+void ModelPanel::setModel(const std::shared_ptr<const ModelState>& state) {
   if (!state) return;
   report_->setText(reportHtml(*state));
   const bool offer = repairMayHelp(state->report);

@@ -24,7 +24,7 @@ public:
   // `slot` 0 = A, 1 = B.
   explicit ModelPanel(int slot, QWidget* parent = nullptr);
   // Shows a loaded (or repaired) model.
-  void setModel(std::shared_ptr<const ModelState> state);
+  void setModel(const std::shared_ptr<const ModelState>& state);
   // Shows why loading failed.
   void setError(const QString& message);
   [[nodiscard]] QPushButton* repairButton() const { return repair_; }

@@ -125,6 +125,7 @@ RegionGraphResult computeRegionGraph(const Mesh& mesh, const FeatureRegions& reg
       }
     alive[smallest] = 0;
     parent[smallest] = into;
+    // cppcheck-suppress negativeContainerIndex ; a region always has a neighbour here, so into >= 0
     area[into] += area[smallest];
     for (const auto& [nb, d] : adj[smallest]) {
       adj[nb].erase(smallest);

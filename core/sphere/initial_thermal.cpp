@@ -63,6 +63,7 @@ bool thermalAngles(const Connectivity& conn, const MatX3d& V, int north, int sou
       else if (w == south) b[unknown[v]] += M_PI;
     }
   }
+  if (n == 0) return false;  // nothing between the poles
   SpMat A(n, n);
   A.setFromTriplets(t.begin(), t.end());
   Eigen::VectorXd th;

@@ -22,8 +22,9 @@ void hashBytes(std::uint64_t& h, const void* data, std::size_t n) {
 
 std::uint64_t sphereCacheKey(const MatX3d& V, const MatX3i& F, const std::string& salt) {
   std::uint64_t h = 1469598103934665603ull;
-  const std::int64_t sizes[2] = {static_cast<std::int64_t>(V.rows()), static_cast<std::int64_t>(F.rows())};
-  hashBytes(h, sizes, sizeof sizes);
+  const std::int64_t vertices = V.rows(), faces = F.rows();
+  hashBytes(h, &vertices, sizeof vertices);
+  hashBytes(h, &faces, sizeof faces);
   hashBytes(h, V.data(), sizeof(double) * V.size());
   hashBytes(h, F.data(), sizeof(int) * F.size());
   hashBytes(h, salt.data(), salt.size());

@@ -3,6 +3,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace spheremorph::core {
@@ -105,7 +106,7 @@ void areaRatioPercentiles(const MatX3d& sphere, const MatX3d& V, const MatX3i& F
     ratio[f] = ms > 0 ? (sph[f] / sphereTotal) / ms : std::numeric_limits<double>::infinity();
   }
   auto pick = [&](double q) {
-    const std::size_t i = std::min<std::size_t>(nf - 1, static_cast<std::size_t>(q * (nf - 1) + 0.5));
+    const std::size_t i = std::min<std::size_t>(nf - 1, static_cast<std::size_t>(std::llround(q * static_cast<double>(nf - 1))));
     std::nth_element(ratio.begin(), ratio.begin() + i, ratio.end());
     return ratio[i];
   };

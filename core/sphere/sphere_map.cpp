@@ -32,7 +32,7 @@ std::string meshProblem(const Mesh& mesh) {
   {
     // Boundary edges first: a directed edge whose reverse is missing.
     std::unordered_set<std::uint64_t> directed;
-    directed.reserve(static_cast<std::size_t>(3 * nF));
+    directed.reserve(3 * static_cast<std::size_t>(nF));
     auto key = [](int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
     for (int f = 0; f < nF; ++f)
       for (int k = 0; k < 3; ++k) directed.insert(key(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
