@@ -43,12 +43,14 @@ foreach(src ${SPHEREMORPH_GUI_TESTS})
 endforeach()
 
 # core must not see Qt: this object library includes a Qt header with core's usage requirements
-# only, and the test passes when building it fails.
+# only, and the test passes only when the compiler says that Qt header cannot be found; any other
+# failure (a killed build, an error elsewhere) fails the test.
 add_library(core_qt_probe OBJECT EXCLUDE_FROM_ALL core_qt_probe.cpp)
 target_link_libraries(core_qt_probe PRIVATE spheremorph_core)
 add_test(NAME core_has_no_qt
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_qt_probe)
-set_tests_properties(core_has_no_qt PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(core_has_no_qt PROPERTIES
+  PASS_REGULAR_EXPRESSION "QtCore/QString: No such file or directory|'QtCore/QString' file not found")
 
 # libFuzzer targets (clang, -DSPHEREMORPH_FUZZ=ON; run by scripts/fuzz).
 if(SPHEREMORPH_FUZZ)
