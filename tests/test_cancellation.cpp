@@ -10,6 +10,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -63,6 +64,28 @@ constexpr bool kLatencyAsserted = true;
 
 // Fails when `latency` (seconds) misses the 0.5 s bound in a build where it is asserted.
 bool withinBound(double latency) { return !kLatencyAsserted || latency < 0.5; }
+
+// Counts the stage's cancel polls, records the longest time between two of them, and answers
+// "cancelled" from poll number `cancelAt` on (never when it is 0).
+class PollCounter : public core::Progress {
+public:
+  explicit PollCounter(int cancelAt = 0) : cancelAt_(cancelAt) {}
+  [[nodiscard]] bool cancelled() const override {
+    const auto now = Clock::now();
+    if (polls_ > 0) longestGap_ = std::max(longestGap_, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+    ++polls_;
+    return cancelAt_ > 0 && polls_ >= cancelAt_;
+  }
+  [[nodiscard]] int polls() const { return polls_; }
+  [[nodiscard]] double longestGap() const { return longestGap_; }
+
+private:
+  int cancelAt_;
+  mutable int polls_ = 0;
+  mutable double longestGap_ = 0;
+  mutable Clock::time_point last_;
+};
 
 } // namespace
 
@@ -144,6 +167,32 @@ private slots:
       QCOMPARE(e.path().extension().string(), std::string(".obj"));
     }
     QCOMPARE(files, written);
+
+    // The glTF export polls for a cancel while it encodes; cancelled at its first poll or half-way
+    // through, it throws Cancelled and leaves the folder as it was (no file, no temporary).
+    const std::string gltfDir = test::makeTempDir("cancel-gltf");
+    const std::string gltf = gltfDir + "/morph.gltf";
+    PollCounter uncancelled;
+    const auto start = Clock::now();
+    core::writeGltfMorph(merged.merged, gltf, uncancelled);
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    qInfo("glTF export (%d faces): %.3f s, %d cancel polls, longest gap between polls %.4f s",
+          merged.merged.faceCount(), seconds, uncancelled.polls(), uncancelled.longestGap());
+    QVERIFY(uncancelled.polls() > 10);
+    QVERIFY(withinBound(uncancelled.longestGap()));
+    std::filesystem::remove(gltf);
+    for (const int cancelAt : {1, uncancelled.polls() / 2}) {
+      PollCounter cancelling(cancelAt);
+      bool threw = false;
+      try {
+        core::writeGltfMorph(merged.merged, gltf, cancelling);
+      } catch (const core::Error& e) {
+        threw = e.status() == core::Status::Cancelled;
+      }
+      QVERIFY2(threw, "a cancelled glTF export must throw Cancelled");
+      QCOMPARE(cancelling.polls(), cancelAt);
+      QVERIFY(std::filesystem::is_empty(gltfDir));
+    }
   }
 };
 

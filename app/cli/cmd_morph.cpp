@@ -232,7 +232,7 @@ int runMorph(const std::vector<std::string>& argvIn) {
     if (format == "gltf") {
       std::filesystem::create_directories(outDir);
       const std::string path = (std::filesystem::path(outDir) / "morph.gltf").string();
-      core::writeGltfMorph(m, path);
+      core::writeGltfMorph(m, path, progress);
       files.push(path);
     } else {
       core::SubProgress exportProgress(progress, 0.9, 1.0);

@@ -44,7 +44,7 @@ FrameExportResult writeMeshFrames(const MergedMesh& merged, int frames, const st
   return result;
 }
 
-void writeGltfMorph(const MergedMesh& merged, const std::string& path) {
+void writeGltfMorph(const MergedMesh& merged, const std::string& path, Progress& progress) {
   Mesh base = interpolateMorph(merged, 0.0);
   base.name = "spheremorph";
   GltfMorphTarget target;
@@ -53,7 +53,9 @@ void writeGltfMorph(const MergedMesh& merged, const std::string& path) {
   if (merged.NA.rows() == merged.VA.rows() && merged.NB.rows() == merged.VB.rows())
     target.normalDelta = merged.NB - merged.NA;
   const bool binary = fs::path(path).extension() == ".glb";
-  writeFileAtomically(path, encodeGltf(base, {target}, binary));
+  const std::string bytes = encodeGltf(base, {target}, binary, progress);
+  if (progress.cancelled()) throw Error(Status::Cancelled, "the glTF export was cancelled");
+  writeFileAtomically(path, bytes);
 }
 
 } // namespace spheremorph::core

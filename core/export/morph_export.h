@@ -27,8 +27,9 @@ FrameExportResult writeMeshFrames(const MergedMesh& merged, int frames, const st
 
 // Writes the merged mesh as A with B as one morph target (position and normal displacements) to
 // a .gltf (embedded base64 buffer) or .glb file, atomically, so any glTF viewer can play the
-// morph with its weight slider. Throws Error(Failed) when the file cannot be written.
-void writeGltfMorph(const MergedMesh& merged, const std::string& path);
+// morph with its weight slider. Throws Error(Failed) when the file cannot be written and
+// Error(Cancelled) when `progress` is cancelled before the file is written (nothing is written then).
+void writeGltfMorph(const MergedMesh& merged, const std::string& path, Progress& progress = nullProgress());
 
 // The name of frame i: "frame_0007.obj".
 std::string frameFileName(int index, FrameFormat format);

@@ -1,6 +1,7 @@
 #include "core/io/gltf_writer.h"
 
 #include "core/common/json.h"
+#include "core/common/status.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -10,12 +11,18 @@ namespace spheremorph::core {
 
 namespace {
 
-std::string base64(const std::string& in) {
+// Polls for a cancel every few thousand rows (or 48 KiB of base64 input) of a long encoding.
+void checkCancel(Progress& progress, std::size_t step) {
+  if ((step & 4095) == 0 && progress.cancelled()) throw Error(Status::Cancelled, "the glTF export was cancelled");
+}
+
+std::string base64(const std::string& in, Progress& progress) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((in.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
+    checkCancel(progress, i / 3);
     const unsigned n = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
                        static_cast<unsigned char>(in[i + 2]);
     out += table[(n >> 18) & 63];
@@ -36,19 +43,22 @@ std::string base64(const std::string& in) {
 
 class Builder {
 public:
+  explicit Builder(Progress& progress) : progress_(progress) {}
   // Appends float data (rows x cols) as an accessor; returns its index.
   template <typename Matrix>
   int addFloats(const Matrix& m, int cols, const char* type, bool minMax) {
     align();
     const std::size_t offset = buffer_.size();
     Eigen::VectorXd lo = Eigen::VectorXd::Constant(cols, 1e300), hi = Eigen::VectorXd::Constant(cols, -1e300);
-    for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      checkCancel(progress_, static_cast<std::size_t>(r));
       for (int c = 0; c < cols; ++c) {
         const float f = static_cast<float>(m(r, c));
         lo(c) = std::min(lo(c), double(f));
         hi(c) = std::max(hi(c), double(f));
         append(&f, sizeof f);
       }
+    }
     Json acc = Json::object();
     acc.set("bufferView", addView(offset, buffer_.size() - offset, 34962))
         .set("componentType", 5126)
@@ -68,11 +78,13 @@ public:
   int addIndices(const MatX3i& F) {
     align();
     const std::size_t offset = buffer_.size();
-    for (Eigen::Index r = 0; r < F.rows(); ++r)
+    for (Eigen::Index r = 0; r < F.rows(); ++r) {
+      checkCancel(progress_, static_cast<std::size_t>(r));
       for (int c = 0; c < 3; ++c) {
         const std::uint32_t i = static_cast<std::uint32_t>(F(r, c));
         append(&i, sizeof i);
       }
+    }
     Json acc = Json::object();
     acc.set("bufferView", addView(offset, buffer_.size() - offset, 34963))
         .set("componentType", 5125)
@@ -96,6 +108,7 @@ private:
     views_.push(v);
     return static_cast<int>(views_.asArray().size()) - 1;
   }
+  Progress& progress_;
   std::string buffer_;
   Json views_ = Json::array();
   Json accessors_ = Json::array();
@@ -103,8 +116,9 @@ private:
 
 } // namespace
 
-std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary) {
-  Builder b;
+std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary,
+                       Progress& progress) {
+  Builder b(progress);
   Json attributes = Json::object();
   attributes.set("POSITION", b.addFloats(mesh.V, 3, "VEC3", true));
   const MatX3d N = mesh.hasNormals() ? mesh.N : vertexNormals(mesh.V, mesh.F);
@@ -146,7 +160,10 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
   while (b.buffer().size() % 4) b.buffer() += '\0';
   Json bufferJson = Json::object();
   bufferJson.set("byteLength", static_cast<long long>(b.buffer().size()));
-  if (!binary) bufferJson.set("uri", "data:application/octet-stream;base64," + base64(b.buffer()));
+  // The embedded buffer is spliced into the dumped text below: base64 needs no escaping, and the
+  // JSON writer would otherwise copy and scan megabytes without a chance to poll for a cancel.
+  const std::string uriPlaceholder = "spheremorph-buffer-uri";
+  if (!binary) bufferJson.set("uri", uriPlaceholder);
 
   Json doc = Json::object();
   doc.set("asset", Json::object().set("version", "2.0").set("generator", "Spheremorph"))
@@ -159,7 +176,12 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
       .set("bufferViews", b.views())
       .set("accessors", b.accessors());
   std::string json = doc.dump(binary ? 0 : 2);
-  if (!binary) return json;
+  if (!binary) {
+    // The last occurrence: "buffers" is written after "meshes", where a name could hold the same text.
+    const std::size_t at = json.rfind(uriPlaceholder);
+    json.replace(at, uriPlaceholder.size(), "data:application/octet-stream;base64," + base64(b.buffer(), progress));
+    return json;
+  }
 
   while (json.size() % 4) json += ' ';
   std::string out;

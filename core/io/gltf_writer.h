@@ -1,5 +1,6 @@
 #pragma once
 // glTF 2.0 writing (one mesh, optional morph targets), used by saveMesh and the morph export.
+#include "core/common/progress.h"
 #include "core/mesh/mesh.h"
 
 #include <string>
@@ -16,6 +17,8 @@ struct GltfMorphTarget {
 
 // Serialises `mesh` (positions, normals, UVs when present, indices) with `targets` as a glTF 2.0
 // document. binary=false gives .gltf JSON with an embedded base64 buffer, true gives .glb bytes.
-std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary);
+// Throws Error(Cancelled) when `progress` is cancelled during the encoding.
+std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary,
+                       Progress& progress = nullProgress());
 
 } // namespace spheremorph::core

@@ -168,7 +168,7 @@ void saveMesh(const Mesh& mesh, const std::string& path, Progress& progress) {
   } else if (ext == ".off") {
     writeFileAtomically(path, encodeOff(mesh));
   } else if (ext == ".gltf" || ext == ".glb") {
-    writeFileAtomically(path, encodeGltf(mesh, {}, ext == ".glb"));
+    writeFileAtomically(path, encodeGltf(mesh, {}, ext == ".glb", progress));
   } else {
     throw Error(Status::Failed, "cannot write '" + path + "': unknown extension (use .obj, .ply, .off, .gltf or .glb)");
   }
