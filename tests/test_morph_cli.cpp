@@ -5,7 +5,9 @@
 
 #include <QtTest>
 
+#include <csignal>
 #include <filesystem>
+#include <functional>
 
 using namespace spheremorph::core;
 namespace fs = std::filesystem;
@@ -20,6 +22,32 @@ int runCli(const QStringList& args, QString* err = nullptr) {
   if (!p.waitForFinished(300000)) return -1;
   if (err) *err = QString::fromLocal8Bit(p.readAllStandardError());
   return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+}
+
+// Starts the CLI with `args`, sends it SIGINT (Ctrl-C) once `ready()` is true (polled every 5 ms),
+// and returns its exit code (-1 when it crashed or did not end in time); `latency` receives the
+// seconds from the signal to the process's end.
+int interruptCli(const QStringList& args, const std::function<bool()>& ready, double& latency) {
+  QProcess p;
+  p.start(cliPath(), args);
+  if (!p.waitForStarted()) return -1;
+  QElapsedTimer clock;
+  clock.start();
+  while (!ready() && clock.elapsed() < 120000 && p.state() == QProcess::Running) p.waitForFinished(5);
+  if (p.state() != QProcess::Running) return -1;  // it finished before it could be interrupted
+  QElapsedTimer sinceSignal;
+  sinceSignal.start();
+  ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+  if (!p.waitForFinished(60000)) return -1;
+  latency = static_cast<double>(sinceSignal.nsecsElapsed()) * 1e-9;
+  return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+}
+
+// The "status" written in a CLI JSON report.
+std::string reportStatus(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return "no report";
+  return Json::parse(f.readAll().toStdString()).at("status").asString();
 }
 
 } // namespace
@@ -80,6 +108,55 @@ private slots:
     QCOMPARE(runCli({"morph", a, torus, "--frames", "2", "--out", out}, &err), 2);
     QVERIFY(err.contains("genus"));
     QCOMPARE(runCli({"morph", a, a + ".missing", "--frames", "2", "--out", out}), 2);
+  }
+
+  // Ctrl-C cancels the running stage instead of killing the process: exit code 4 within 0.5 s, a
+  // report that says so, and only whole files in the output folder.
+  void ctrlCCancels() {
+    const std::string dir = spheremorph::test::makeTempDir("morph-cli-sigint");
+    const QString json = QString::fromStdString(dir + "/report.json");
+    double latency = 0;
+
+    // While the sphere maps are computed (man.off alone takes seconds): nothing is written.
+    const QString man = QString::fromStdString(spheremorph::test::samplePath("man.off"));
+    const QString bunny = QString::fromStdString(spheremorph::test::samplePath("bunny00.off"));
+    const QString early = QString::fromStdString(dir + "/early");
+    QElapsedTimer started;
+    started.start();
+    QCOMPARE(interruptCli({"morph", man, bunny, "--frames", "2", "--out", early, "--json", json},
+                          [&] { return started.elapsed() > 1500; }, latency),
+             4);
+    qInfo("SIGINT during the sphere maps: exit code 4 after %.3f s", latency);
+    QVERIFY(latency < 0.5);
+    QCOMPARE(reportStatus(json), std::string("cancelled"));
+    QVERIFY(!QFileInfo::exists(early));
+
+    // While frames are written (once the first is there): the frames on disk are whole, and fewer
+    // than asked for.
+    const QString hand = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
+    const QString cactus = QString::fromStdString(spheremorph::test::samplePath("cactus.off"));
+    const std::string frames = dir + "/frames";
+    const std::string first = frames + "/frame_0000.obj";
+    QCOMPARE(interruptCli({"morph", hand, cactus, "--frames", "2000", "--out", QString::fromStdString(frames), "--json",
+                           json},
+                          [&] { return fs::exists(first); }, latency),
+             4);
+    qInfo("SIGINT while writing frames: exit code 4 after %.3f s", latency);
+    QVERIFY(latency < 0.5);
+    QCOMPARE(reportStatus(json), std::string("cancelled"));
+    int written = 0;
+    int faces = -1;
+    for (const auto& e : fs::directory_iterator(frames)) {
+      const std::string name = e.path().filename().string();
+      QVERIFY2(name.rfind("frame_", 0) == 0 && e.path().extension() == ".obj", name.c_str());
+      LoadOptions lo;
+      lo.weldSeams = false;
+      const Mesh frame = loadMesh(e.path().string(), lo).mesh;
+      if (faces < 0) faces = frame.faceCount();
+      QCOMPARE(frame.faceCount(), faces);
+      ++written;
+    }
+    QVERIFY(written >= 1 && written < 2000);
   }
 };
 

@@ -203,7 +203,7 @@ bool MainWindow::exportMorph(const ExportRequest& request) {
       }
       if (request.gltf) {
         QDir().mkpath(request.folder);
-        core::writeGltfMorph(morph->merge.merged, (std::filesystem::path(dir) / "morph.glb").string());
+        core::writeGltfMorph(morph->merge.merged, (std::filesystem::path(dir) / "morph.glb").string(), progress);
       }
       return {};
     });

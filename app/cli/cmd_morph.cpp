@@ -124,6 +124,9 @@ int runMorph(const std::vector<std::string>& argvIn) {
     return code;
   };
 
+  // From here on Ctrl-C cancels: a signal during the (uninterruptible) loading stops the first stage.
+  TerminalProgress progress;
+
   // Load and validate both models.
   auto t = Clock::now();
   core::Mesh a, b;
@@ -140,7 +143,6 @@ int runMorph(const std::vector<std::string>& argvIn) {
       return finish(kBadInput, m->name + ": " + problem + " (try 'spheremorph-cli info --repair')");
   }
 
-  TerminalProgress progress;
   const double sphereStart = useFeatures ? 0.2 : 0.0, sphereEnd = useFeatures ? 0.6 : 0.8;
 
   // Features (thesis chapter 3, Algorithm 4): align B to A and pair feature points.
