@@ -11,7 +11,11 @@ namespace spheremorph::ui {
 QString pngFrameName(int index) { return QStringLiteral("frame_%1.png").arg(index, 4, 10, QLatin1Char('0')); }
 
 FrameExporter::FrameExporter(MeshViewer* viewer, QString folder, int frames, QSize size, QObject* parent)
-    : QObject(parent), viewer_(viewer), folder_(std::move(folder)), frames_(frames), size_(size) {}
+    : QObject(parent), viewer_(viewer), folder_(std::move(folder)), frames_(frames), size_(size) {
+  turn_.setSingleShot(true);
+  turn_.setInterval(0);
+  connect(&turn_, &QTimer::timeout, this, &FrameExporter::next);
+}
 
 void FrameExporter::start() {
   savedT_ = viewer_->morphT();
@@ -23,7 +27,7 @@ void FrameExporter::start() {
     emit finished(false, tr("Could not create the folder %1.").arg(folder_));
     return;
   }
-  QMetaObject::invokeMethod(this, &FrameExporter::next, Qt::QueuedConnection);
+  turn_.start();
 }
 
 void FrameExporter::next() {
@@ -54,7 +58,7 @@ void FrameExporter::next() {
     emit finished(true, tr("Wrote %1 frames to %2.").arg(frames_).arg(folder_));
     return;
   }
-  QMetaObject::invokeMethod(this, &FrameExporter::next, Qt::QueuedConnection);
+  turn_.start();
 }
 
 } // namespace spheremorph::ui

@@ -6,6 +6,7 @@
 #include <QObject>
 #include <QSize>
 #include <QString>
+#include <QTimer>
 
 namespace spheremorph::ui {
 
@@ -48,6 +49,7 @@ private:
   float savedT_ = 0;
   bool cancelled_ = false;
   QStringList files_;
+  QTimer turn_;  // single-shot, 0 ms: runs next() on the next event-loop turn
 };
 
 // "frame_0007.png".
