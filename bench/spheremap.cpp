@@ -1,7 +1,7 @@
 // Benchmark of the spherical mapping stage (issue 3): maps the 14 closed genus-0 CGAL sample
 // meshes and prints faces, initial map and time, solver sweeps and time, whether Ipopt reported
-// convergence (always "yes" for the tailored solver), total time, the exact certificate and the
-// area-ratio percentiles.
+// convergence (always "yes" for the tailored solver), total time, the exact certificate, the
+// area-ratio percentiles and their quotient p99/p1 (issue 3's target: at most 100 on every mesh).
 // Usage: bench_spheremap [--init laplace|thermal|progressive] [--solver tailored|ipopt|brechbuhler|none]
 //                        [--threads N] [--json FILE] [MESH ...]   (names like cow, or paths)
 #include "core/common/json.h"
@@ -48,9 +48,9 @@ int main(int argc, char** argv) {
   if (meshes.empty())
     meshes = {"cactus", "hand", "blobby", "triceratops", "cow", "dino", "homer", "bull", "camel", "bear", "man",
               "diplodocus", "armadillo", "bunny00"};
-  std::printf("%-12s %7s %-12s %8s %6s %4s %8s %8s %8s %7s %4s %4s %9s %8s %8s %10s\n", "mesh", "faces", "init", "init_s",
-              "sweeps", "conv", "opt_s", "total_s", "cpu_s", "flipped", "deg", "fb", "min_det", "ratio_p1", "ratio_p99",
-              "objective");
+  std::printf("%-12s %7s %-12s %8s %6s %4s %8s %8s %8s %7s %4s %4s %9s %8s %8s %7s %10s\n", "mesh", "faces", "init",
+              "init_s", "sweeps", "conv", "opt_s", "total_s", "cpu_s", "flipped", "deg", "fb", "min_det", "ratio_p1",
+              "ratio_p99", "p99/p1", "objective");
   double total = 0, totalCpu = 0;
   int valid = 0;
   Json all = Json::array();
@@ -72,11 +72,12 @@ int main(int argc, char** argv) {
     totalCpu += cpu;
     const bool ok = r.status == Status::Ok && r.flipped == 0 && r.degenerate == 0;
     valid += ok ? 1 : 0;
-    std::printf("%-12s %7d %-12s %8.2f %6d %4s %8.2f %8.2f %8.2f %7d %4d %4s %9.2e %8.3f %8.3f %10.3f%s\n", m.c_str(),
+    const double spread = r.areaRatioP01 > 0 ? r.areaRatioP99 / r.areaRatioP01 : 0.0;
+    std::printf("%-12s %7d %-12s %8.2f %6d %4s %8.2f %8.2f %8.2f %7d %4d %4s %9.2e %8.3f %8.3f %7.1f %10.3f%s\n", m.c_str(),
                 mesh.faceCount(), initialMapName(r.initUsed), r.initSeconds, r.iterations, r.converged ? "yes" : "no",
                 r.optimizeSeconds,
                 r.totalSeconds, cpu, r.flipped, r.degenerate, r.fallbackUsed ? "yes" : "no", r.minDet, r.areaRatioP01,
-                r.areaRatioP99, r.objective, ok ? "" : ("  FAILED: " + r.message).c_str());
+                r.areaRatioP99, spread, r.objective, ok ? "" : ("  FAILED: " + r.message).c_str());
     std::fflush(stdout);
     Json j = sphereMapReportJson(r, mesh);
     j.set("mesh", m);

@@ -132,6 +132,18 @@ private slots:
     }
   }
 
+  void areaRatioSpreadIsBoundedOnBull() {
+    // Issue 3's target on a mesh that missed it (p99/p1 116 with the capped margins and ε = 0.2·4π/#F):
+    // with uncapped area margins at the default ε every large model face keeps its share too.
+    const Mesh m = test::loadSample("bull.off");
+    const SphereMapResult r = computeSphereMap(m, SphereMapOptions{});
+    requireValid(r, "bull");
+    qInfo("bull: area ratio p1 %.4f, p99 %.3f, p99/p1 %.1f, objective %.2f", r.areaRatioP01, r.areaRatioP99,
+          r.areaRatioP99 / r.areaRatioP01, r.objective);
+    QVERIFY(r.areaRatioP01 > 0);
+    QVERIFY2(r.areaRatioP99 <= 100 * r.areaRatioP01, std::to_string(r.areaRatioP99 / r.areaRatioP01).c_str());
+  }
+
   void thesisInitialMapsAreValidOrFallBack() {
     for (const char* name : {"hand.off", "dino.off", "camel.off"}) {
       const Mesh m = test::loadSample(name);

@@ -3,8 +3,12 @@
 #include "core/sphere/sphere_geometry.h"
 
 #include <Eigen/Sparse>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -14,92 +18,215 @@ namespace spheremorph::core {
 namespace {
 
 // The barrier objective, or −∞ when a face is at or below its margin.
-double barrierValue(const MatX3d& X, const MatX3i& F, const MatX3d& P, double mu, const Eigen::VectorXd& margin) {
+double barrierValue(const MatX3d& X, const MatX3i& F, const MatX3d& P, double mu, const Eigen::VectorXd& margin,
+                    const Eigen::VectorXd& weight) {
   double v = 0;
   for (int i = 0; i < X.rows(); ++i) v += P.row(i).dot(X.row(i));
   for (int f = 0; f < F.rows(); ++f) {
-    const double s = tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2))) - margin[f];
-    if (!(s > 0)) return -std::numeric_limits<double>::infinity();
-    v += mu * std::log(s);
+    const double det = tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2)));
+    const double s = det - margin[f];
+    if (!(s > 0) || !(det >= kMinSafeDet)) return -std::numeric_limits<double>::infinity();
+    v += mu * weight[f] * std::log(s);
   }
   return v;
 }
 
-} // namespace
+// [v]×: the matrix of w ↦ v × w.
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
 
-double globalBarrierStep(MatX3d& X, const MatX3i& F, const MatX3d& P, double mu, const Eigen::VectorXd& margin) {
-  const int nV = static_cast<int>(X.rows()), nF = static_cast<int>(F.rows());
-  const double f0 = barrierValue(X, F, P, mu, margin);
-  if (!std::isfinite(f0)) return 0;
-  // Tangent bases T_v = [t1 t2].
-  std::vector<Eigen::Matrix<double, 3, 2>> T(nV);
-  for (int v = 0; v < nV; ++v) {
-    const Eigen::Vector3d x = rowOf(X, v);
-    Eigen::Vector3d t1 = std::abs(x.x()) < 0.9 ? Eigen::Vector3d::UnitX().cross(x) : Eigen::Vector3d::UnitY().cross(x);
-    t1.normalize();
-    T[v].col(0) = t1;
-    T[v].col(1) = x.cross(t1);
-  }
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * nV);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nV);  // x·(ambient gradient): the sphere's curvature
-  Eigen::VectorXd trace = Eigen::VectorXd::Zero(nV);
+// The 2#V x 2#V pattern of the tangent Hessian (2 x 2 blocks on the diagonal and on every edge),
+// with, for each face and ordered vertex pair (a, b), the storage offsets of the block's two
+// columns (rows 2a and 2a+1 are adjacent in a compressed column).
+struct HessianPattern {
+  Eigen::SparseMatrix<double> A;
+  std::vector<std::array<int, 18>> faceOffsets;  // per face: (column 2b, column 2b+1) for the 9 pairs
+  std::vector<std::array<int, 2>> diagonal;      // per vertex: offsets of (2v, 2v) and (2v+1, 2v+1)
+};
+
+int offsetOf(const Eigen::SparseMatrix<double>& A, int row, int col) {
+  const int* inner = A.innerIndexPtr();
+  const int* begin = inner + A.outerIndexPtr()[col];
+  const int* end = inner + A.outerIndexPtr()[col + 1];
+  return static_cast<int>(std::lower_bound(begin, end, row) - inner);
+}
+
+HessianPattern buildPattern(const MatX3i& F, int nV) {
+  HessianPattern h;
   std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<std::size_t>(36) * nF + 2 * nV);
-  for (int v = 0; v < nV; ++v) {
-    g.segment<2>(2 * v) += T[v].transpose() * rowOf(P, v);
-    lambda[v] += P.row(v).dot(X.row(v));
-  }
-  for (int f = 0; f < nF; ++f) {
-    const int id[3] = {F(f, 0), F(f, 1), F(f, 2)};
-    const Eigen::Vector3d p[3] = {rowOf(X, id[0]), rowOf(X, id[1]), rowOf(X, id[2])};
-    const double s = tripleProduct(p[0], p[1], p[2]) - margin[f];
-    Eigen::Vector2d j[3];
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d dk = p[(k + 1) % 3].cross(p[(k + 2) % 3]);  // ∂det/∂p_k
-      j[k] = T[id[k]].transpose() * dk;
-      g.segment<2>(2 * id[k]) += (mu / s) * j[k];
-      lambda[id[k]] += (mu / s) * p[k].dot(dk);
-    }
-    const double w = mu / (s * s);
+  trip.reserve(static_cast<std::size_t>(36) * F.rows() + 4 * static_cast<std::size_t>(nV));
+  auto block = [&](int a, int b) {
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) trip.emplace_back(2 * a + r, 2 * b + c, 0.0);
+  };
+  for (int v = 0; v < nV; ++v) block(v, v);
+  for (int f = 0; f < F.rows(); ++f)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) block(F(f, a), F(f, b));
+  h.A.resize(2 * nV, 2 * nV);
+  h.A.setFromTriplets(trip.begin(), trip.end());
+  h.A.makeCompressed();
+  h.faceOffsets.resize(F.rows());
+  for (int f = 0; f < F.rows(); ++f)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
-        const Eigen::Matrix2d B = w * j[a] * j[b].transpose();
-        if (a == b) trace[id[a]] += B.trace();
-        for (int r = 0; r < 2; ++r)
-          for (int c = 0; c < 2; ++c) trip.emplace_back(2 * id[a] + r, 2 * id[b] + c, B(r, c));
+        h.faceOffsets[f][2 * (3 * a + b)] = offsetOf(h.A, 2 * F(f, a), 2 * F(f, b));
+        h.faceOffsets[f][2 * (3 * a + b) + 1] = offsetOf(h.A, 2 * F(f, a), 2 * F(f, b) + 1);
+      }
+  h.diagonal.resize(nV);
+  for (int v = 0; v < nV; ++v) h.diagonal[v] = {offsetOf(h.A, 2 * v, 2 * v), offsetOf(h.A, 2 * v + 1, 2 * v + 1)};
+  return h;
+}
+
+} // namespace
+
+BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& margin,
+                                 const BarrierNewtonSettings& settings, const Progress& progress) {
+  BarrierNewtonStats stats;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int nV = static_cast<int>(X.rows()), nF = static_cast<int>(F.rows());
+  const double mu = settings.mu;
+  // Working margins: the requested margin where it holds, half the determinant where it does not
+  // (with a barrier weight that grows until the face reaches its margin).
+  Eigen::VectorXd eff(nF), weight = Eigen::VectorXd::Ones(nF);
+  auto detOf = [&](int f) { return tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2))); };
+  for (int f = 0; f < nF; ++f) {
+    const double d = detOf(f);
+    if (!(d >= kMinSafeDet)) return stats;  // not a fold-free start: leave X alone
+    eff[f] = d > margin[f] ? margin[f] : std::max(0.5 * kMinSafeDet, 0.5 * d);
+  }
+  HessianPattern pat = buildPattern(F, nV);
+  const std::size_t nnz = static_cast<std::size_t>(pat.A.nonZeros());
+  std::vector<double> values(nnz);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  solver.analyzePattern(pat.A);
+  std::vector<Eigen::Matrix<double, 3, 2>> T(nV);
+  Eigen::VectorXd g(2 * nV), lambda(nV), trace(nV);
+  MatX3d Y(nV, 3), step(nV, 3);
+  auto below = [&] {
+    int n = 0;
+    for (int f = 0; f < nF; ++f) n += eff[f] < margin[f] ? 1 : 0;
+    return n;
+  };
+  double rho = -1;
+  for (int it = 0; it < settings.maxSteps; ++it) {
+    if (progress.cancelled()) {
+      stats.cancelled = true;
+      break;
+    }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > settings.maxSeconds) break;
+    for (int v = 0; v < nV; ++v) {
+      const Eigen::Vector3d x = rowOf(X, v);
+      Eigen::Vector3d t1 = std::abs(x.x()) < 0.9 ? Eigen::Vector3d::UnitX().cross(x) : Eigen::Vector3d::UnitY().cross(x);
+      t1.normalize();
+      T[v].col(0) = t1;
+      T[v].col(1) = x.cross(t1);
+      g.segment<2>(2 * v) = T[v].transpose() * rowOf(P, v);
+      lambda[v] = P.row(v).dot(X.row(v));  // x·P: the objective's curvature term on the sphere
+      trace[v] = 0;
+    }
+    std::fill(values.begin(), values.end(), 0.0);
+    for (int f = 0; f < nF; ++f) {
+      const int id[3] = {F(f, 0), F(f, 1), F(f, 2)};
+      const Eigen::Vector3d p[3] = {rowOf(X, id[0]), rowOf(X, id[1]), rowOf(X, id[2])};
+      const double det = tripleProduct(p[0], p[1], p[2]);
+      const double s = det - eff[f];
+      const double muf = mu * weight[f];
+      Eigen::Matrix<double, 6, 1> J;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d dk = p[(k + 1) % 3].cross(p[(k + 2) % 3]);  // ∂det/∂p_k
+        J.segment<2>(2 * k) = T[id[k]].transpose() * dk;
+        g.segment<2>(2 * id[k]) += (muf / s) * J.segment<2>(2 * k);
+      }
+      // The face's term of −Hess(mu·log s) in its six tangent coordinates: mu ∇s∇sᵀ/s² − mu ∇²s/s
+      // (∇²det has zero diagonal blocks and ∂²det/∂p_a∂p_b = −[p_c]× for (a, b, c) in cyclic
+      // order) plus the sphere's curvature, mu (x_k·∂det/∂p_k)/s = mu det/s on each vertex. Log
+      // det is not concave (det is trilinear), so the block is made positive semidefinite by
+      // clamping its eigenvalues, which keeps the step an ascent direction.
+      Eigen::Matrix<double, 6, 6> H = (muf / (s * s)) * J * J.transpose();
+      H.diagonal().array() += muf * det / s;
+      for (int a = 0; a < 3; ++a) {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        const Eigen::Matrix2d K = (muf / s) * (T[id[a]].transpose() * crossMatrix(p[c]) * T[id[b]]);
+        H.block<2, 2>(2 * a, 2 * b) += K;
+        H.block<2, 2>(2 * b, 2 * a) += K.transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(H);
+      if (eig.eigenvalues().minCoeff() < 0)
+        H = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+      const auto& off = pat.faceOffsets[f];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const int o0 = off[2 * (3 * a + b)], o1 = off[2 * (3 * a + b) + 1];
+          values[o0] += H(2 * a, 2 * b);
+          values[o0 + 1] += H(2 * a + 1, 2 * b);
+          values[o1] += H(2 * a, 2 * b + 1);
+          values[o1 + 1] += H(2 * a + 1, 2 * b + 1);
+        }
+      trace[id[0]] += H.block<2, 2>(0, 0).trace();
+      trace[id[1]] += H.block<2, 2>(2, 2).trace();
+      trace[id[2]] += H.block<2, 2>(4, 4).trace();
+    }
+    // The objective's curvature term (P·x)·I, kept positive, and the damping rho·I.
+    if (rho < 0) rho = 0.5 * trace.mean() * settings.initialDamping;
+    for (int v = 0; v < nV; ++v) {
+      const double shift = std::max(lambda[v], 0.0) + rho + 1e-9 * trace[v] + 1e-14;
+      values[pat.diagonal[v][0]] += shift;
+      values[pat.diagonal[v][1]] += shift;
+    }
+    std::copy(values.begin(), values.end(), pat.A.valuePtr());
+    solver.factorize(pat.A);
+    const bool ok = solver.info() == Eigen::Success && solver.vectorD().minCoeff() > 0;
+    if (!ok) break;
+    const Eigen::VectorXd d = solver.solve(g);
+    if (!d.allFinite()) break;
+    const double slope = g.dot(d);
+    if (!(slope > 0)) break;
+    if (below() == 0 && (settings.stopAtMargins || 0.5 * slope < settings.tolerance * nV)) {
+      stats.converged = true;
+      break;
+    }
+    double longest = 0;
+    for (int v = 0; v < nV; ++v) {
+      step.row(v) = (T[v] * d.segment<2>(2 * v)).transpose();
+      longest = std::max(longest, step.row(v).norm());
+    }
+    const double f0 = barrierValue(X, F, P, mu, eff, weight);
+    double alpha = longest > settings.maxStep ? settings.maxStep / longest : 1.0;
+    bool accepted = false;
+    int halvings = 0;
+    for (; halvings < 40 && !accepted; ++halvings) {
+      Y = X + alpha * step;
+      normaliseRows(Y);
+      const double fy = barrierValue(Y, F, P, mu, eff, weight);
+      accepted = fy >= f0 + 1e-4 * alpha * slope;
+      if (!accepted) alpha *= 0.5;
+    }
+    if (!accepted) break;
+    // Levenberg–Marquardt damping: a step the line search had to shorten (or the step cap) asks
+    // for more damping, a full one for less, so weakly held vertices stop proposing long moves.
+    rho *= halvings <= 1 ? 0.3 : halvings == 2 ? 1.0 : 4.0;
+    X.swap(Y);
+    ++stats.steps;
+    // Faces still below their margins: their barrier weight doubles, so that its push grows where
+    // the objective compresses them; a face that reaches its margin switches to it (weight 1).
+    for (int f = 0; f < nF; ++f)
+      if (eff[f] < margin[f]) {
+        if (detOf(f) > margin[f]) {
+          eff[f] = margin[f];
+          weight[f] = 1;
+        } else {
+          weight[f] = std::min(weight[f] * 2, settings.maxWeight);
+        }
       }
   }
-  for (int v = 0; v < nV; ++v) {
-    const double shift = std::max(lambda[v], 1e-3 * trace[v] + 1e-12);
-    trip.emplace_back(2 * v, 2 * v, shift);
-    trip.emplace_back(2 * v + 1, 2 * v + 1, shift);
-  }
-  Eigen::SparseMatrix<double> A(2 * nV, 2 * nV);
-  A.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-  if (solver.info() != Eigen::Success) return 0;
-  const Eigen::VectorXd d = solver.solve(g);
-  if (!d.allFinite()) return 0;
-  const double slope = g.dot(d);
-  if (!(slope > 0)) return 0;
-  MatX3d step(nV, 3);
-  double longest = 0;
-  for (int v = 0; v < nV; ++v) {
-    step.row(v) = (T[v] * d.segment<2>(2 * v)).transpose();
-    longest = std::max(longest, step.row(v).norm());
-  }
-  double alpha = longest > 0.5 ? 0.5 / longest : 1.0;
-  MatX3d Y(nV, 3);
-  for (int ls = 0; ls < 40; ++ls, alpha *= 0.5) {
-    Y = X + alpha * step;
-    normaliseRows(Y);
-    const double fy = barrierValue(Y, F, P, mu, margin);
-    if (fy >= f0 + 1e-4 * alpha * slope) {
-      X = std::move(Y);
-      return fy - f0;
-    }
-  }
-  return 0;
+  double ratio = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < nF; ++f) ratio = std::min(ratio, detOf(f) / margin[f]);
+  stats.marginReached = std::min(1.0, ratio);
+  return stats;
 }
 
 } // namespace spheremorph::core

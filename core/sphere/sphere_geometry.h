@@ -51,9 +51,11 @@ double sphereObjective(const MatX3d& sphere, const MatX3d& P);
 // Smallest triple product det[V_a V_b V_c] over the faces (double arithmetic).
 double minFaceDet(const MatX3d& X, const MatX3i& F);
 
-// The automatic orientation margin ε (thesis eq. 2.5 with margin): 10 % of the mean triple product
-// of a uniform map, i.e. 0.2·4π/#F (with area margins: area ratio >= 0.1 where margins hold).
-inline double automaticEpsilon(int faceCount) { return 0.2 * 4.0 * M_PI / std::max(1, faceCount); }
+// The automatic orientation margin ε (thesis eq. 2.5 with margin, there to keep triangles from
+// getting thin): 12.5 % of the mean triple product of a uniform map, i.e. 0.25·4π/#F (with area
+// margins: area ratio >= 0.125 where margins hold). Measured with uncapped area margins: 0.2
+// left bull's area ratio p99/p1 at 105, 0.25 gives 80 (objective 0.1 % lower).
+inline double automaticEpsilon(int faceCount) { return 0.25 * 4.0 * M_PI / std::max(1, faceCount); }
 
 // Greedy colouring of the vertex adjacency graph (vertices of one colour share no edge), for
 // parallel Gauss–Seidel sweeps. Returns the vertices grouped by colour.

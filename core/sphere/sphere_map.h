@@ -29,7 +29,7 @@ enum class SphereSolver {
 struct SphereMapOptions {
   InitialMapMethod init = InitialMapMethod::Laplace;
   SphereSolver solver = SphereSolver::Tailored;
-  double epsilon = -1;       // orientation margin of eq. 2.5 on det[a b c]; < 0: 0.2·4π/#F
+  double epsilon = -1;       // orientation margin of eq. 2.5 on det[a b c]; < 0: 0.25·4π/#F
   bool areaMargin = true;    // margin of face f = ε·#F·(area_f / model area) (same mean, bounds the
                              // area ratio below by ε#F/8π); false: the thesis's uniform ε
   int maxIterations = 400;   // Tailored: Gauss–Seidel sweeps; Ipopt, Brechbühler: iterations

@@ -1,5 +1,6 @@
 #include "core/sphere/vertex_barrier.h"
 
+#include "core/sphere/certify.h"
 #include "core/sphere/global_newton.h"
 
 #include <Eigen/Dense>
@@ -122,17 +123,15 @@ double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::
   return total;
 }
 
-constexpr double kMarginCap = 3.0;
-
 Eigen::VectorXd faceMargins(const MatX3d& V, const MatX3i& F, double eps, bool byArea) {
   const int nF = static_cast<int>(F.rows());
   Eigen::VectorXd e = Eigen::VectorXd::Constant(nF, eps);
   if (byArea && nF > 0) {
     const Eigen::VectorXd A = faceAreas(V, F);
     const double total = A.sum();
-    // Capped at kMarginCap times the mean: a few huge model faces would otherwise demand more of
-    // the sphere than a compressed region can give, and the lower percentiles are what matter.
-    if (total > 0) e = (eps * nF / total * A).cwiseMin(kMarginCap * eps);
+    // Not capped: a cap at 3ε left the large model faces (7 % of bull's) free to shrink to an
+    // area ratio of 0.3·mean/area, and they were most of bull's bottom percentile.
+    if (total > 0) e = eps * nF / total * A;
   }
   return e.cwiseMax(kMinSafeDet);
 }
@@ -183,14 +182,28 @@ BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const 
     }
     lastT = t;
     barrierSweep(X, stars, colours, P, muOne, eff, 1.0, s.threads, progress);
-    if (s.globalSteps && stall > 0) {
-      // A global step moves whole regions, which single-vertex sweeps only do by diffusion.
-      const Eigen::VectorXd safe = eff.cwiseMax(kMinSafeDet);
-      globalBarrierStep(X, F, P, muOne, safe);
-      ++stats.globalSteps;
-    }
     ++stats.sweeps;
     progress.report(std::min(0.99, static_cast<double>(stats.sweeps) / s.maxSweeps), "optimising the map");
+  }
+  if (s.newtonPhaseOneSteps > 0 && t < 1) {
+    // Global Newton steps lift the faces the sweeps left below their margins; kept only if CGAL's
+    // exact orientation test agrees that the result is fold-free (the line search keeps
+    // det >= kMinSafeDet in doubles, so it always should).
+    BarrierNewtonSettings ns;
+    ns.mu = s.muStart * h;
+    ns.maxSteps = s.newtonPhaseOneSteps;
+    ns.stopAtMargins = true;
+    MatX3d before = X;
+    const BarrierNewtonStats nst = barrierNewton(X, F, P, faceEps, ns, progress);
+    if (nst.cancelled) {
+      stats.cancelled = true;
+      return stats;
+    }
+    stats.newtonSteps = nst.steps;
+    if (!certifySphereMap(X, F).valid()) {
+      X = std::move(before);
+      stats.newtonSteps = 0;
+    }
   }
   // Barrier continuation at full margins.
   const int stagesPlanned = 1 + static_cast<int>(std::ceil(std::log(s.muStart / s.muEnd) / std::log(1.0 / s.muFactor)));

@@ -25,28 +25,27 @@ struct BarrierSettings {
   double muFactor = 0.25;    // barrier reduction per stage
   int maxSweeps = 400;       // Gauss–Seidel sweeps over all vertices after phase one
   int sweepsPerStage = 20;   // at most this many sweeps per barrier weight
-  int phaseOneSweeps = 40;   // sweeps allowed for bringing every face up to its margin
+  int phaseOneSweeps = 100;  // sweeps allowed for bringing every face up to its margin (camel at
+                             // ε = 0.25·4π/#F: area ratio p99/p1 98 after 70 sweeps, 87 after 100)
   double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
   int threads = 2;           // worker threads for colour-parallel sweeps
-  // Phase one: a global Gauss–Newton step (globalBarrierStep) after each stalled sweep. Off: on
-  // bull/camel/man it brings every face to its margin, but the raised barrier weight inflates
-  // other faces (area ratio p99 10 -> 14, 4 -> 21, 11 -> 24), so p99/p1 gets worse (116 -> 188,
-  // 124 -> 213, 332 -> 415) and the objective drops 0.4-3 %.
-  bool globalSteps = false;
+  // Phase one: at most this many global Newton steps (barrierNewton, at weight muStart) when the
+  // sweeps leave faces below their margins. 0 (default): off; see barrierNewton() for figures.
+  int newtonPhaseOneSteps = 0;
 };
 
 // What optimizeBarrier() did.
 struct BarrierStats {
   int sweeps = 0;            // Gauss–Seidel sweeps over all vertices
   int stages = 0;            // barrier weights used
-  int globalSteps = 0;       // global Gauss–Newton steps
+  int newtonSteps = 0;       // global Newton steps of phase one
   double marginReached = 0;  // min(1, min_f det_f / margin_f) at the end: 1 when every margin holds
   double objective = 0;      // Σ P·X at the end
   bool cancelled = false;
 };
 
 // Per-face margins of eq. 2.5: ε for every face (the thesis), or, with byArea, ε·#F·(face area /
-// model area) capped at 3ε, which bounds the area ratio of all but the largest faces from below.
+// model area), which bounds every face's area ratio below by about ε·#F/(8π) where it holds.
 Eigen::VectorXd faceMargins(const MatX3d& V, const MatX3i& F, double eps, bool byArea);
 
 // Improves a fold-free map X (#V x 3 unit rows) of faces F towards max Σ P·X subject to
