@@ -5,8 +5,9 @@
 // step runs per model; the wall time of the whole pipeline is printed too. The two independent
 // sphere maps the map step starts from are not part of the feature pipeline (the plain morph needs
 // them as well) and are timed apart.
-// usage: bench_features [--solver barrier|ipopt|both] [--no-map] [--stage-steps N] [--mu-end X] [A B ...]
-//        (sample file names, in pairs; --stage-steps / --mu-end set the barrier path's settings)
+// usage: bench_features [--solver barrier|ipopt|both] [--no-map] [--stage-steps N] [--mu-end X] [--stall X] [A B ...]
+//        (sample file names, in pairs; --stage-steps / --mu-end / --stall set the barrier path's settings;
+//        --stall 0 follows the path down to mu-end, as before the stall rule)
 #include "core/features/feature_correspondence.h"
 #include "core/io/load_mesh.h"
 #include "core/sphere/certify.h"
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--no-map")) map = false;
     else if (!std::strcmp(argv[i], "--stage-steps") && i + 1 < argc) barrier.newtonPerStage = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mu-end") && i + 1 < argc) barrier.muEnd = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--stall") && i + 1 < argc) barrier.stallTolerance = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) {
       const std::string s = argv[++i];
       if (s == "ipopt") solvers = {FeatureMapSolver::Ipopt};

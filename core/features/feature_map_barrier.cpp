@@ -216,6 +216,7 @@ public:
         val[diagAt_[v][2]] = D_[v](1, 1) + add;
       }
       bool factored = false;
+      ++factorizations_;
       llt_.factorize(H_);
       if (llt_.info() == Eigen::Success) {
         d = llt_.solve(-g);
@@ -270,6 +271,9 @@ private:
   std::vector<Mat23> T_;
   MatX3d G_, GL_;  // #V x 3 Euclidean gradients of the barrier function and of the Lagrangian
   double shift_ = 0;
+
+public:
+  int factorizations_ = 0;  // Cholesky factorisations so far, failed ones included
 };
 
 } // namespace
@@ -308,9 +312,10 @@ FeatureBarrierResult solveFeatureMapBarrier(const FeatureMapProblem& problem, co
   const double decades = std::max(1.0, std::log10(st.muStart / st.muEnd));
   const double cpu0 = threadCpuSeconds();
   auto elapsed = [&] { return threadCpuSeconds() - cpu0; };
+  double stageStartObjective = featureMapObjective(problem, r.X), previousGain = 0, peakGain = 0;
   while (r.newtonSteps < st.maxNewton) {
     ++r.stages;
-    bool centred = false;
+    bool centred = false, moved = false;  // moved: the stage accepted a step
     for (int it = 0; it < st.newtonPerStage && r.newtonSteps < st.maxNewton; ++it) {
       progress.report(std::clamp(std::log10(st.muStart / mu) / decades, 0.0, 1.0), "feature map: optimising");
       if (progress.cancelled()) {
@@ -354,6 +359,7 @@ FeatureBarrierResult solveFeatureMapBarrier(const FeatureMapProblem& problem, co
       }
       r.X.swap(Y);
       s.swap(sTrial);
+      moved = true;
       for (std::size_t k = 0; k < s.size(); ++k) {
         if (!present[k]) continue;
         const double l = lam[k] + alphaL * ds[k], c = mu / s[k];
@@ -366,9 +372,25 @@ FeatureBarrierResult solveFeatureMapBarrier(const FeatureMapProblem& problem, co
       r.converged = centred;
       break;
     }
+    // Stop once a whole stage no longer improves the pairs meaningfully: on the tail of the path the
+    // gain per stage falls off geometrically, so what the remaining weights could still gain is
+    // smaller still. Only after the stages that did the work (early stages gain little, or even lose,
+    // while the barrier dominates; a stage that took no step says nothing) and while gains are falling.
+    const double objective = featureMapObjective(problem, r.X);
+    const double gain = (stageStartObjective - objective) / std::max(objective, 1e-300);
+    peakGain = std::max(peakGain, gain);
+    if (st.stallTolerance > 0 && moved && peakGain >= 10 * st.stallTolerance && gain >= 0 &&
+        gain < st.stallTolerance && gain < previousGain) {
+      r.converged = true;
+      r.stalled = true;
+      break;
+    }
+    stageStartObjective = objective;
+    if (moved) previousGain = gain;
     mu = std::max(st.muEnd, st.muFactor * mu);
   }
   r.objective = featureMapObjective(problem, r.X);
+  r.factorizations = newton.factorizations_;
   progress.report(1.0, "feature map: optimising");
   return r;
 }

@@ -33,6 +33,11 @@ struct FeatureBarrierSettings {
   int maxNewton = 400;       // Newton steps over all stages
   int newtonPerStage = 30;   // at most this many Newton steps per barrier weight
   double centring = 0.2;     // a stage ends when the Newton decrement² / mu falls below this
+  double stallTolerance = 0.01; // the path ends early, counted as converged, once a stage on its tail lowered the
+                             // objective by less than this share of it (0: always follow it down to muEnd).
+                             // Measured: cow -> bull 266 -> 194 steps (+0.24% objective), camel -> bear_bis
+                             // 299 -> 269 (+0.04%); hand with six pulls ends 8.7e-6 above Ipopt's optimum
+                             // (0.02 would stop it a stage earlier, 2.8e-5 above)
   double maxSeconds = 60;    // CPU-time limit of the solving thread (<= 0: none); the last (feasible) iterate is kept
 };
 
@@ -41,9 +46,11 @@ struct FeatureBarrierResult {
   MatX3d X;                  // #V x 3 unit rows, strictly feasible (in double arithmetic)
   int newtonSteps = 0;
   int stages = 0;
+  int factorizations = 0;    // sparse Cholesky factorisations, the failed (not positive definite) ones included
   double objective = 0;      // Σ_p (1 − t_p·x_{v_p}) at X
   double finalMu = 0;
-  bool converged = false;    // reached muEnd with a centred iterate
+  bool converged = false;    // reached muEnd with a centred iterate, or stopped by stallTolerance
+  bool stalled = false;      // ended by stallTolerance before muEnd
   bool cancelled = false;
   bool timedOut = false;
   bool feasibleStart = true; // false: the start violated a constraint (nothing was done)
