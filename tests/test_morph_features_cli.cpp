@@ -109,6 +109,36 @@ private slots:
       }
     }
   }
+  void featureSolverIsSelectable() {
+    // --feature-solver ipopt runs the reference optimiser on the same problem (hand -> cactus, two
+    // manual pairs, room to bend): the report names it and its map is fold-free. A name that is not a
+    // solver is a usage error (exit 1, like --format) that names the flag and the value.
+    const std::string dir = test::makeTempDir("morph-feature-solver");
+    {
+      QFile f(QString::fromStdString(dir + "/pairs.csv"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("a_vertex,b_vertex,name\n10,40,one\n500,600,two\n");
+    }
+    const QStringList common{QString::fromStdString(test::samplePath("hand.off")),
+                             QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
+                             QString::fromStdString(dir + "/frames"), "--features",
+                             QString::fromStdString(dir + "/pairs.csv"), "--epsilon-deg", "15"};
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const QJsonObject report = runMorph(common + QStringList{"--feature-solver", "ipopt", "--json", json}, 0);
+    const QJsonObject fm = report["feature_map"].toObject();
+    QCOMPARE(fm["solver"].toString(), QString("ipopt"));
+    QCOMPARE(fm["pairs_used"].toInt(), 2);
+    QCOMPARE(fm["flipped"].toInt(), 0);
+    QVERIFY(fm["max_edge_change_deg"].toDouble() <= 15.0);
+    QVERIFY2(fm["max_angle_after_deg"].toDouble() < fm["max_angle_before_deg"].toDouble(), qPrintable(fm["message"].toString()));
+
+    QProcess p;
+    p.start(SPHEREMORPH_CLI, QStringList{"morph"} + common + QStringList{"--feature-solver", "simplex"});
+    QVERIFY(p.waitForFinished(60000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitCode(), 1);
+    QVERIFY2(err.contains("unknown --feature-solver 'simplex' (barrier or ipopt)"), qPrintable(err));
+  }
   void badPairsFileIsBadInput() {
     const std::string dir = test::makeTempDir("morph-badpairs");
     {

@@ -28,7 +28,8 @@ namespace {
 const char* kHelp =
     "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
     "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
-    "                             [--epsilon-deg E] [--cache DIR] [--json FILE]\n"
+    "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
+    "                             [--json FILE]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -43,6 +44,8 @@ const char* kHelp =
     "  --landmarks landmark files of A and of B (MeshLab .pp picked points, paired by name, or\n"
     "              vertex-index lists, paired by order); added to the pairs (implies features)\n"
     "  --epsilon-deg  freedom of every edge's arc in the feature optimisation (default 0.5)\n"
+    "  --feature-solver  optimiser of the feature map: barrier (default, the tailored log-barrier\n"
+    "              Newton method) or ipopt (the reference; much slower on large models)\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --json      write the report (merged_vertices, merged_faces, intersections, timings,\n"
     "              spheremap_a, spheremap_b, b_transform, a_vertex_to_merged, b_vertex_to_merged)\n"
@@ -77,7 +80,7 @@ int runMorph(const std::vector<std::string>& argvIn) {
   int exitCode = kOk;
   const std::optional<Args> parsed = parseCommand("morph", kHelp, argv, std::set<std::string>{},
                    std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache",
-                                         "--epsilon-deg"}, exitCode);
+                                         "--epsilon-deg", "--feature-solver"}, exitCode);
   if (!parsed) return exitCode;
   const Args& args = *parsed;
   auto usage = [&](const std::string& why) { return usageError("morph", why, kHelp); };
@@ -103,6 +106,9 @@ int runMorph(const std::vector<std::string>& argvIn) {
     return usage(e.what());
   }
   if (!(epsilonDeg > 0 && epsilonDeg <= 90)) return usage("--epsilon-deg must be in (0, 90]");
+  core::FeatureMapSolver featureSolver = core::FeatureMapSolver::Barrier;
+  if (auto v = args.value("--feature-solver"); v && !core::parseFeatureMapSolver(*v, featureSolver))
+    return usage("unknown --feature-solver '" + *v + "' (barrier or ipopt)");
   const std::string outDir = *args.value("--out");
   const std::string pathA = args.positional()[0], pathB = args.positional()[1];
 
@@ -148,6 +154,7 @@ int runMorph(const std::vector<std::string>& argvIn) {
   // Features (thesis chapter 3, Algorithm 4): align B to A and pair feature points.
   core::FeatureCorrespondenceOptions featureOptions;
   featureOptions.epsilonDeg = epsilonDeg;
+  featureOptions.map.solver = featureSolver;
   core::FeatureCorrespondenceResult correspondence;
   if (useFeatures) {
     try {

@@ -218,7 +218,7 @@ Json featureMapReportJson(const FeatureMapResult& r, const FeaturePairs& pairs, 
       .set("max_angle_rotated_deg", r.maxStartDeg)
       .set("mean_angle_after_deg", r.meanAfterDeg)
       .set("max_angle_after_deg", r.maxAfterDeg)
-      .set("solver", r.solver == FeatureMapSolver::Ipopt ? "ipopt" : "barrier")
+      .set("solver", featureMapSolverName(r.solver))
       .set("objective", r.objective)
       .set("iterations", r.iterations)
       .set("converged", r.converged)

@@ -24,6 +24,19 @@ double angleDeg(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
   return std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / M_PI;
 }
 
+const char* featureMapSolverName(FeatureMapSolver solver) {
+  return solver == FeatureMapSolver::Ipopt ? "ipopt" : "barrier";
+}
+
+bool parseFeatureMapSolver(const std::string& name, FeatureMapSolver& out) {
+  for (auto s : {FeatureMapSolver::Barrier, FeatureMapSolver::Ipopt})
+    if (name == featureMapSolverName(s)) {
+      out = s;
+      return true;
+    }
+  return false;
+}
+
 namespace {
 
 using Ipopt::Index;

@@ -65,6 +65,11 @@ struct FeatureMapResult {
 FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, const MatX3d& sphereA,
                                    const FeaturePairs& pairs, const FeatureMapOptions& options, Progress& progress);
 
+// The solver's name on the command line and in reports ("barrier", "ipopt").
+const char* featureMapSolverName(FeatureMapSolver solver);
+// Parses such a name; returns false for an unknown one.
+bool parseFeatureMapSolver(const std::string& name, FeatureMapSolver& out);
+
 // Angle in degrees between two (unit) vectors, robust near 0 and 180.
 double angleDeg(const Eigen::Vector3d& u, const Eigen::Vector3d& v);
 
