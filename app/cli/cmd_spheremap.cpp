@@ -30,7 +30,7 @@ const char* kHelp =
     "              thermal fall back to progressive when they fail (collapse, folds, degeneracy).\n"
     "  --solver    tailored (default, fast barrier method), ipopt (thesis eq. 2.4-2.6 with exact\n"
     "              Hessians), brechbuhler (eq. 2.1-2.3, for comparison), none (initial map only)\n"
-    "  --epsilon   orientation margin on det[a b c] (default 0.2*4*pi/#faces)\n"
+    "  --epsilon   orientation margin on det[a b c] (default 0.25*4*pi/#faces)\n"
     "  --cache     reuse / store maps in DIR, keyed by the mesh content and the options\n"
     "  --json      write the report (vertices, faces, init, times, objective, certificate, ...)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 mapping failed, 4 cancelled.\n";
