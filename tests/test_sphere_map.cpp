@@ -132,16 +132,21 @@ private slots:
     }
   }
 
-  void areaRatioSpreadIsBoundedOnBull() {
-    // Issue 3's target on a mesh that missed it (p99/p1 116 with the capped margins and ε = 0.2·4π/#F):
-    // with uncapped area margins at the default ε every large model face keeps its share too.
-    const Mesh m = test::loadSample("bull.off");
-    const SphereMapResult r = computeSphereMap(m, SphereMapOptions{});
-    requireValid(r, "bull");
-    qInfo("bull: area ratio p1 %.4f, p99 %.3f, p99/p1 %.1f, objective %.2f", r.areaRatioP01, r.areaRatioP99,
-          r.areaRatioP99 / r.areaRatioP01, r.objective);
-    QVERIFY(r.areaRatioP01 > 0);
-    QVERIFY2(r.areaRatioP99 <= 100 * r.areaRatioP01, std::to_string(r.areaRatioP99 / r.areaRatioP01).c_str());
+  void areaRatioSpreadIsBoundedOnBullAndMan() {
+    // Issue 3's target on the meshes that missed it: bull (p99/p1 116 with the capped margins and
+    // ε = 0.2·4π/#F; uncapped area margins at the default ε keep every large model face's share)
+    // and man (289 while phase-one sweeps left 1,454 faces below their margins; the Newton steps on
+    // the patch around them lift them: 89).
+    for (const char* name : {"bull.off", "man.off"}) {
+      const Mesh m = test::loadSample(name);
+      const SphereMapResult r = computeSphereMap(m, SphereMapOptions{});
+      requireValid(r, name);
+      qInfo("%s: area ratio p1 %.4f, p99 %.3f, p99/p1 %.1f, objective %.2f", name, r.areaRatioP01, r.areaRatioP99,
+            r.areaRatioP99 / r.areaRatioP01, r.objective);
+      QVERIFY(r.areaRatioP01 > 0);
+      QVERIFY2(r.areaRatioP99 <= 100 * r.areaRatioP01,
+               (std::string(name) + ": p99/p1 " + std::to_string(r.areaRatioP99 / r.areaRatioP01)).c_str());
+    }
   }
 
   void thesisInitialMapsAreValidOrFallBack() {

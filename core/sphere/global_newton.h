@@ -19,6 +19,7 @@ struct BarrierNewtonSettings {
   double maxStep = 0.05;        // longest move of a vertex in one step (radians)
   double maxWeight = 1e6;       // largest barrier weight of a face below its margin (relative)
   double initialDamping = 0.1;  // first Levenberg–Marquardt damping, in units of the mean Hessian diagonal
+  int patchRings = -1;          // ≥ 0: only vertices within this many rings of faces below margin move; < 0: all
 };
 
 // What barrierNewton() did.
@@ -26,6 +27,7 @@ struct BarrierNewtonStats {
   int steps = 0;             // accepted Newton steps
   bool converged = false;    // every margin holds (and, without stopAtMargins, the decrement is small)
   double marginReached = 0;  // min(1, min_f det_f / margin_f) at the end
+  int movingVertices = 0;    // vertices that were free to move
   bool cancelled = false;
 };
 
@@ -41,8 +43,10 @@ struct BarrierNewtonStats {
 // fine level, mu = 0.05 h, at most 30 steps, ε = 0.3·4π/#F, no margin cap): levels up to 8,864
 // faces reach every margin in 0–15 steps, larger ones stop at 30 steps; the objective rises from
 // 7723 to 8035 and the area ratio p99/p1 falls from 322 to 82, but the face blocks and
-// factorisations made the 14-mesh bench about 3 x slower (12 steps: 112 s against 35 s at load 7),
-// so it is off by default (BarrierSettings::newtonPhaseOneSteps).
+// factorisations made the 14-mesh bench about 3 x slower (12 steps: 112 s against 35 s at load 7).
+// With patchRings ≥ 0 only the vertices near the faces below their margins move (the rest is
+// fixed and only the faces touching the patch enter the system): the fine level's phase one
+// (BarrierSettings::newtonPhaseOneSteps, newtonPatchRings) uses 10 steps on a 5-ring patch.
 BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& margin,
                                  const BarrierNewtonSettings& settings, const Progress& progress);
 

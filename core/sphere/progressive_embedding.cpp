@@ -346,6 +346,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       bs.muStart = bs.muEnd = 0.05;
       bs.sweepsPerStage = bs.maxSweeps = 3;
       bs.phaseOneSweeps = 15;
+      bs.newtonPhaseOneSteps = 0;  // the levels' faces below margin are lifted by the next levels' sweeps
       bs.threads = alive > 4000 ? 2 : 1;
       CancelOnly quiet(progress);
       const BarrierStats st = optimizeBarrier(X, levelF, P, levelMargins, bs, quiet);

@@ -67,7 +67,7 @@ std::string meshProblem(const Mesh& mesh) {
 std::string cacheSalt(const SphereMapOptions& o) {
   std::ostringstream os;
   os.precision(17);
-  os << "spheremap-v2|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
+  os << "spheremap-v3|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
      << o.maxIterations << '|' << o.initIterations << '|' << o.areaMargin;
   if (o.solver == SphereSolver::Brechbuhler) os << '|' << o.brechbuhlerAreaTolerance;
   return os.str();

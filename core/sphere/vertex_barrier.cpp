@@ -186,13 +186,14 @@ BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const 
     progress.report(std::min(0.99, static_cast<double>(stats.sweeps) / s.maxSweeps), "optimising the map");
   }
   if (s.newtonPhaseOneSteps > 0 && t < 1) {
-    // Global Newton steps lift the faces the sweeps left below their margins; kept only if CGAL's
-    // exact orientation test agrees that the result is fold-free (the line search keeps
-    // det >= kMinSafeDet in doubles, so it always should).
+    // Newton steps on the patch around the faces the sweeps left below their margins lift them;
+    // kept only if CGAL's exact orientation test agrees that the result is fold-free (the line
+    // search keeps det >= kMinSafeDet in doubles, so it always should).
     BarrierNewtonSettings ns;
     ns.mu = s.muStart * h;
     ns.maxSteps = s.newtonPhaseOneSteps;
     ns.stopAtMargins = true;
+    ns.patchRings = s.newtonPatchRings;
     MatX3d before = X;
     const BarrierNewtonStats nst = barrierNewton(X, F, P, faceEps, ns, progress);
     if (nst.cancelled) {

@@ -29,9 +29,14 @@ struct BarrierSettings {
                              // ε = 0.25·4π/#F: area ratio p99/p1 98 after 70 sweeps, 87 after 100)
   double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
   int threads = 2;           // worker threads for colour-parallel sweeps
-  // Phase one: at most this many global Newton steps (barrierNewton, at weight muStart) when the
-  // sweeps leave faces below their margins. 0 (default): off; see barrierNewton() for figures.
-  int newtonPhaseOneSteps = 0;
+  // Phase one: at most this many Newton steps (barrierNewton, at weight muStart) when the sweeps
+  // leave faces below their margins; 0: off. On man (1,454 of 34,986 faces below margin after the
+  // 100 sweeps) 10 steps on the 5-ring patch (7,660 vertices, 0.4–0.6 s) take the area ratio
+  // p99/p1 from 289 to 89; the whole map moving instead costs 1.4 s for 90.
+  int newtonPhaseOneSteps = 10;
+  // Vertices that phase one's Newton steps move: those within this many rings of the faces below
+  // their margins (< 0: all). On man 2 rings left p99/p1 at 160; 3, 4, 5 and 8 rings gave 89–91.
+  int newtonPatchRings = 5;
 };
 
 // What optimizeBarrier() did.
