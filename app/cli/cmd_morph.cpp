@@ -5,6 +5,7 @@
 #include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
+#include "core/common/parallel_progress.h"
 #include "core/common/progress.h"
 #include "core/common/status.h"
 #include "core/export/morph_export.h"
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <thread>
 
 namespace spheremorph::cli {
 
@@ -183,17 +185,28 @@ int runMorph(const std::vector<std::string>& argvIn) {
   core::SphereMapOptions sphereOptions;
   if (auto c = args.value("--cache")) sphereOptions.cacheDir = *c;
   core::SphereMapResult maps[2];
+  double mapSeconds[2] = {0, 0};
+  {
+    // The two maps are independent: B's is computed on a second thread while A's runs here.
+    core::SubProgress sub(progress, sphereStart, sphereEnd);
+    core::ParallelProgress both(sub, 2);
+    auto mapModel = [&](int i) {
+      const auto start = Clock::now();
+      maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, both.child(i));
+      mapSeconds[i] = since(start);
+    };
+    std::thread second(mapModel, 1);
+    mapModel(0);
+    second.join();
+  }
   const char* keys[2] = {"spheremap_a", "spheremap_b"};
   for (int i = 0; i < 2; ++i) {
-    t = Clock::now();
-    core::SubProgress sub(progress, sphereStart + (sphereEnd - sphereStart) * 0.5 * i,
-                          sphereStart + (sphereEnd - sphereStart) * 0.5 * (i + 1));
-    maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, sub);
-    timings.set(keys[i], since(t));
+    timings.set(keys[i], mapSeconds[i]);
     report.set(keys[i], core::sphereMapReportJson(maps[i], i ? b : a));
+  }
+  for (int i = 0; i < 2; ++i)
     if (maps[i].status != core::Status::Ok)
       return finish(static_cast<int>(maps[i].status), (i ? b : a).name + ": " + maps[i].message);
-  }
 
   // Feature-constrained map of B (thesis §3.2.4).
   if (useFeatures) {
