@@ -2,6 +2,7 @@
 // no half-written file behind.
 #include "test_support.h"
 
+#include "core/common/parallel_progress.h"
 #include "core/common/progress.h"
 #include "core/export/morph_export.h"
 #include "core/features/feature_correspondence.h"
@@ -15,7 +16,9 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 using namespace spheremorph;
 using Clock = std::chrono::steady_clock;
@@ -89,9 +92,41 @@ private:
 
 } // namespace
 
+// Remembers every fraction it is told, from any thread.
+class RecordingProgress : public core::FlagProgress {
+public:
+  void report(double fraction, std::string_view) override {
+    const std::lock_guard<std::mutex> lock(mutex);
+    fractions.push_back(fraction);
+  }
+  std::mutex mutex;
+  std::vector<double> fractions;
+};
+
 class TestCancellation : public QObject {
   Q_OBJECT
 private slots:
+  // Two stages on two threads share one progress: the parent sees the mean of their fractions,
+  // one report at a time, and a cancel of the parent reaches both.
+  void parallelProgressReportsTheMeanAndCancels() {
+    RecordingProgress parent;
+    core::ParallelProgress both(parent, 2);
+    auto stage = [&](int i) {
+      for (int k = 1; k <= 1000; ++k) both.child(i).report(k / 1000.0, "stage");
+    };
+    std::thread second(stage, 1);
+    stage(0);
+    second.join();
+    QCOMPARE(parent.fractions.size(), std::size_t(2000));
+    QCOMPARE(parent.fractions.back(), 1.0);
+    for (double f : parent.fractions) QVERIFY(f > 0 && f <= 1.0);
+    both.child(0).report(0.5, "stage");
+    QCOMPARE(parent.fractions.back(), 0.75);
+    QVERIFY(!both.child(0).cancelled() && !both.child(1).cancelled());
+    parent.cancel();
+    QVERIFY(both.child(0).cancelled() && both.child(1).cancelled());
+  }
+
   void sphereMap() {
     const core::Mesh mesh = test::loadSample("man.off");
     core::Status status = core::Status::Ok;
