@@ -71,7 +71,19 @@ int main(int argc, char** argv) {
               "pair", "FA", "FB", "concav", "regions", "graph", "match", "align", "points", "pairing", "map", "solver",
               "total", "wall", "spheres", "pairs", "unmB", "mean0", "max0", "mean1", "max1", "steps", "conv", "ok");
   for (std::size_t i = 0; i < names.size(); i += 2) {
-    const Mesh a = loadMesh(dir + "/" + names[i]).mesh, b = loadMesh(dir + "/" + names[i + 1]).mesh;
+    // A bare name ("cow" or "cow.off") is a CGAL sample; anything with a '/' is a path.
+    auto path = [&](const std::string& n) {
+      if (n.find('/') != std::string::npos) return n;
+      return dir + "/" + n + (n.find('.') == std::string::npos ? ".off" : "");
+    };
+    Mesh a, b;
+    try {
+      a = loadMesh(path(names[i])).mesh;
+      b = loadMesh(path(names[i + 1])).mesh;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_features: %s\n", e.what());
+      return 2;
+    }
     const std::string pair = names[i] + " / " + names[i + 1];
     FeatureCorrespondenceOptions o;
     const Clock whole;
