@@ -56,17 +56,6 @@ double cancelLatency(const std::function<core::Status(core::Progress&)>& stage, 
   return std::chrono::duration<double>(finished - cancelledAt).count();
 }
 
-// The 0.5 s bound is asserted in the release build. Under ASan + UBSan every memory access is
-// checked (several times slower), so the sanitizer run measures the instrumentation, not the poll
-// gaps: there the latency is printed and everything else (Cancelled, whole files only) is asserted.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kLatencyAsserted = false;
-#else
-constexpr bool kLatencyAsserted = true;
-#endif
-
-// Fails when `latency` (seconds) misses the 0.5 s bound in a build where it is asserted.
-bool withinBound(double latency) { return !kLatencyAsserted || latency < 0.5; }
 
 // Counts the stage's cancel polls, records the longest time between two of them, and answers
 // "cancelled" from poll number `cancelAt` on (never when it is 0).
@@ -136,7 +125,7 @@ private slots:
     QVERIFY2(latency >= 0, "the sphere map finished before it could be cancelled");
     QCOMPARE(status, core::Status::Cancelled);
     qInfo("sphere map of man.off: cancelled after %.3f s", latency);
-    QVERIFY(withinBound(latency));
+    QVERIFY(test::withinCancelBound(latency));
   }
   void featureCorrespondence() {
     const core::Mesh a = test::loadSample("bunny00.off");
@@ -148,7 +137,7 @@ private slots:
     QVERIFY2(latency >= 0, "the feature stage finished before it could be cancelled");
     QCOMPARE(status, core::Status::Cancelled);
     qInfo("features of bunny00 + armadillo: cancelled after %.3f s", latency);
-    QVERIFY(withinBound(latency));
+    QVERIFY(test::withinCancelBound(latency));
   }
   void mergeAndExport() {
     const core::Mesh a = test::loadSample("camel.off");
@@ -174,7 +163,7 @@ private slots:
     QVERIFY2(mergeLatency >= 0, "the merge finished before it could be cancelled");
     QCOMPARE(mergeStatus, core::Status::Cancelled);
     qInfo("merge of camel + bear: cancelled after %.3f s", mergeLatency);
-    QVERIFY(withinBound(mergeLatency));
+    QVERIFY(test::withinCancelBound(mergeLatency));
 
     const auto merged = core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {});
     QCOMPARE(merged.status, core::Status::Ok);
@@ -192,7 +181,7 @@ private slots:
     QCOMPARE(status, core::Status::Cancelled);
     qInfo("export of 400 frames (%d faces): cancelled after %.3f s, %zu frames written", merged.merged.faceCount(),
           latency, written);
-    QVERIFY(withinBound(latency));
+    QVERIFY(test::withinCancelBound(latency));
     QVERIFY(written < 400);
     // Every file in the folder is a complete frame: no temporary or partial file is left.
     std::size_t files = 0;
@@ -214,7 +203,7 @@ private slots:
     qInfo("glTF export (%d faces): %.3f s, %d cancel polls, longest gap between polls %.4f s",
           merged.merged.faceCount(), seconds, uncancelled.polls(), uncancelled.longestGap());
     QVERIFY(uncancelled.polls() > 10);
-    QVERIFY(withinBound(uncancelled.longestGap()));
+    QVERIFY(test::withinCancelBound(uncancelled.longestGap()));
     std::filesystem::remove(gltf);
     for (const int cancelAt : {1, uncancelled.polls() / 2}) {
       PollCounter cancelling(cancelAt);

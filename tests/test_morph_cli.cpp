@@ -127,7 +127,7 @@ private slots:
                           [&] { return started.elapsed() > 1500; }, latency),
              4);
     qInfo("SIGINT during the sphere maps: exit code 4 after %.3f s", latency);
-    QVERIFY(latency < 0.5);
+    QVERIFY(spheremorph::test::withinCancelBound(latency));
     QCOMPARE(reportStatus(json), std::string("cancelled"));
     QVERIFY(!QFileInfo::exists(early));
 
@@ -142,7 +142,7 @@ private slots:
                           [&] { return fs::exists(first); }, latency),
              4);
     qInfo("SIGINT while writing frames: exit code 4 after %.3f s", latency);
-    QVERIFY(latency < 0.5);
+    QVERIFY(spheremorph::test::withinCancelBound(latency));
     QCOMPARE(reportStatus(json), std::string("cancelled"));
     int written = 0;
     int faces = -1;

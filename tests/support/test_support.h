@@ -19,4 +19,17 @@ std::vector<std::string> closedGenus0Samples();
 // A fresh empty temporary folder for one test (removed by the OS eventually).
 std::string makeTempDir(const std::string& prefix);
 
+// The 0.5 s cancel bound is asserted in the release build. Under ASan + UBSan every memory access
+// is checked (several times slower) and a process ends with a leak scan, so there the sanitizer run
+// measures the instrumentation, not the poll gaps: the latency is printed and everything else
+// (Cancelled, exit code, whole files only) is asserted.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCancelLatencyAsserted = false;
+#else
+constexpr bool kCancelLatencyAsserted = true;
+#endif
+
+// False when `seconds` misses the 0.5 s cancel bound in a build where it is asserted.
+inline bool withinCancelBound(double seconds) { return !kCancelLatencyAsserted || seconds < 0.5; }
+
 } // namespace spheremorph::test
