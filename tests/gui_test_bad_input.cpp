@@ -35,6 +35,7 @@ QList<QMessageBox*> openBoxes(const QWidget& w) {
 class GuiBadInputTest : public QObject {
   Q_OBJECT
 private slots:
+  void cleanupTestCase() { spheremorph::test::keepGlDriverForLeakReport(); }
   void everyCaseIsHandledAndThePreviousModelStays() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());

@@ -78,7 +78,10 @@ private slots:
   void savedProjectReopensToTheSameMorph();
   void pairsExportAndImportAsCsv();
   void optionsAreRememberedInSettings();
-  void cleanupTestCase() { window_.reset(); }
+  void cleanupTestCase() {
+    spheremorph::test::keepGlDriverForLeakReport();
+    window_.reset();
+  }
 
 private:
   std::unique_ptr<ui::MainWindow> window_;

@@ -56,7 +56,10 @@ private slots:
   void sliderChangesImageWithoutUpload();
   void gpuMorphMatchesCpuReference();
   void texturedModelsBlendTheirTextures();
-  void cleanupTestCase() { window_.reset(); }
+  void cleanupTestCase() {
+    spheremorph::test::keepGlDriverForLeakReport();
+    window_.reset();
+  }
 
 private:
   std::unique_ptr<ui::MainWindow> window_;

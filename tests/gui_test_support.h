@@ -13,8 +13,33 @@
 #include <QStandardPaths>
 #include <QtTest>
 #include <cmath>
+#include <cstring>
+#include <dlfcn.h>
+#include <link.h>
+#include <string>
+#include <vector>
 
 namespace spheremorph::test {
+
+// Under ASan: keeps Mesa's DRI driver (swrast_dri.so under software GL) mapped until the process
+// ends. Mesa unloads it when the X connection closes, before LeakSanitizer's report at exit; the
+// frames of the driver's own small leaks then read "<unknown module>" and escape the swrast_dri
+// entry of tests/lsan.supp (the addresses were matched against /proc/PID/maps during a run: they
+// lie in swrast_dri.so). Call it from cleanupTestCase(), once a GL view has been shown.
+inline void keepGlDriverForLeakReport() {
+#if defined(__SANITIZE_ADDRESS__)
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        if (info->dlpi_name && std::strstr(info->dlpi_name, "_dri.so"))
+          static_cast<std::vector<std::string>*>(out)->emplace_back(info->dlpi_name);
+        return 0;
+      },
+      &drivers);
+  // (Outside the iteration, which holds the loader's lock.) NOLOAD: only mark the loaded driver.
+  for (const std::string& d : drivers) dlopen(d.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+#endif
+}
 
 // Statistics of the pixels of `image` inside `area` that differ from `background`.
 struct PixelStats {

@@ -39,6 +39,7 @@ private slots:
   void dropOpensModelsAndRecentFilesRemember();
   void commandLineOptions();
   void screenshotRunnerWritesPng();
+  void cleanupTestCase() { spheremorph::test::keepGlDriverForLeakReport(); }
 };
 
 void GuiViewerTest::initTestCase() {
