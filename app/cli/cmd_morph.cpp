@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <thread>
@@ -190,14 +191,21 @@ int runMorph(const std::vector<std::string>& argvIn) {
     // The two maps are independent: B's is computed on a second thread while A's runs here.
     core::SubProgress sub(progress, sphereStart, sphereEnd);
     core::ParallelProgress both(sub, 2);
+    std::exception_ptr thrown[2];  // rethrown here, after the join, to the command's handler
     auto mapModel = [&](int i) {
-      const auto start = Clock::now();
-      maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, both.child(i));
-      mapSeconds[i] = since(start);
+      try {
+        const auto start = Clock::now();
+        maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, both.child(i));
+        mapSeconds[i] = since(start);
+      } catch (...) {
+        thrown[i] = std::current_exception();
+      }
     };
     std::thread second(mapModel, 1);
     mapModel(0);
     second.join();
+    for (const auto& e : thrown)
+      if (e) std::rethrow_exception(e);
   }
   const char* keys[2] = {"spheremap_a", "spheremap_b"};
   for (int i = 0; i < 2; ++i) {
