@@ -1,6 +1,7 @@
 #include "core/features/feature_map_barrier.h"
 
-#include <Eigen/SparseCholesky>
+#include "core/common/supernodal_cholesky.h"
+
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -77,7 +78,7 @@ public:
       for (int r = 0; r < 2; ++r)
         for (int c = 0; c < 2; ++c) edgeAt_[e][2 * r + c] = at(2 * hi + r, 2 * lo + c);
     }
-    llt_.analyzePattern(H_);
+    chol_.analyzePattern(H_);
     D_.resize(nv);
     E_.resize(edges.size());
     T_.resize(nv);
@@ -217,9 +218,8 @@ public:
       }
       bool factored = false;
       ++factorizations_;
-      llt_.factorize(H_);
-      if (llt_.info() == Eigen::Success) {
-        d = llt_.solve(-g);
+      if (chol_.factorize(H_)) {
+        d = chol_.solve(-g);
         factored = true;
       }
       if (factored && d.allFinite()) {
@@ -266,7 +266,7 @@ private:
   SpMat H_;
   std::vector<std::array<int, 3>> diagAt_;
   std::vector<std::array<int, 4>> edgeAt_;
-  Eigen::SimplicialLLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
+  SupernodalCholesky chol_;
   std::vector<Mat2> D_, E_;
   std::vector<Mat23> T_;
   MatX3d G_, GL_;  // #V x 3 Euclidean gradients of the barrier function and of the Lagrangian

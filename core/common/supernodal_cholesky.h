@@ -1,0 +1,51 @@
+#pragma once
+// A supernodal sparse Cholesky factorisation for solvers that factorise one sparsity pattern many
+// times (the Newton steps of the feature-constrained map). Multifrontal: the columns are ordered by
+// approximate minimum degree, grouped into relaxed supernodes, and each supernode is factorised as a
+// dense block with Eigen's blocked kernels, which run several times faster than the column-by-column
+// updates of Eigen's simplicial factorisations on the same fill.
+#include <Eigen/SparseCore>
+
+#include <cstdint>
+#include <vector>
+
+namespace spheremorph::core {
+
+// Factorises symmetric positive definite matrices given by their lower triangle (n x n, compressed
+// column storage). analyzePattern() once, then factorize() for each new set of values.
+class SupernodalCholesky {
+public:
+  using SpMat = Eigen::SparseMatrix<double>;
+
+  // Orders the columns, finds the supernodes and their row patterns for the pattern of `lower`
+  // (only its lower triangle is read; the matrix must be compressed).
+  void analyzePattern(const SpMat& lower);
+
+  // Factorises `lower`, which must have the analysed pattern. False when a pivot is not positive
+  // (the matrix is not numerically positive definite); the previous factor is then unusable.
+  bool factorize(const SpMat& lower);
+
+  // Solves A x = b with the last successful factorisation. b: n entries.
+  [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+  // Entries stored in the factor L (the explicit zeros of relaxed supernodes included).
+  [[nodiscard]] std::int64_t factorEntries() const { return static_cast<std::int64_t>(values_.size()); }
+
+  // Number of supernodes.
+  [[nodiscard]] int supernodeCount() const { return static_cast<int>(first_.size()) - 1; }
+
+private:
+  int n_ = 0;
+  std::vector<int> newIndex_;            // n: position of each original column in the factor's order
+  std::vector<int> first_;               // #S + 1: first column of each supernode (then n)
+  std::vector<std::vector<int>> rows_;   // #S: row pattern (own columns first, then the rows below)
+  std::vector<std::int64_t> offset_;     // #S: start of each supernode's dense rows x cols block in values_
+  std::vector<int> parent_;              // #S: supernode receiving the update (-1: a root)
+  std::vector<std::vector<int>> children_;   // #S: supernodes whose updates it receives
+  std::vector<std::vector<int>> relative_;   // #S: position in the parent's rows of each row below
+  std::vector<std::int64_t> target_;     // nnz of the lower triangle: where each entry goes in values_
+  std::vector<double> values_;           // the dense supernode blocks of L, column-major
+  std::vector<std::vector<double>> update_;  // #S: the pending update (Schur complement) of each supernode
+};
+
+} // namespace spheremorph::core
