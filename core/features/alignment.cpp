@@ -1,5 +1,6 @@
 #include "core/features/alignment.h"
 
+#include "core/common/parallel_for.h"
 #include "core/features/vertex_graph.h"
 
 #include <CGAL/AABB_traits.h>
@@ -12,6 +13,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -52,6 +54,9 @@ struct Surface {
     }
     tree = std::make_unique<Tree>(tris.begin(), tris.end());
     tree->accelerate_distance_queries();
+    // The first query builds the tree and its search structure; made here, it leaves the later
+    // queries (from any thread) only reading them.
+    if (!tris.empty()) (void)tree->closest_point(tris.front().vertex(0));
     vertexArea = vertexAreas(V, m.F);
     area = vertexArea.sum();
     for (Eigen::Index v = 0; v < V.rows(); ++v) centroid += vertexArea(v) * V.row(v).transpose();
@@ -227,20 +232,29 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
     }
   res.hypotheses = static_cast<int>(starts.size());
 
-  double bestScore = 1e300;
-  Similarity best;
-  for (std::size_t h = 0; h < starts.size(); ++h) {
-    progress.report(0.05 + 0.55 * h / starts.size(), "alignment: rotation hypotheses");
-    if (progress.cancelled()) {
-      res.status = Status::Cancelled;
-      res.message = "cancelled";
-      return res;
+  // Each hypothesis is refined independently (on every core); the best is then picked in order, so
+  // the choice does not depend on the number of threads.
+  struct Outcome {
+    double score = 1e300;
+    Similarity T;
+    bool fromRegions = false;
+    double matchingSeconds = 0;
+  };
+  std::vector<Outcome> outcomes(starts.size());
+  std::atomic<bool> stop{false};
+  std::atomic<int> done{0};
+  parallelFor(static_cast<int>(starts.size()), parallelThreads(), [&](int h, int worker) {
+    if (worker == 0) {
+      progress.report(0.05 + 0.55 * done.load() / starts.size(), "alignment: rotation hypotheses");
+      if (progress.cancelled()) stop.store(true);
     }
+    if (stop.load()) return;
+    Outcome& out = outcomes[h];
     std::vector<std::pair<Similarity, bool>> candidates{{starts[h], false}};
     // The matched region centroids give a second start for this hypothesis.
     const auto tm = std::chrono::steady_clock::now();
     const RegionMatching m = computeRegionMatching(graphA, graphB, starts[h].matrix(), {}, options.matching);
-    res.matchingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
+    out.matchingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
     std::vector<int> pairs;
     for (std::size_t j = 0; j < m.matchOfB.size(); ++j)
       if (m.matchOfB[j] >= 0) pairs.push_back(static_cast<int>(j));
@@ -266,12 +280,28 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
     }
     for (auto& [T, fromRegions] : candidates) {
       const double score = refine(A, B, sa, sb, options.hypothesisIterations, options.tolerance, options.trim, T);
-      if (score < bestScore) {
-        bestScore = score;
-        best = T;
-        res.chosenHypothesis = static_cast<int>(h);
-        res.fromRegionCentroids = fromRegions;
+      if (score < out.score) {
+        out.score = score;
+        out.T = T;
+        out.fromRegions = fromRegions;
       }
+    }
+    ++done;
+  });
+  if (stop.load() || progress.cancelled()) {
+    res.status = Status::Cancelled;
+    res.message = "cancelled";
+    return res;
+  }
+  double bestScore = 1e300;
+  Similarity best;
+  for (std::size_t h = 0; h < outcomes.size(); ++h) {
+    res.matchingSeconds += outcomes[h].matchingSeconds;
+    if (outcomes[h].score < bestScore) {
+      bestScore = outcomes[h].score;
+      best = outcomes[h].T;
+      res.chosenHypothesis = static_cast<int>(h);
+      res.fromRegionCentroids = outcomes[h].fromRegions;
     }
   }
   logTo(options.log, LogLevel::Debug,

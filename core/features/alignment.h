@@ -38,7 +38,7 @@ struct AlignmentResult {
   int chosenHypothesis = -1;
   bool fromRegionCentroids = false;  // the chosen start came from the matched-centroid fit
   int iterations = 0;            // ICP iterations of the final refinement
-  double matchingSeconds = 0;    // wall time spent in region matching (every hypothesis and the final match)
+  double matchingSeconds = 0;    // time spent in region matching (every hypothesis and the final match), summed over threads
   Eigen::MatrixXd overlap;       // #B x #A reduced regions: share of each B region lying on each A region
   RegionMatching matching;       // region matching in the aligned frame (with overlap)
 };
