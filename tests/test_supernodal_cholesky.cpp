@@ -88,6 +88,11 @@ void compareWithSimplicial(const SpMat& A, const char* what) {
         residual(A, x, b), (x - xr).norm() / xr.norm());
   QVERIFY(residual(A, x, b) < 1e-12);
   QVERIFY((x - xr).norm() < 1e-10 * xr.norm());
+  // Independent subtrees on several threads give the very same factor.
+  for (int threads : {2, 3}) {
+    QVERIFY(chol.factorize(A, threads));
+    QCOMPARE((chol.solve(b) - x).cwiseAbs().maxCoeff(), 0.0);
+  }
 }
 
 } // namespace
@@ -116,6 +121,7 @@ private slots:
     SupernodalCholesky chol;
     chol.analyzePattern(spd);
     QVERIFY(!chol.factorize(indefinite));
+    QVERIFY(!chol.factorize(indefinite, 2));
     Eigen::SimplicialLLT<SpMat, Eigen::Lower> ref(indefinite);
     QVERIFY(ref.info() != Eigen::Success);
     // The same pattern factorises again once the values are positive definite.

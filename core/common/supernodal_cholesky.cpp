@@ -4,7 +4,12 @@
 #include <Eigen/OrderingMethods>
 
 #include <algorithm>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
 
 namespace spheremorph::core {
 
@@ -224,7 +229,7 @@ void SupernodalCholesky::analyzePattern(const SpMat& A) {
   update_.assign(S, {});
 }
 
-bool SupernodalCholesky::factorize(const SpMat& A) {
+bool SupernodalCholesky::factorize(const SpMat& A, int threads) {
   if (A.rows() != n_ || A.nonZeros() != static_cast<Eigen::Index>(target_.size()))
     throw std::invalid_argument("SupernodalCholesky: the matrix does not have the analysed pattern");
   std::fill(values_.begin(), values_.end(), 0.0);
@@ -232,34 +237,89 @@ bool SupernodalCholesky::factorize(const SpMat& A) {
   for (std::size_t k = 0; k < target_.size(); ++k)
     if (target_[k] >= 0) values_[target_[k]] += a[k];
   const int S = supernodeCount();
-  for (int s = 0; s < S; ++s) {
-    const int k = first_[s + 1] - first_[s];
-    const int m = static_cast<int>(rows_[s].size()), mb = m - k;
-    Eigen::Map<Eigen::MatrixXd> L(values_.data() + offset_[s], m, k);
-    std::vector<double>& U = update_[s];
-    U.assign(static_cast<std::size_t>(mb) * mb, 0.0);
-    // Extend-add of the children's updates into this front: columns of L, or this update.
-    for (int c : children_[s]) {
-      std::vector<double>& Uc = update_[c];
-      const std::vector<int>& rel = relative_[c];
-      const int mc = static_cast<int>(rel.size());
-      for (int jj = 0; jj < mc; ++jj) {
-        const int lj = rel[jj];
-        const double* src = Uc.data() + static_cast<std::size_t>(jj) * mc;
-        double* dst = lj < k ? L.data() + static_cast<std::size_t>(lj) * m
-                             : U.data() + static_cast<std::size_t>(lj - k) * mb - k;
-        for (int ii = jj; ii < mc; ++ii) dst[rel[ii]] += src[ii];
-      }
-      std::vector<double>().swap(Uc);
-    }
-    Eigen::Ref<Eigen::MatrixXd> L11 = L.topRows(k);
-    const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L11);
-    if (llt.info() != Eigen::Success) return false;
-    if (mb == 0) continue;
-    auto L21 = L.bottomRows(mb);
-    L11.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(L21);
-    Eigen::Map<Eigen::MatrixXd>(U.data(), mb, mb).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
+  if (threads <= 1 || S < 2) {
+    for (int s = 0; s < S; ++s)
+      if (!factorizeSupernode(s)) return false;
+    return true;
   }
+  // A supernode is ready once all its children are done; ready ones are taken newest first (depth
+  // first, so the pending updates stay few). Each runs on one thread and sums its children's
+  // updates in a fixed order, so the factor is the same for any number of threads.
+  std::vector<int> pending(S);
+  std::vector<int> ready;
+  for (int s = 0; s < S; ++s) {
+    pending[s] = static_cast<int>(children_[s].size());
+    if (pending[s] == 0) ready.push_back(s);
+  }
+  std::mutex mutex;
+  std::condition_variable wake;
+  int finished = 0;
+  bool failed = false;
+  std::mutex errorMutex;
+  std::exception_ptr error;
+  auto work = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      wake.wait(lock, [&] { return failed || finished == S || !ready.empty(); });
+      if (failed || finished == S) return;
+      const int s = ready.back();
+      ready.pop_back();
+      lock.unlock();
+      bool ok = false;
+      try {
+        ok = factorizeSupernode(s);
+      } catch (...) {  // out of memory: handed to the caller after the join
+        const std::lock_guard<std::mutex> guard(errorMutex);
+        if (!error) error = std::current_exception();
+      }
+      lock.lock();
+      ++finished;
+      if (!ok) failed = true;
+      else if (parent_[s] >= 0 && --pending[parent_[s]] == 0) ready.push_back(parent_[s]);
+      wake.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // fewer threads: the caller does the rest
+    }
+  }
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return !failed;
+}
+
+bool SupernodalCholesky::factorizeSupernode(int s) {
+  const int k = first_[s + 1] - first_[s];
+  const int m = static_cast<int>(rows_[s].size()), mb = m - k;
+  Eigen::Map<Eigen::MatrixXd> L(values_.data() + offset_[s], m, k);
+  std::vector<double>& U = update_[s];
+  U.assign(static_cast<std::size_t>(mb) * mb, 0.0);
+  // Extend-add of the children's updates into this front: columns of L, or this update.
+  for (int c : children_[s]) {
+    std::vector<double>& Uc = update_[c];
+    const std::vector<int>& rel = relative_[c];
+    const int mc = static_cast<int>(rel.size());
+    for (int jj = 0; jj < mc; ++jj) {
+      const int lj = rel[jj];
+      const double* src = Uc.data() + static_cast<std::size_t>(jj) * mc;
+      double* dst = lj < k ? L.data() + static_cast<std::size_t>(lj) * m
+                           : U.data() + static_cast<std::size_t>(lj - k) * mb - k;
+      for (int ii = jj; ii < mc; ++ii) dst[rel[ii]] += src[ii];
+    }
+    std::vector<double>().swap(Uc);
+  }
+  Eigen::Ref<Eigen::MatrixXd> L11 = L.topRows(k);
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L11);
+  if (llt.info() != Eigen::Success) return false;
+  if (mb == 0) return true;
+  auto L21 = L.bottomRows(mb);
+  L11.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(L21);
+  Eigen::Map<Eigen::MatrixXd>(U.data(), mb, mb).selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
   return true;
 }
 

@@ -23,7 +23,8 @@ public:
 
   // Factorises `lower`, which must have the analysed pattern. False when a pivot is not positive
   // (the matrix is not numerically positive definite); the previous factor is then unusable.
-  bool factorize(const SpMat& lower);
+  // Independent subtrees run on up to `threads` threads; the factor does not depend on how many.
+  bool factorize(const SpMat& lower, int threads = 1);
 
   // Solves A x = b with the last successful factorisation. b: n entries.
   [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
@@ -35,6 +36,10 @@ public:
   [[nodiscard]] int supernodeCount() const { return static_cast<int>(first_.size()) - 1; }
 
 private:
+  // Assembles supernode s from A's entries and its children's updates, factorises its columns and
+  // leaves its own update; false when a pivot is not positive.
+  bool factorizeSupernode(int s);
+
   int n_ = 0;
   std::vector<int> newIndex_;            // n: position of each original column in the factor's order
   std::vector<int> first_;               // #S + 1: first column of each supernode (then n)

@@ -1,5 +1,6 @@
 #include "core/features/feature_map_barrier.h"
 
+#include "core/common/parallel_for.h"
 #include "core/common/supernodal_cholesky.h"
 
 #include <Eigen/SparseCore>
@@ -19,8 +20,8 @@ using Mat2 = Eigen::Matrix2d;
 using Mat23 = Eigen::Matrix<double, 2, 3>;
 using SpMat = Eigen::SparseMatrix<double>;
 
-// CPU seconds used by the calling thread (the solver runs on one thread), so the time limit does
-// not shrink on a loaded machine; Ipopt's limit is CPU time too.
+// CPU seconds used by the calling thread, so the time limit does not shrink on a loaded machine;
+// Ipopt's limit is CPU time too.
 double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -42,7 +43,7 @@ Mat23 tangentBasis(const Vec3& x) {
 // 2 unknowns per vertex, a 2x2 block per vertex and per edge (faces only couple edge endpoints).
 class BarrierNewton {
 public:
-  BarrierNewton(const FeatureMapProblem& p, int nv) : p_(p), nv_(nv) {
+  BarrierNewton(const FeatureMapProblem& p, int nv, int threads) : p_(p), nv_(nv), threads_(threads) {
     const auto& edges = *p.edges;
     for (std::size_t e = 0; e < edges.size(); ++e)
       edgeOf_[key(edges[e].first, edges[e].second)] = static_cast<int>(e);
@@ -218,7 +219,7 @@ public:
       }
       bool factored = false;
       ++factorizations_;
-      if (chol_.factorize(H_)) {
+      if (chol_.factorize(H_, threads_)) {
         d = chol_.solve(-g);
         factored = true;
       }
@@ -261,6 +262,7 @@ private:
 
   const FeatureMapProblem& p_;
   int nv_;
+  int threads_;
   std::unordered_map<long long, int> edgeOf_;
   std::vector<std::array<int, 3>> faceEdges_;
   SpMat H_;
@@ -289,7 +291,7 @@ FeatureBarrierResult solveFeatureMapBarrier(const FeatureMapProblem& problem, co
   FeatureBarrierResult r;
   r.X = start;
   const int nv = static_cast<int>(start.rows());
-  BarrierNewton newton(problem, nv);
+  BarrierNewton newton(problem, nv, settings.threads > 0 ? settings.threads : parallelThreads());
   std::vector<double> s, sTrial, ds;
   if (!newton.slacks(r.X, s)) {
     r.feasibleStart = false;

@@ -38,7 +38,9 @@ struct FeatureBarrierSettings {
                              // Measured: cow -> bull 266 -> 194 steps (+0.24% objective), camel -> bear_bis
                              // 299 -> 269 (+0.04%); hand with six pulls ends 8.7e-6 above Ipopt's optimum
                              // (0.02 would stop it a stage earlier, 2.8e-5 above)
-  double maxSeconds = 60;    // CPU-time limit of the solving thread (<= 0: none); the last (feasible) iterate is kept
+  int threads = 0;           // threads of each factorisation (0: every core); the result does not depend on it
+  double maxSeconds = 60;    // CPU-time limit of the calling thread (<= 0: none; the factorisation's helper threads are
+                             // not counted); the last (feasible) iterate is kept
 };
 
 // What solveFeatureMapBarrier() did.
