@@ -2,6 +2,7 @@
 
 #include "core/common/json.h"
 #include "core/common/status.h"
+#include "core/io/check_cancel.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -11,10 +12,8 @@ namespace spheremorph::core {
 
 namespace {
 
-// Polls for a cancel every few thousand rows (or 48 KiB of base64 input) of a long encoding.
-void checkCancel(Progress& progress, std::size_t step) {
-  if ((step & 4095) == 0 && progress.cancelled()) throw Error(Status::Cancelled, "the glTF export was cancelled");
-}
+// The message of a cancel, polled every few thousand rows (or 48 KiB of base64 input).
+constexpr const char* kCancelled = "the glTF export was cancelled";
 
 std::string base64(const std::string& in, Progress& progress) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -22,7 +21,7 @@ std::string base64(const std::string& in, Progress& progress) {
   out.reserve((in.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    checkCancel(progress, i / 3);
+    checkCancel(progress, i / 3, kCancelled);
     const unsigned n = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
                        static_cast<unsigned char>(in[i + 2]);
     out += table[(n >> 18) & 63];
@@ -51,7 +50,7 @@ public:
     const std::size_t offset = buffer_.size();
     Eigen::VectorXd lo = Eigen::VectorXd::Constant(cols, 1e300), hi = Eigen::VectorXd::Constant(cols, -1e300);
     for (Eigen::Index r = 0; r < m.rows(); ++r) {
-      checkCancel(progress_, static_cast<std::size_t>(r));
+      checkCancel(progress_, static_cast<std::size_t>(r), kCancelled);
       for (int c = 0; c < cols; ++c) {
         const float f = static_cast<float>(m(r, c));
         lo(c) = std::min(lo(c), double(f));
@@ -79,7 +78,7 @@ public:
     align();
     const std::size_t offset = buffer_.size();
     for (Eigen::Index r = 0; r < F.rows(); ++r) {
-      checkCancel(progress_, static_cast<std::size_t>(r));
+      checkCancel(progress_, static_cast<std::size_t>(r), kCancelled);
       for (int c = 0; c < 3; ++c) {
         const std::uint32_t i = static_cast<std::uint32_t>(F(r, c));
         append(&i, sizeof i);

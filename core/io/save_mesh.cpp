@@ -1,6 +1,7 @@
 #include "core/io/save_mesh.h"
 
 #include "core/common/status.h"
+#include "core/io/check_cancel.h"
 #include "core/io/gltf_writer.h"
 
 #include <algorithm>
@@ -60,17 +61,15 @@ void appendRow(std::string& out, const char* prefix, const double* v, int n) {
   out += '\n';
 }
 
-// Polls for a cancel every few thousand rows of a long write.
-void checkCancel(Progress& progress, Eigen::Index row) {
-  if ((row & 4095) == 0 && progress.cancelled()) throw Error(Status::Cancelled, "writing was cancelled");
-}
+// The message of a write cancelled during its encoding.
+constexpr const char* kCancelled = "writing was cancelled";
 
 std::string encodeObj(const Mesh& m, const std::string& mtlName, Progress& progress) {
   std::string out = "# written by Spheremorph\n";
   if (!mtlName.empty()) out += "mtllib " + mtlName + "\n";
   out.reserve(static_cast<std::size_t>(m.V.rows()) * 60 + static_cast<std::size_t>(m.F.rows()) * 30);
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    checkCancel(progress, i);
+    checkCancel(progress, i, kCancelled);
     appendRow(out, "v", m.V.row(i).data(), 3);
   }
   const bool uv = m.hasUV(), n = m.hasNormals();
@@ -78,13 +77,13 @@ std::string encodeObj(const Mesh& m, const std::string& mtlName, Progress& progr
     for (Eigen::Index i = 0; i < m.UV.rows(); ++i) appendRow(out, "vt", m.UV.row(i).data(), 2);
   if (n)
     for (Eigen::Index i = 0; i < m.N.rows(); ++i) {
-      checkCancel(progress, i);
+      checkCancel(progress, i, kCancelled);
       appendRow(out, "vn", m.N.row(i).data(), 3);
     }
   const bool mats = !mtlName.empty() && m.faceMaterial.size() == m.F.rows();
   int current = -1;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    checkCancel(progress, f);
+    checkCancel(progress, f, kCancelled);
     if (mats && m.faceMaterial(f) != current) {
       current = m.faceMaterial(f);
       if (current >= 0 && current < static_cast<int>(m.materials.size()))
@@ -128,7 +127,7 @@ std::string encodePly(const Mesh& m, Progress& progress) {
   out += "property list uchar int vertex_indices\nend_header\n";
   auto put = [&](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); };
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    checkCancel(progress, i);
+    checkCancel(progress, i, kCancelled);
     for (int c = 0; c < 3; ++c) put(m.V(i, c));
     if (n)
       for (int c = 0; c < 3; ++c) put(static_cast<float>(m.N(i, c)));
