@@ -1,10 +1,8 @@
 // Brechbühler's formulation (thesis eq. 2.1–2.3) solved by Ipopt with exact, scaled derivatives.
 #include "core/sphere/ipopt_sphere.h"
 
+#include "core/common/ipopt_solve.h"
 #include "core/sphere/sphere_geometry.h"
-
-#include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
 
 #include <Eigen/Dense>
 
@@ -19,13 +17,8 @@ namespace spheremorph::core {
 
 namespace {
 
-using Ipopt::Index;
-using Ipopt::Number;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
-
-// Thrown from a callback when the user cancels; Ipopt's catch-all ends the solve at once.
-struct Cancelled {};
 
 // Per face, for the points p = (a, b, c) (9 values): N = det[a b c], D = 1 + a·b + b·c + c·a,
 // their gradients, and the spherical area 2·atan2(N, D) (Van Oosterom–Strackee).
@@ -59,13 +52,12 @@ void addSecondDerivatives(const Eigen::Vector3d* p, double wN, double wD, Mat9& 
 
 constexpr double kObjScale = 1.0 / (8 * M_PI);  // Σ over face edges of |e|² is about 3·4π·(2/√3) on a uniform map
 
-class BrechbuhlerNlp : public Ipopt::TNLP {
+class BrechbuhlerNlp : public IpoptProblem {
 public:
   // Area band [areaLo, areaHi] (in units of 4π/#F) and orientation bounds det_f >= detLo_f·ε.
-  BrechbuhlerNlp(const MatX3d& X0, const MatX3i& F, double eps, double areaLo, double areaHi,
-                 const Eigen::VectorXd& detLo, Progress& progress)
-      : X0_(X0), F_(F), eps_(eps), areaLo_(areaLo), areaHi_(areaHi), detLo_(detLo), progress_(progress) {
-    nV_ = static_cast<int>(X0.rows());
+  BrechbuhlerNlp(int nV, const MatX3i& F, double eps, double areaLo, double areaHi, const Eigen::VectorXd& detLo)
+      : F_(F), eps_(eps), areaLo_(areaLo), areaHi_(areaHi), detLo_(detLo) {
+    nV_ = nV;
     nF_ = static_cast<int>(F.rows());
     areaScale_ = nF_ / (4.0 * M_PI);
     int next = 6 * nV_;
@@ -77,32 +69,23 @@ public:
     nnzH_ = next;
   }
 
-  IpoptSphereResult result;
-
   // Weight of the objective (the band stages before the last only look for feasibility).
   void setObjectiveWeight(double w) { objScale_ = w * kObjScale; }
 
   // Variables: 3#V coordinates. Rows: #V sphere equalities |x|² = 1 (eq. 2.1), #F scaled areas
   // #F/(4π)·area_f in [1 − tol, 1 + tol] (eq. 2.2 relaxed to a band), #F scaled orientations
   // det_f/ε ≥ 1 (the angle bounds).
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
-    n = 3 * nV_;
+  void sizes(int& m, int& nnz_jac, int& nnz_h) const override {
     m = nV_ + 2 * nF_;
     nnz_jac = 3 * nV_ + 18 * nF_;
     nnz_h = nnzH_;
-    style = C_STYLE;
-    return true;
   }
 
   // Nothing in eq. 2.1–2.3 fixes a rotation of the sphere, so the reduced Hessian is singular in
   // three directions and Ipopt's inertia correction and steps degenerate. The caller rotates the
   // start so that vertex F(0,0) is at +z and F(0,1) has y = 0, and fixes x, y of the first, y of
   // the second.
-  bool get_bounds_info(Index n, Number* xl, Number* xu, Index, Number* gl, Number* gu) override {
-    for (Index i = 0; i < n; ++i) {
-      xl[i] = -2e19;
-      xu[i] = 2e19;
-    }
+  void bounds(double* xl, double* xu, double* gl, double* gu) const override {
     // x and y only: fixing z as well would leave that vertex's sphere row without a variable,
     // a rank-deficient Jacobian.
     for (int k = 0; k < 2; ++k) xl[3 * F_(0, 0) + k] = xu[3 * F_(0, 0) + k] = 0.0;
@@ -114,35 +97,23 @@ public:
       gl[nV_ + nF_ + f] = detLo_[f];
       gu[nV_ + nF_ + f] = 2e19;
     }
-    return true;
-  }
-
-  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
-    if (init_z || init_lambda) return false;
-    for (int v = 0; v < nV_; ++v)
-      for (int k = 0; k < 3; ++k) x[3 * v + k] = X0_(v, k);
-    return init_x;
   }
 
   // Eq. 2.3, max Σ_f Σ_edges cos(s), as min Σ_f Σ_edges |x_a − x_b|² (= Σ 2 − 2cos(s) on the
   // sphere): the same problem on the feasible set, but convex and bounded below off the sphere,
   // where −Σ x_a·x_b rewards Newton steps that leave it. Scaled by kObjScale to keep it O(1).
-  bool eval_f(Index, const Number* x, bool, Number& obj) override {
-    poll();
-    obj = 0;
+  double objective(const double* x) const override {
+    double obj = 0;
     for (int f = 0; f < nF_; ++f)
       for (int k = 0; k < 3; ++k) {
         const int a = F_(f, k), b = F_(f, (k + 1) % 3);
         obj += dotAt(x, a, a) + dotAt(x, b, b) - 2 * dotAt(x, a, b);
       }
-    obj *= objScale_;
-    return true;
+    return obj * objScale_;
   }
 
-  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
-    poll();
-    std::fill(g, g + n, 0.0);
+  void gradient(const double* x, double* g) const override {
+    std::fill(g, g + 3 * nV_, 0.0);
     for (int f = 0; f < nF_; ++f)
       for (int k = 0; k < 3; ++k) {
         const int a = F_(f, k), b = F_(f, (k + 1) % 3);
@@ -152,23 +123,19 @@ public:
           g[3 * b + d] -= diff;
         }
       }
-    return true;
   }
 
-  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    poll();
+  void constraints(const double* x, double* g) const override {
     for (int v = 0; v < nV_; ++v) g[v] = dotAt(x, v, v);
     for (int f = 0; f < nF_; ++f) {
       const FaceTerms t = terms(x, f);
       g[nV_ + f] = areaScale_ * 2 * std::atan2(t.N, t.D);
       g[nV_ + nF_ + f] = t.N / eps_;
     }
-    return true;
   }
 
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol, Number* values) override {
-    poll();
-    Index at = 0;
+  void jacobian(const double* x, int* iRow, int* jCol, double* values) const override {
+    int at = 0;
     if (!values) {
       for (int v = 0; v < nV_; ++v)
         for (int k = 0; k < 3; ++k, ++at) {
@@ -182,12 +149,12 @@ public:
               iRow[at] = nV_ + set * nF_ + f;
               jCol[at] = 3 * F_(f, j) + k;
             }
-      return true;
+      return;
     }
     for (int v = 0; v < nV_; ++v)
       for (int k = 0; k < 3; ++k) values[at++] = 2 * x[3 * v + k];
-    Number* area = values + at;
-    Number* det = values + at + 9 * nF_;
+    double* area = values + at;
+    double* det = values + at + 9 * nF_;
     for (int f = 0; f < nF_; ++f) {
       const FaceTerms t = terms(x, f);
       const double r2 = t.N * t.N + t.D * t.D;
@@ -197,12 +164,10 @@ public:
         det[9 * f + i] = t.dN[i] / eps_;
       }
     }
-    return true;
   }
 
-  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
-              Index* iRow, Index* jCol, Number* values) override {
-    poll();
+  void hessian(const double* x, double obj_factor, const double* lambda, int* iRow, int* jCol,
+               double* values) const override {
     if (!values) {
       for (int v = 0; v < nV_; ++v) {
         int at = 6 * v;
@@ -220,7 +185,7 @@ public:
             jCol[base + 3 * i + j] = 3 * lo + j;
           }
       }
-      return true;
+      return;
     }
     std::fill(values, values + nnzH_, 0.0);
     for (int v = 0; v < nV_; ++v) {
@@ -262,48 +227,22 @@ public:
           for (int l = 0; l < 3; ++l) values[base + 3 * i + l] += H(3 * hiL + i, 3 * loL + l);
       }
     }
-    return true;
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number, Number,
-                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    result.iterations = iter;
-    progress_.report(std::min(0.99, iter / 300.0), "Brechbühler optimisation (Ipopt)");
-    poll();
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    result.X.resize(nV_, 3);
-    for (int v = 0; v < nV_; ++v) result.X.row(v) = point(x, v).transpose();
-    result.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-    result.message = ipoptStatusText(static_cast<int>(status));
   }
 
 private:
   static std::uint64_t key(int hi, int lo) { return (static_cast<std::uint64_t>(hi) << 32) | static_cast<std::uint32_t>(lo); }
-  static Eigen::Vector3d point(const Number* x, int v) { return {x[3 * v], x[3 * v + 1], x[3 * v + 2]}; }
-  static double dotAt(const Number* x, int a, int b) {
+  static Eigen::Vector3d point(const double* x, int v) { return {x[3 * v], x[3 * v + 1], x[3 * v + 2]}; }
+  static double dotAt(const double* x, int a, int b) {
     return x[3 * a] * x[3 * b] + x[3 * a + 1] * x[3 * b + 1] + x[3 * a + 2] * x[3 * b + 2];
   }
-  FaceTerms terms(const Number* x, int f) const {
+  FaceTerms terms(const double* x, int f) const {
     return faceTerms(point(x, F_(f, 0)), point(x, F_(f, 1)), point(x, F_(f, 2)));
   }
-  void poll() {
-    if (progress_.cancelled()) {
-      result.cancelled = true;
-      throw Cancelled{};
-    }
-  }
 
-  const MatX3d& X0_;
   const MatX3i& F_;
   double eps_, areaLo_, areaHi_;
   double objScale_ = kObjScale;
   const Eigen::VectorXd& detLo_;
-  Progress& progress_;
   int nV_ = 0, nF_ = 0, nnzH_ = 0;
   double areaScale_ = 1;
   std::unordered_map<std::uint64_t, int> edgeBase_;
@@ -354,26 +293,26 @@ IpoptSphereResult ipoptBrechbuhlerMap(const MatX3d& X0, const MatX3i& F, const B
       hi = hiEnd;
     }
     const bool final = lo == loEnd && hi == hiEnd;
-    Ipopt::SmartPtr<BrechbuhlerNlp> nlp = new BrechbuhlerNlp(out.X, F, s.epsilon, lo, hi, detLo, progress);
-    if (!final) nlp->setObjectiveWeight(s.stageObjectiveWeight);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", s.printLevel);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetIntegerValue("max_iter", std::max(1, s.maxIterations - out.iterations));
-    app->Options()->SetNumericValue("tol", final ? s.tolerance : 1e-2);
+    BrechbuhlerNlp nlp(static_cast<int>(X0.rows()), F, s.epsilon, lo, hi, detLo);
+    if (!final) nlp.setObjectiveWeight(s.stageObjectiveWeight);
+    IpoptOptions options;
+    options.printLevel = s.printLevel;
+    options.maxIterations = std::max(1, s.maxIterations - out.iterations);
+    options.tolerance = final ? s.tolerance : 1e-2;
     // Monotone barrier decrease from a small start: the adaptive rule, tried first, let mu climb
     // back to 1e3 and the final stage did not converge in 400 iterations on cactus.
-    app->Options()->SetStringValue("mu_strategy", "monotone");
-    app->Options()->SetNumericValue("mu_init", 1e-3);
-    app->Options()->SetStringValue("hessian_approximation", "exact");
-    if (s.derivativeTest && stage == 0) app->Options()->SetStringValue("derivative_test", "second-order");
-    if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    options.muStrategy = "monotone";
+    options.numbers = {{"mu_init", 1e-3}};
+    if (s.derivativeTest && stage == 0) options.strings = {{"derivative_test", "second-order"}};
+    options.stage = "Brechbühler optimisation (Ipopt)";
+    options.progressIterations = 300;
+    const IpoptSolveResult r =
+        solveIpopt(nlp, Eigen::Map<const Eigen::VectorXd>(out.X.data(), out.X.size()), options, progress);
+    if (!r.initialised) {
       out.message = "Ipopt could not be initialised";
       out.converged = false;
       return out;
     }
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
-    const IpoptSphereResult& r = nlp->result;
     out.iterations += r.iterations;
     if (r.cancelled) {
       out.X = X0;
@@ -382,12 +321,12 @@ IpoptSphereResult ipoptBrechbuhlerMap(const MatX3d& X0, const MatX3i& F, const B
       out.message = "cancelled";
       return out;
     }
-    if (r.X.rows() != X0.rows()) {
+    if (r.x.size() != X0.size()) {
       out.converged = false;
-      out.message = "Ipopt stopped with status " + std::to_string(static_cast<int>(status));
+      out.message = "Ipopt stopped with status " + std::to_string(r.status);
       break;
     }
-    out.X = r.X;
+    out.X = Eigen::Map<const MatX3d>(r.x.data(), X0.rows(), 3);
     out.converged = r.converged;
     out.message = r.message;
     if (!r.converged || final) break;

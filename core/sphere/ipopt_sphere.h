@@ -45,7 +45,4 @@ struct BrechbuhlerSettings {
 IpoptSphereResult ipoptBrechbuhlerMap(const MatX3d& X0, const MatX3i& F, const BrechbuhlerSettings& settings,
                                       Progress& progress);
 
-// Ipopt's SolverReturn code in words.
-std::string ipoptStatusText(int solverReturn);
-
 } // namespace spheremorph::core
