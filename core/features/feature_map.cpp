@@ -1,11 +1,9 @@
 #include "core/features/feature_map.h"
 
+#include "core/common/ipopt_solve.h"
 #include "core/features/alignment.h"
 #include "core/features/vertex_graph.h"
 #include "core/sphere/certify.h"
-
-#include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
 
 #include <Eigen/Geometry>
 
@@ -39,112 +37,85 @@ bool parseFeatureMapSolver(const std::string& name, FeatureMapSolver& out) {
 
 namespace {
 
-using Ipopt::Index;
-using Ipopt::Number;
-
 // The NLP of §3.2.4 over x = (v_0, ..., v_{n-1}) stacked, 3n variables.
-class FeatureMapNlp : public Ipopt::TNLP {
+class FeatureMapNlp : public IpoptProblem {
 public:
-  FeatureMapNlp(const MatX3i& F, const std::vector<std::pair<int, int>>& edges, const MatX3d& start,
-                std::vector<double> edgeLo, std::vector<double> edgeHi, std::vector<double> detScale, double detLo,
-                std::vector<std::pair<int, Eigen::Vector3d>> targets, int maxIterations, Progress& progress)
-      : F_(F), edges_(edges), start_(start), edgeLo_(std::move(edgeLo)), edgeHi_(std::move(edgeHi)),
-        detScale_(std::move(detScale)), detLo_(detLo), targets_(std::move(targets)), maxIter_(maxIterations),
-        progress_(progress) {}
+  FeatureMapNlp(int nv, const MatX3i& F, const std::vector<std::pair<int, int>>& edges, std::vector<double> edgeLo,
+                std::vector<double> edgeHi, std::vector<double> detScale, double detLo,
+                std::vector<std::pair<int, Eigen::Vector3d>> targets)
+      : nv_(nv), F_(F), edges_(edges), edgeLo_(std::move(edgeLo)), edgeHi_(std::move(edgeHi)),
+        detScale_(std::move(detScale)), detLo_(detLo), targets_(std::move(targets)) {}
 
-  MatX3d solution;
-  bool cancelled = false;
-  int iterations = 0;
-
-  bool get_nlp_info(Index& n, Index& m, Index& nnzJ, Index& nnzH, IndexStyleEnum& style) override {
-    const Index nv = static_cast<Index>(start_.rows()), ne = static_cast<Index>(edges_.size()),
-                nf = static_cast<Index>(F_.rows());
-    n = 3 * nv;
+  void sizes(int& m, int& nnzJ, int& nnzH) const override {
+    const int nv = nv_, ne = static_cast<int>(edges_.size()), nf = static_cast<int>(F_.rows());
     m = nv + ne + nf;
     nnzJ = 3 * nv + 6 * ne + 9 * nf;
     nnzH = 3 * nv + 3 * ne + 18 * nf;
-    style = C_STYLE;
-    return true;
   }
 
-  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
-    for (Index i = 0; i < n; ++i) {
-      xl[i] = -2e19;
-      xu[i] = 2e19;
-    }
-    const Index nv = static_cast<Index>(start_.rows()), ne = static_cast<Index>(edges_.size());
-    for (Index v = 0; v < nv; ++v) gl[v] = gu[v] = 1.0;
-    for (Index e = 0; e < ne; ++e) {
+  void bounds(double*, double*, double* gl, double* gu) const override {
+    const int nv = nv_, ne = static_cast<int>(edges_.size());
+    for (int v = 0; v < nv; ++v) gl[v] = gu[v] = 1.0;
+    for (int e = 0; e < ne; ++e) {
       gl[nv + e] = edgeLo_[e];
       gu[nv + e] = edgeHi_[e];
     }
-    for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f) {
+    for (int f = 0; f < static_cast<int>(F_.rows()); ++f) {
       gl[nv + ne + f] = detLo_;
       gu[nv + ne + f] = 2e19;
     }
-    return true;
   }
 
-  bool get_starting_point(Index n, bool initX, Number* x, bool initZ, Number*, Number*, Index, bool initLambda,
-                          Number*) override {
-    if (initZ || initLambda) return false;
-    for (Index v = 0; v < static_cast<Index>(start_.rows()); ++v)
-      for (int k = 0; k < 3; ++k) x[3 * v + k] = start_(v, k);
-    return true;
-  }
-
-  bool eval_f(Index, const Number* x, bool, Number& obj) override {
-    obj = 0;
+  double objective(const double* x) const override {
+    double obj = 0;
     for (const auto& [v, a] : targets_) obj += 1.0 - (a.x() * x[3 * v] + a.y() * x[3 * v + 1] + a.z() * x[3 * v + 2]);
-    return true;
+    return obj;
   }
 
-  bool eval_grad_f(Index n, const Number*, bool, Number* g) override {
-    std::fill(g, g + n, 0.0);
+  void gradient(const double*, double* g) const override {
+    std::fill(g, g + 3 * nv_, 0.0);
     for (const auto& [v, a] : targets_)
       for (int k = 0; k < 3; ++k) g[3 * v + k] -= a(k);
-    return true;
   }
 
-  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    const Index nv = static_cast<Index>(start_.rows()), ne = static_cast<Index>(edges_.size());
-    for (Index v = 0; v < nv; ++v) g[v] = vec(x, v).squaredNorm();
-    for (Index e = 0; e < ne; ++e) g[nv + e] = vec(x, edges_[e].first).dot(vec(x, edges_[e].second));
-    for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f)
+  void constraints(const double* x, double* g) const override {
+    const int nv = nv_, ne = static_cast<int>(edges_.size());
+    for (int v = 0; v < nv; ++v) g[v] = vec(x, v).squaredNorm();
+    for (int e = 0; e < ne; ++e) g[nv + e] = vec(x, edges_[e].first).dot(vec(x, edges_[e].second));
+    for (int f = 0; f < static_cast<int>(F_.rows()); ++f)
       g[nv + ne + f] = detScale_[f] * vec(x, F_(f, 0)).dot(vec(x, F_(f, 1)).cross(vec(x, F_(f, 2))));
-    return true;
   }
 
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* row, Index* col, Number* val) override {
-    const Index nv = static_cast<Index>(start_.rows()), ne = static_cast<Index>(edges_.size());
-    Index k = 0;
+  void jacobian(const double* x, int* row, int* col, double* val) const override {
+    const int nv = nv_, ne = static_cast<int>(edges_.size());
+    int k = 0;
     if (!val) {
-      for (Index v = 0; v < nv; ++v)
+      for (int v = 0; v < nv; ++v)
         for (int c = 0; c < 3; ++c, ++k) {
           row[k] = v;
           col[k] = 3 * v + c;
         }
-      for (Index e = 0; e < ne; ++e)
+      for (int e = 0; e < ne; ++e)
         for (int end = 0; end < 2; ++end)
           for (int c = 0; c < 3; ++c, ++k) {
             row[k] = nv + e;
             col[k] = 3 * (end ? edges_[e].second : edges_[e].first) + c;
           }
-      for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f)
+      for (int f = 0; f < static_cast<int>(F_.rows()); ++f)
         for (int corner = 0; corner < 3; ++corner)
           for (int c = 0; c < 3; ++c, ++k) {
             row[k] = nv + ne + f;
             col[k] = 3 * F_(f, corner) + c;
           }
-      return true;
+      return;
     }
-    for (Index v = 0; v < nv; ++v)
+    for (int v = 0; v < nv; ++v)
       for (int c = 0; c < 3; ++c) val[k++] = 2.0 * x[3 * v + c];
-    for (Index e = 0; e < ne; ++e) {
+    for (int e = 0; e < ne; ++e) {
       for (int c = 0; c < 3; ++c) val[k++] = x[3 * edges_[e].second + c];
       for (int c = 0; c < 3; ++c) val[k++] = x[3 * edges_[e].first + c];
     }
-    for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f) {
+    for (int f = 0; f < static_cast<int>(F_.rows()); ++f) {
       const Eigen::Vector3d a = vec(x, F_(f, 0)), b = vec(x, F_(f, 1)), c = vec(x, F_(f, 2));
       const double sc = detScale_[f];
       const Eigen::Vector3d da = sc * b.cross(c), db = sc * c.cross(a), dc = sc * a.cross(b);
@@ -152,27 +123,25 @@ public:
       for (int i = 0; i < 3; ++i) val[k++] = db(i);
       for (int i = 0; i < 3; ++i) val[k++] = dc(i);
     }
-    return true;
   }
 
-  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool, Index, Index* row,
-              Index* col, Number* val) override {
-    const Index nv = static_cast<Index>(start_.rows()), ne = static_cast<Index>(edges_.size());
-    Index k = 0;
+  void hessian(const double* x, double sigma, const double* lambda, int* row, int* col, double* val) const override {
+    const int nv = nv_, ne = static_cast<int>(edges_.size());
+    int k = 0;
     // Lower triangle. Norms: 2λ on the diagonal; edges: λ on the diagonal of the (i, j) block;
     // det[a b c]: block (u, w) of the pair (u, w, z) cyclic has entries eps_ijk z_k (i != j).
     static const int cyc[3][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}};
     if (!val) {
-      for (Index v = 0; v < nv; ++v)
+      for (int v = 0; v < nv; ++v)
         for (int c = 0; c < 3; ++c, ++k) row[k] = col[k] = 3 * v + c;
-      for (Index e = 0; e < ne; ++e) {
+      for (int e = 0; e < ne; ++e) {
         const int hi = std::max(edges_[e].first, edges_[e].second), lo = std::min(edges_[e].first, edges_[e].second);
         for (int c = 0; c < 3; ++c, ++k) {
           row[k] = 3 * hi + c;
           col[k] = 3 * lo + c;
         }
       }
-      for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f)
+      for (int f = 0; f < static_cast<int>(F_.rows()); ++f)
         for (const auto& cy : cyc) {
           const int u = F_(f, cy[0]), w = F_(f, cy[1]);
           for (int i = 0; i < 3; ++i)
@@ -188,14 +157,14 @@ public:
               ++k;
             }
         }
-      return true;
+      return;
     }
     (void)sigma;  // the objective is linear
-    for (Index v = 0; v < nv; ++v)
+    for (int v = 0; v < nv; ++v)
       for (int c = 0; c < 3; ++c) val[k++] = 2.0 * lambda[v];
-    for (Index e = 0; e < ne; ++e)
+    for (int e = 0; e < ne; ++e)
       for (int c = 0; c < 3; ++c) val[k++] = lambda[nv + e];
-    for (Index f = 0; f < static_cast<Index>(F_.rows()); ++f) {
+    for (int f = 0; f < static_cast<int>(F_.rows()); ++f) {
       const double l = lambda[nv + ne + f] * detScale_[f];
       for (const auto& cy : cyc) {
         const Eigen::Vector3d z = vec(x, F_(f, cy[2]));
@@ -208,38 +177,17 @@ public:
           }
       }
     }
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    solution.resize(start_.rows(), 3);
-    for (Index v = 0; v < static_cast<Index>(start_.rows()); ++v) solution.row(v) = vec(x, v).transpose();
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number, Number,
-                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    iterations = iter;
-    progress_.report(std::min(1.0, static_cast<double>(iter) / std::max(maxIter_, 1)), "feature map: optimising");
-    if (progress_.cancelled()) {
-      cancelled = true;
-      return false;
-    }
-    return true;
   }
 
 private:
-  static Eigen::Vector3d vec(const Number* x, Index v) { return {x[3 * v], x[3 * v + 1], x[3 * v + 2]}; }
+  static Eigen::Vector3d vec(const double* x, int v) { return {x[3 * v], x[3 * v + 1], x[3 * v + 2]}; }
 
+  int nv_;
   const MatX3i& F_;
   const std::vector<std::pair<int, int>>& edges_;
-  const MatX3d& start_;
   std::vector<double> edgeLo_, edgeHi_, detScale_;
   double detLo_;
   std::vector<std::pair<int, Eigen::Vector3d>> targets_;
-  int maxIter_;
-  Progress& progress_;
 };
 
 } // namespace
@@ -355,10 +303,10 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
 
   MatX3d solution;
   std::string notConverged;
+  progress.report(0.0, "feature map: optimising");
   if (options.solver == FeatureMapSolver::Barrier && !options.derivativeTest) {
     FeatureBarrierSettings bs = options.barrier;
     bs.maxSeconds = options.maxSeconds;
-    progress.report(0.0, "feature map: optimising");
     const FeatureBarrierResult br = solveFeatureMapBarrier(problem, start, bs, progress);
     r.iterations = br.newtonSteps;
     if (br.cancelled) {
@@ -371,40 +319,36 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
       notConverged = br.timedOut ? " (stopped at the time limit before converging)" : " (stopped before converging)";
     solution = br.X;
   } else {
-    Ipopt::SmartPtr<FeatureMapNlp> nlp =
-        new FeatureMapNlp(FB, g.edges, start, lo, hi, detScale, options.minDetFraction, targets, options.maxIterations, progress);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", options.derivativeTest ? 4 : 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetIntegerValue("max_iter", options.maxIterations);
-    app->Options()->SetNumericValue("tol", options.tolerance);
-    app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-    if (options.maxSeconds > 0) app->Options()->SetNumericValue("max_cpu_time", options.maxSeconds);  // Ipopt 3.11 has no wall-time limit
-    if (options.verbose) app->Options()->SetIntegerValue("print_level", 5);
-    app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
-    app->Options()->SetStringValue("mu_strategy", "adaptive");
-    app->Options()->SetStringValue("hessian_approximation", "exact");
+    const FeatureMapNlp nlp(nv, FB, g.edges, lo, hi, detScale, options.minDetFraction, targets);
+    IpoptOptions ipopt;
+    ipopt.maxIterations = options.derivativeTest ? 0 : options.maxIterations;
+    ipopt.tolerance = options.tolerance;
+    ipopt.printLevel = options.verbose ? 5 : options.derivativeTest ? 4 : 0;
+    ipopt.numbers = {{"acceptable_tol", 1e-4}, {"constr_viol_tol", 1e-9}};
+    if (options.maxSeconds > 0) ipopt.numbers.emplace_back("max_cpu_time", options.maxSeconds);  // Ipopt 3.11 has no wall-time limit
     const std::string derivativeLog =
         (std::filesystem::temp_directory_path() / ("spheremorph-derivative-test-" + std::to_string(::getpid()) + ".txt")).string();
     if (options.derivativeTest) {
-      app->Options()->SetStringValue("derivative_test", "second-order");
-      app->Options()->SetNumericValue("derivative_test_tol", 1e-4);  // Ipopt's default relative tolerance
-      app->Options()->SetStringValue("derivative_test_print_all", "no");
-      app->Options()->SetIntegerValue("max_iter", 0);
-      app->Options()->SetStringValue("output_file", derivativeLog);
-      app->Options()->SetIntegerValue("file_print_level", 4);
+      ipopt.numbers.emplace_back("derivative_test_tol", 1e-4);  // Ipopt's default relative tolerance
+      ipopt.strings = {{"derivative_test", "second-order"},
+                       {"derivative_test_print_all", "no"},
+                       {"output_file", derivativeLog}};
+      ipopt.integers = {{"file_print_level", 4}};
     }
-    if (app->Initialize() != Ipopt::Solve_Succeeded) return finish(Status::Failed, "Ipopt could not be initialised");
-    progress.report(0.0, "feature map: optimising");
-    const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
-    r.iterations = nlp->iterations;
-    if (nlp->cancelled) {
+    ipopt.stage = "feature map: optimising";
+    ipopt.progressIterations = std::max(options.maxIterations, 1);
+    ipopt.progressCap = 1.0;
+    ipopt.cancelInEvaluations = false;
+    const IpoptSolveResult run =
+        solveIpopt(nlp, Eigen::Map<const Eigen::VectorXd>(start.data(), start.size()), ipopt, progress);
+    if (!run.initialised) return finish(Status::Failed, "Ipopt could not be initialised");
+    r.iterations = run.iterations;
+    if (run.cancelled) {
       r.sphere = sphereB;
       return finish(Status::Cancelled, "cancelled");
     }
-    r.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+    r.converged = run.converged;
     if (options.derivativeTest) {
-      app->Jnlst()->FlushBuffer();
       std::ifstream in(derivativeLog);
       std::stringstream text;
       text << in.rdbuf();
@@ -414,8 +358,8 @@ FeatureMapResult computeFeatureMap(const MatX3i& FB, const MatX3d& sphereB, cons
       measure(start, r.meanAfterDeg, r.maxAfterDeg, true);
       return finish(Status::Ok, "derivative test run");
     }
-    if (!r.converged) notConverged = " (Ipopt stopped before converging, status " + std::to_string(static_cast<int>(st)) + ")";
-    solution = nlp->solution;
+    if (!r.converged) notConverged = " (Ipopt stopped before converging, status " + std::to_string(run.status) + ")";
+    if (run.x.size() == start.size()) solution = Eigen::Map<const MatX3d>(run.x.data(), nv, 3);
   }
 
   MatX3d result = solution.rows() == nv ? MatX3d(solution.rowwise().normalized()) : start;
