@@ -19,7 +19,12 @@ namespace fs = std::filesystem;
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
   const fs::path target(path);
   std::random_device rd;
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
+  // (Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + std::string.)
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp";
+  name += std::to_string(rd());
+  const fs::path tmp = target.parent_path() / name;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(Status::Failed, "cannot write " + path + " (is the folder writable?)");
