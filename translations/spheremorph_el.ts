@@ -769,6 +769,10 @@
         <translation>Σφαιρική απεικόνιση του B</translation>
     </message>
     <message>
+        <source>Sphere maps of A and B</source>
+        <translation>Σφαιρικές απεικονίσεις των A και B</translation>
+    </message>
+    <message>
         <source>Feature correspondence</source>
         <translation>Αντιστοίχιση χαρακτηριστικών</translation>
     </message>

@@ -774,6 +774,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Sphere maps of A and B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Feature correspondence</source>
         <translation type="unfinished"></translation>
     </message>

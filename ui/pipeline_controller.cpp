@@ -82,7 +82,7 @@ PipelineController::~PipelineController() {
 std::shared_ptr<const ModelState> PipelineController::model(int slot) const { return models_[slot & 1]; }
 
 void PipelineController::enqueue(const QString& stage, Work work, int modelSlot) {
-  queue_.push_back(Job{stage, std::move(work), modelSlot, std::nullopt});
+  queue_.push_back(Job{stage, std::move(work), modelSlot, {}});
   startNext();
 }
 
@@ -92,7 +92,7 @@ void PipelineController::startNext() {
   queue_.pop_front();
   runningStage_ = job.stage;
   runningSlot_ = job.modelSlot;
-  runningPipelineStage_ = job.pipelineStage;
+  runningPipelineStages_ = std::move(job.pipelineStages);
   running_ = new QFutureWatcher<Outcome>(this);
   connect(running_, &QFutureWatcher<Outcome>::progressValueChanged, this,
           [this](int v) { emit progressChanged(v / 1000.0, running_ ? running_->progressText() : QString()); });
@@ -104,6 +104,10 @@ void PipelineController::startNext() {
     Outcome out;
     try {
       out.commit = work(progress);
+    } catch (const PartialFailure& e) {
+      out.error = QString::fromStdString(e.what());
+      out.commit = e.commit;
+      out.failed = e.failed;
     } catch (const core::Error& e) {
       if (e.status() == core::Status::Cancelled)
         out.cancelled = true;
@@ -124,10 +128,10 @@ void PipelineController::onFinished() {
   QFutureWatcher<Outcome>* watcher = running_;
   const QString stage = runningStage_;
   const int slot = runningSlot_;
-  const std::optional<Stage> pipelineStage = runningPipelineStage_;
+  const std::vector<Stage> pipelineStages = std::move(runningPipelineStages_);
   running_ = nullptr;
   runningSlot_ = -1;
-  runningPipelineStage_.reset();
+  runningPipelineStages_.clear();
   runningStage_.clear();
   watcher->deleteLater();
   const QFuture<Outcome> future = watcher->future();
@@ -138,7 +142,8 @@ void PipelineController::onFinished() {
   if (cancelled) {
     emit stageCancelled(stage);
   } else if (!out.error.isEmpty()) {
-    if (pipelineStage) failed_.insert(*pipelineStage);
+    for (Stage s : out.failed.empty() ? pipelineStages : out.failed) failed_.insert(s);
+    if (out.commit) out.commit();  // what succeeded beside the failure
     lastError_ = stage + QStringLiteral(": ") + out.error;
     emit stageFailed(stage, out.error);
     if (slot >= 0) emit modelFailed(slot, out.error);

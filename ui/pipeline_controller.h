@@ -16,6 +16,8 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <stdexcept>
+#include <vector>
 
 namespace spheremorph::ui {
 
@@ -37,7 +39,8 @@ bool repairMayHelp(const core::ValidationReport& report);
 // True when the pipeline can take this model: closed, genus 0 and facing outwards (the CLI's test).
 bool morphable(const core::ValidationReport& report);
 
-// Runs stages one at a time in a worker thread and keeps their results.
+// Runs stages one at a time in a worker thread (the two sphere maps together, on two threads)
+// and keeps their results.
 class PipelineController : public QObject {
   Q_OBJECT
 public:
@@ -83,9 +86,19 @@ public:
   using Commit = std::function<void()>;
   // What a finished worker hands back to the GUI thread.
   struct Outcome {
-    Commit commit;
+    Commit commit;  // on a partial failure: stores the stages that succeeded
     QString error;
     bool cancelled = false;
+    std::vector<Stage> failed;  // the stages that failed; empty: all of the job's stages
+  };
+  // Thrown by a Work that runs several stages at once when some of them failed: the others'
+  // results still reach the GUI thread through `commit`.
+  struct PartialFailure : std::runtime_error {
+    // `message` names the models that failed and why.
+    PartialFailure(const std::string& message, Commit commit, std::vector<Stage> failed)
+        : std::runtime_error(message), commit(std::move(commit)), failed(std::move(failed)) {}
+    Commit commit;              // stores the results of the stages that succeeded
+    std::vector<Stage> failed;  // the stages that failed (not retried until their inputs change)
   };
   // A unit of background work: runs in the worker with a Progress and returns the function that
   // stores its result on the GUI thread. Public so tests can run a controllable stage.
@@ -120,18 +133,20 @@ private:
     QString stage;
     Work work;
     int modelSlot = -1;
-    std::optional<Stage> pipelineStage;  // marked failed when the job fails
+    std::vector<Stage> pipelineStages;  // marked failed when the job fails
   };
   void startNext();
   void onFinished();
   void setModel(int slot, std::shared_ptr<const ModelState> state);
-  void enqueueStage(Stage stage, const QString& name, Work work);
+  void enqueueStage(std::vector<Stage> stages, const QString& name, Work work);
   void invalidate(std::initializer_list<Stage> stages);
   void schedule();
   bool ready(int slot) const;
   // The transform B is mapped and morphed in: the alignment to A when features are on, else identity.
   Eigen::Matrix4d alignmentOfB() const;
   void runSphere(int slot);
+  // Maps A and B at once on two threads (as the CLI does); progress is the mean of the two.
+  void runSpheres();
   void runCorrespondence();
   void runFeatureMap();
   void runMerge();
@@ -140,7 +155,7 @@ private:
   QFutureWatcher<Outcome>* running_ = nullptr;
   QString runningStage_;
   int runningSlot_ = -1;
-  std::optional<Stage> runningPipelineStage_;
+  std::vector<Stage> runningPipelineStages_;
   std::shared_ptr<const ModelState> models_[2];
   int generation_[2] = {0, 0};  // bumps on every model change; stale downstream results are dropped
   int requests_[2] = {0, 0};    // load/repair requests per slot; only the latest one commits
