@@ -63,6 +63,19 @@ int vertexAtAngle(const core::MatX3d& sphere, int from, double angleDeg) {
   return best;
 }
 
+// The widget point nearest to `target` (on a 4-pixel grid) where the ray hits the model in
+// `slot`: where that model lies on screen depends on how the view frames both of them.
+std::optional<QPoint> pointOnModel(const ui::MeshViewer& viewer, int slot, QPointF target) {
+  std::optional<QPoint> best;
+  double bestDistance = 1e18;
+  for (int y = 0; y < viewer.height(); y += 4)
+    for (int x = 0; x < viewer.width(); x += 4) {
+      const double d = std::hypot(x - target.x(), y - target.y());
+      if (d < bestDistance && viewer.pickSurface(ui::modelLayerName(slot), QPointF(x, y))) bestDistance = d, best = QPoint(x, y);
+    }
+  return best;
+}
+
 } // namespace
 
 class GuiEditingTest : public QObject {
@@ -193,8 +206,11 @@ void GuiEditingTest::dragAndShiftClickEditPairsInTheFeatureView() {
       if (const auto hit = viewer->pickSurface(ui::modelLayerName(1), *at); hit && (hit->world - *viewer->surfaceVertex(ui::modelLayerName(1), before.pairs[static_cast<std::size_t>(i)].b)).length() < 0.05f)
         pair = i, from = *at;
   QVERIFY2(pair >= 0, "no pair end of B is visible");
-  // Drag it 25 pixels towards the middle of B's half of the view: it follows the vertex under the cursor.
-  const QPointF middleB(viewer->width() * 0.75, viewer->height() * 0.5);
+  // Drag it 25 pixels towards the point of B nearest the middle of B's half of the view: it
+  // follows the vertex under the cursor.
+  const auto nearMiddleB = pointOnModel(*viewer, 1, QPointF(viewer->width() * 0.75, viewer->height() * 0.5));
+  QVERIFY(nearMiddleB);
+  const QPointF middleB = *nearMiddleB;
   const QPointF to = from + 25.0 * (middleB - from) / std::max(1.0, std::hypot(middleB.x() - from.x(), middleB.y() - from.y()));
   const auto target = viewer->pickSurface(ui::modelLayerName(1), to);
   QVERIFY2(target, "the drag target is not on model B");
@@ -209,7 +225,9 @@ void GuiEditingTest::dragAndShiftClickEditPairsInTheFeatureView() {
   QCOMPARE(w.controller()->pairs()->pairs[static_cast<std::size_t>(pair)].a, before.pairs[static_cast<std::size_t>(pair)].a);
   QCOMPARE(w.pairModel()->pairs(), *w.controller()->pairs());
   // Shift-click on A, then on B, adds a manual pair of the vertices under the cursor.
-  const QPoint onA(viewer->width() / 4, viewer->height() / 2), onB(3 * viewer->width() / 4, viewer->height() / 2);
+  const auto nearMiddleA = pointOnModel(*viewer, 0, QPointF(viewer->width() * 0.25, viewer->height() * 0.5));
+  QVERIFY(nearMiddleA);
+  const QPoint onA = *nearMiddleA, onB = *nearMiddleB;
   const auto hitA = viewer->pickSurface(ui::modelLayerName(0), onA), hitB = viewer->pickSurface(ui::modelLayerName(1), onB);
   QVERIFY(hitA && hitB);
   QTest::mouseClick(viewer, Qt::LeftButton, Qt::ShiftModifier, onA);

@@ -102,21 +102,17 @@ void addRegions(MeshViewer& viewer, const SceneInputs& in) {
   }
 }
 
-void addFeatures(MeshViewer& viewer, const SceneInputs& in) {
-  addModel(viewer, *in.models[0], 0, sideTransform(in, 0));
-  addModel(viewer, *in.models[1], 1, sideTransform(in, 1));
-  updatePairLayers(viewer, in);
+// B as the feature view shows it: moved into A's frame by the automatic alignment (thesis §3.2,
+// Algorithm 4), so both models face the same way and the pair lines join corresponding parts.
+// The stored model stays as loaded; without a correspondence B is shown as it is.
+core::Mesh alignedB(const SceneInputs& in) {
+  if (!in.correspondence || in.correspondence->status != core::Status::Ok) return in.models[1]->mesh;
+  return core::transformedMesh(in.models[1]->mesh, in.correspondence->bTransform);
 }
 
-} // namespace
-
-QString modelLayerName(int slot) { return slot == 0 ? QStringLiteral("model A") : QStringLiteral("model B"); }
-
-void updatePairLayers(MeshViewer& viewer, const SceneInputs& in) {
-  if (!in.models[0] || !in.models[1]) return;
-  const QMatrix4x4 ta = sideTransform(in, 0), tb = sideTransform(in, 1);
+void updatePairLayers(MeshViewer& viewer, const SceneInputs& in, const core::Mesh& b) {
+  const QMatrix4x4 ta = sideTransform(in, 0), tb = normalisingTransform(b.V, QVector3D(1.1f, 0.0f, 0.0f));
   const auto& a = in.models[0]->mesh;
-  const auto& b = in.models[1]->mesh;
   PointData ends;
   ends.size = 9.0f;
   ends.onTop = true;
@@ -150,6 +146,24 @@ void updatePairLayers(MeshViewer& viewer, const SceneInputs& in) {
     viewer.setPoints(QStringLiteral("selected pair"), std::move(selected));
   else
     viewer.removeLayer(QStringLiteral("selected pair"));
+}
+
+void addFeatures(MeshViewer& viewer, const SceneInputs& in) {
+  const core::Mesh b = alignedB(in);
+  addModel(viewer, *in.models[0], 0, sideTransform(in, 0));
+  SurfaceData s = surfaceFromMesh(b, modelColor(1));
+  s.transform = normalisingTransform(b.V, QVector3D(1.1f, 0.0f, 0.0f));
+  viewer.setSurface(modelLayerName(1), std::move(s));
+  updatePairLayers(viewer, in, b);
+}
+
+} // namespace
+
+QString modelLayerName(int slot) { return slot == 0 ? QStringLiteral("model A") : QStringLiteral("model B"); }
+
+void updatePairLayers(MeshViewer& viewer, const SceneInputs& in) {
+  if (!in.models[0] || !in.models[1]) return;
+  updatePairLayers(viewer, in, alignedB(in));
 }
 
 QColor pairColor(bool manual, bool enabled, bool selected) {
