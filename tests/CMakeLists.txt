@@ -36,8 +36,8 @@ foreach(src ${SPHEREMORPH_GUI_TESTS})
     add_test(NAME ${name} COMMAND ${name})
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
-  # It measures the event loop's responsiveness: no other test may compete for the two cores.
-  if(name STREQUAL "gui_test_editing")
+  # They measure the event loop's responsiveness: no other test may compete for the two cores.
+  if(name STREQUAL "gui_test_editing" OR name STREQUAL "gui_test_parallel")
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endforeach()
