@@ -44,8 +44,15 @@ struct Report {
   QString stage;
 };
 
+// CPU time the calling thread has used, in seconds.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // The worst gap between ticks of a 10 ms timer in the application's event loop over `ms`.
-qint64 worstEventLoopGap(int ms, int* ticksOut) {
+qint64 worstEventLoopGap(int ms, int* ticksOut, qint64* worstAt) {
   QElapsedTimer clock;
   clock.start();
   qint64 last = -1, worst = 0;
@@ -55,7 +62,7 @@ qint64 worstEventLoopGap(int ms, int* ticksOut) {
   tick.setTimerType(Qt::PreciseTimer);
   QObject::connect(&tick, &QTimer::timeout, [&] {
     const qint64 now = clock.elapsed();
-    if (last >= 0) worst = std::max(worst, now - last);
+    if (last >= 0 && now - last > worst) worst = now - last, *worstAt = now;
     last = now;
     ++ticks;
   });
@@ -266,12 +273,14 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   disconnect(started);
   QTest::qWait(300);  // the status bar has shown the stage (a one-time repaint of the window)
   // While both maps run (each with its solver threads) the event loop stays free.
-  const double cpu0 = processCpuSeconds();
+  const double cpu0 = processCpuSeconds(), guiCpu0 = threadCpuSeconds();
   int ticks = 0;
-  const qint64 worst = worstEventLoopGap(600, &ticks);
+  qint64 worstAt = -1;
+  const qint64 worst = worstEventLoopGap(600, &ticks, &worstAt);
   const double busyCpu = (processCpuSeconds() - cpu0) / 0.6;
-  qInfo("worst event-loop gap during the parallel sphere maps: %lld ms over %d ticks; process CPU %.2f cores",
-        static_cast<long long>(worst), ticks, busyCpu);
+  qInfo("worst event-loop gap during the parallel sphere maps: %lld ms (ending at %lld ms) over %d ticks; GUI thread "
+        "busy %.0f ms of 600; process CPU %.2f cores",
+        static_cast<long long>(worst), static_cast<long long>(worstAt), ticks, 1000.0 * (threadCpuSeconds() - guiCpu0), busyCpu);
   QVERIFY2(c->isBusy() && c->currentStage() == kBoth, "the maps finished before the cancel: nothing was measured");
   QVERIFY(ticks > 30);
   QVERIFY2(worst < 100, qPrintable(QString::number(worst)));
