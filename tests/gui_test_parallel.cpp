@@ -17,6 +17,9 @@
 #include <QTimer>
 #include <QToolButton>
 #include <ctime>
+#include <map>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 using namespace spheremorph;
 using spheremorph::test::measure;
@@ -49,6 +52,22 @@ double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Per thread of this process: CPU clock ticks used so far (user + system) and nice value, from
+// /proc/self/task/*/stat.
+std::map<int, std::pair<long long, int>> threadTicksAndNice() {
+  std::map<int, std::pair<long long, int>> out;
+  for (const QString& tid : QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    QFile f(QStringLiteral("/proc/self/task/%1/stat").arg(tid));
+    if (!f.open(QIODevice::ReadOnly)) continue;
+    const QString line = QString::fromLatin1(f.readAll());
+    // Fields after the command name in parentheses: state is field 3, utime 14, stime 15, nice 19.
+    const QStringList fields = line.mid(line.lastIndexOf(QLatin1Char(')')) + 2).split(QLatin1Char(' '));
+    if (fields.size() < 17) continue;
+    out[tid.toInt()] = {fields[11].toLongLong() + fields[12].toLongLong(), fields[16].toInt()};
+  }
+  return out;
 }
 
 // The worst gap between ticks of a 10 ms timer in the application's event loop over `ms`.
@@ -274,9 +293,23 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   QTest::qWait(300);  // the status bar has shown the stage (a one-time repaint of the window)
   // While both maps run (each with its solver threads) the event loop stays free.
   const double cpu0 = processCpuSeconds(), guiCpu0 = threadCpuSeconds();
+  const auto threadsBefore = threadTicksAndNice();
   int ticks = 0;
   qint64 worstAt = -1;
   const qint64 worst = worstEventLoopGap(600, &ticks, &worstAt);
+  // The threads doing the work (both maps and their solvers' threads) run at nice 5 or lower.
+  const auto threadsAfter = threadTicksAndNice();
+  const int guiTid = static_cast<int>(syscall(SYS_gettid));
+  int workers = 0;
+  for (const auto& [tid, after] : threadsAfter) {
+    const auto before = threadsBefore.find(tid);
+    const long long used = after.first - (before == threadsBefore.end() ? 0 : before->second.first);
+    if (tid == guiTid || used < 5) continue;  // under 50 ms of CPU in 600 ms: not a worker
+    ++workers;
+    QVERIFY2(after.second >= 5, qPrintable(QStringLiteral("thread %1 used %2 ticks at nice %3").arg(tid).arg(used).arg(after.second)));
+  }
+  qInfo("%d busy threads during the parallel maps, all at nice >= 5", workers);
+  QVERIFY(workers >= 2);
   const double busyCpu = (processCpuSeconds() - cpu0) / 0.6;
   qInfo("worst event-loop gap during the parallel sphere maps: %lld ms (ending at %lld ms) over %d ticks; GUI thread "
         "busy %.0f ms of 600; process CPU %.2f cores",
