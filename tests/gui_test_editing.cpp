@@ -319,17 +319,32 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   const ui::PipelineOptions original = options;
   options.featureEpsilonDeg = 0.7;
   cancelled.clear();
+  // The click lands 20 ms into the stage (on these small models the whole map takes ~0.1 s, so a
+  // later click could find the next stage running instead).
+  bool clicked = false;
+  const QMetaObject::Connection onStart =
+      connect(w.controller(), &ui::PipelineController::stageStarted, this, [&](const QString& stage) {
+        if (clicked || !stage.contains(QStringLiteral("Feature-constrained"))) return;
+        clicked = true;
+        QTimer::singleShot(20, this, [&] {
+          clock.restart();
+          QTest::mouseClick(cancel, Qt::LeftButton);
+        });
+      });
   w.controller()->setOptions(options);
-  QTRY_VERIFY(w.controller()->isBusy() && w.controller()->currentStage().contains(QStringLiteral("Feature-constrained")));
-  QTest::qWait(200);
-  clock.restart();
-  QTest::mouseClick(cancel, Qt::LeftButton);
-  QTRY_VERIFY_WITH_TIMEOUT(!cancelled.isEmpty() || !w.controller()->isBusy(), 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(!cancelled.isEmpty() || (clicked && !w.controller()->isBusy()), 5000);
+  disconnect(onStart);
+  QVERIFY(clicked);
   qInfo("feature map: cancel took %lld ms", static_cast<long long>(clock.elapsed()));
   if (!cancelled.isEmpty()) {
     QVERIFY(clock.elapsed() < 500);
-    QCOMPARE(w.controller()->featureMap(), featureMap);  // the previous results stay
-    QCOMPARE(w.controller()->morph(), morph);
+    const QString stage = cancelled.first().at(0).toString();
+    if (stage.contains(QStringLiteral("Feature-constrained"))) {
+      QCOMPARE(w.controller()->featureMap(), featureMap);  // the previous results stay
+      QCOMPARE(w.controller()->morph(), morph);
+    } else {
+      qInfo("the feature map finished before the click; the cancel stopped \"%s\"", qPrintable(stage));
+    }
   }
   QVERIFY(!w.viewer()->layerNames().isEmpty());
   // Back to the original ε: the morph is recomputed for it.
