@@ -36,21 +36,12 @@
 #include <ctime>
 
 using namespace spheremorph;
+using spheremorph::test::kPipelineTimeoutMs;
 using spheremorph::test::measure;
 using spheremorph::test::pipelineDone;
 using spheremorph::test::sample;
 
 namespace {
-
-
-constexpr int kPipelineTimeoutMs = 900000;
-
-// CPU time the calling thread has used, in seconds.
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // The vertex of B whose point on `sphere` lies closest to `angleDeg` degrees from vertex `from`'s.
 int vertexAtAngle(const core::MatX3d& sphere, int from, double angleDeg) {
@@ -291,7 +282,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
     last = now;
     ++ticks;
   });
-  const double cpuStart = threadCpuSeconds();
+  const double cpuStart = test::cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   tick.start();
   {
     QEventLoop loop;
@@ -300,7 +291,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   }
   tick.stop();
   qInfo("worst event-loop gap during a stage using both cores: %lld ms over %d ticks (GUI thread busy %.0f ms of 4000)",
-        static_cast<long long>(worst), ticks, 1000.0 * (threadCpuSeconds() - cpuStart));
+        static_cast<long long>(worst), ticks, 1000.0 * (test::cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuStart));
   QVERIFY(ticks > 100);
   QVERIFY(running.load() && w.controller()->isBusy());  // the measurement saw the stage running
   QVERIFY2(worst < 100, qPrintable(QString::number(worst)));

@@ -22,20 +22,12 @@
 #include <unistd.h>
 
 using namespace spheremorph;
+using spheremorph::test::kPipelineTimeoutMs;
 using spheremorph::test::measure;
 using spheremorph::test::pipelineDone;
 using spheremorph::test::sample;
 
 namespace {
-
-constexpr int kPipelineTimeoutMs = 900000;
-
-// CPU time of the whole process so far, in seconds (every thread).
-double processCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // The stage name of the parallel sphere maps (the window runs untranslated here).
 const QString kBoth = QStringLiteral("Sphere maps of A and B");
@@ -46,13 +38,6 @@ struct Report {
   double fraction;
   QString stage;
 };
-
-// CPU time the calling thread has used, in seconds.
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Per thread of this process: CPU clock ticks used so far (user + system) and nice value, from
 // /proc/self/task/*/stat.
@@ -292,7 +277,7 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   disconnect(started);
   QTest::qWait(300);  // the status bar has shown the stage (a one-time repaint of the window)
   // While both maps run (each with its solver threads) the event loop stays free.
-  const double cpu0 = processCpuSeconds(), guiCpu0 = threadCpuSeconds();
+  const double cpu0 = test::cpuSeconds(CLOCK_PROCESS_CPUTIME_ID), guiCpu0 = test::cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   const auto threadsBefore = threadTicksAndNice();
   int ticks = 0;
   qint64 worstAt = -1;
@@ -310,10 +295,10 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   }
   qInfo("%d busy threads during the parallel maps, all at nice >= 5", workers);
   QVERIFY(workers >= 2);
-  const double busyCpu = (processCpuSeconds() - cpu0) / 0.6;
+  const double busyCpu = (test::cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0) / 0.6;
   qInfo("worst event-loop gap during the parallel sphere maps: %lld ms (ending at %lld ms) over %d ticks; GUI thread "
         "busy %.0f ms of 600; process CPU %.2f cores",
-        static_cast<long long>(worst), static_cast<long long>(worstAt), ticks, 1000.0 * (threadCpuSeconds() - guiCpu0), busyCpu);
+        static_cast<long long>(worst), static_cast<long long>(worstAt), ticks, 1000.0 * (test::cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - guiCpu0), busyCpu);
   QVERIFY2(c->isBusy() && c->currentStage() == kBoth, "the maps finished before the cancel: nothing was measured");
   QVERIFY(ticks > 30);
   QVERIFY2(worst < 100, qPrintable(QString::number(worst)));
@@ -330,9 +315,9 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   QVERIFY(latency < 500);
   QVERIFY(!c->isBusy());
   // Nothing keeps computing: the process is about idle afterwards.
-  const double cpu1 = processCpuSeconds();
+  const double cpu1 = test::cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
   QTest::qWait(500);
-  const double idleCpu = (processCpuSeconds() - cpu1) / 0.5;
+  const double idleCpu = (test::cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpu1) / 0.5;
   qInfo("process CPU after the cancel: %.2f cores (%.2f while mapping)", idleCpu, busyCpu);
   QVERIFY2(idleCpu < 0.3 * busyCpu, qPrintable(QStringLiteral("%1 vs %2").arg(idleCpu).arg(busyCpu)));
   // Neither map was stored.

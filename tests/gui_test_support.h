@@ -14,6 +14,7 @@
 #include <QtTest>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <dlfcn.h>
 #include <link.h>
 #include <string>
@@ -107,6 +108,17 @@ inline QString sample(const char* name) { return QString::fromStdString(samplePa
 // The whole pipeline has run: a current morph exists and nothing is running.
 inline bool pipelineDone(const ui::MainWindow& w) {
   return w.controller()->morph() && w.controller()->isCurrent(ui::Stage::Morph) && !w.controller()->isBusy();
+}
+
+// Generous bound (ms) for a whole pipeline run in a GUI test (sanitizer builds on two busy cores).
+constexpr int kPipelineTimeoutMs = 900000;
+
+// CPU seconds used so far by the calling thread (CLOCK_THREAD_CPUTIME_ID) or by the whole process
+// (CLOCK_PROCESS_CPUTIME_ID).
+inline double cpuSeconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 // Writes `image` next to the test's other outputs so failures can be looked at.
