@@ -152,10 +152,23 @@ private slots:
     QVERIFY(residual(A, fromFull.solve(b), b) < 1e-12);
   }
 
+  void emptyMatrixIsTrivial() {
+    SpMat empty(0, 0);
+    empty.makeCompressed();
+    SupernodalCholesky chol;
+    chol.analyzePattern(empty);
+    QVERIFY(chol.factorize(empty));
+    QVERIFY(chol.factorize(empty, 2));
+    QCOMPARE(chol.solve(Eigen::VectorXd()).size(), Eigen::Index(0));
+    QCOMPARE(chol.supernodeCount(), 0);
+  }
+
   void rejectsAnotherPattern() {
     SupernodalCholesky chol;
     chol.analyzePattern(blockMatrix(10, gridEdges(5, 2), 1.0, 7));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, chol.factorize(blockMatrix(12, gridEdges(6, 2), 1.0, 7)));
+    QVERIFY(chol.factorize(blockMatrix(10, gridEdges(5, 2), 1.0, 7)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)chol.solve(Eigen::VectorXd::Ones(7)));
     SpMat notCompressed = blockMatrix(10, gridEdges(5, 2), 1.0, 7);
     notCompressed.coeffRef(0, 0) += 1;
     notCompressed.reserve(Eigen::VectorXi::Constant(notCompressed.cols(), 2));

@@ -324,6 +324,7 @@ bool SupernodalCholesky::factorizeSupernode(int s) {
 }
 
 Eigen::VectorXd SupernodalCholesky::solve(const Eigen::VectorXd& b) const {
+  if (b.size() != n_) throw std::invalid_argument("SupernodalCholesky: the right-hand side has the wrong size");
   Eigen::VectorXd y(n_);
   for (int i = 0; i < n_; ++i) y[newIndex_[i]] = b[i];
   const int S = supernodeCount();

@@ -26,7 +26,7 @@ public:
   // Independent subtrees run on up to `threads` threads; the factor does not depend on how many.
   bool factorize(const SpMat& lower, int threads = 1);
 
-  // Solves A x = b with the last successful factorisation. b: n entries.
+  // Solves A x = b with the last successful factorisation. b: n entries (else std::invalid_argument).
   [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
   // Entries stored in the factor L (the explicit zeros of relaxed supernodes included).
