@@ -1,7 +1,8 @@
 // GUI tests of the two sphere maps running at once, on real CGAL samples (cactus, hand): both maps
 // come from the one parallel stage and equal core::computeSphereMap run serially; the bar shows
 // their combined progress; cancelling mid-run stops both promptly and the window never stalls; a
-// failure of one map keeps the other's result; the feature view shows B as aligned to A.
+// failure of one map keeps the other's result; the hull-distance, region and feature views show B
+// as aligned to A.
 #include "gui_test_support.h"
 #include "test_support.h"
 
@@ -87,7 +88,7 @@ private slots:
   void bothMapsComeFromOneParallelStage();
   void parallelMapsEqualSerialOnes();
   void progressIsCombinedAndThrottled();
-  void featureViewShowsBAligned();
+  void analysisViewsShowBAligned();
   void cancelStopsBothMapsAndWindowStaysResponsive();
   void failureOfOneMapKeepsTheOther();
   void cleanupTestCase() {
@@ -194,34 +195,38 @@ void GuiParallelTest::progressIsCombinedAndThrottled() {
   QVERIFY(static_cast<qint64>(reports_.size()) <= (bothEnd_ - bothStart_) / 20 + 2);
 }
 
-void GuiParallelTest::featureViewShowsBAligned() {
+void GuiParallelTest::analysisViewsShowBAligned() {
   ui::MainWindow& w = *window_;
   const ui::PipelineController& c = *w.controller();
   const auto corr = c.correspondence();
   QVERIFY(corr && corr->status == core::Status::Ok);
   const Eigen::Matrix4d T = corr->bTransform;
   QVERIFY2(!T.isIdentity(1e-6), "the alignment is the identity: the test would prove nothing");
-  w.setView(ui::View::Features);
   ui::MeshViewer* viewer = w.viewer();
-  QVERIFY(viewer->hasLayer(ui::modelLayerName(1)));
-  // B's vertices in the view: the aligned ones (core::transformedMesh), scaled into the right half.
+  // B's vertices in the analysis views: the aligned ones (core::transformedMesh), scaled into the
+  // right half. The feature view is checked last and stays for the pair and pixel checks below.
   const core::Mesh& b = c.model(1)->mesh;
   const core::Mesh aligned = core::transformedMesh(b, T);
   const QMatrix4x4 place = ui::normalisingTransform(aligned.V, QVector3D(1.1f, 0.0f, 0.0f));
   const QMatrix4x4 unalignedPlace = ui::normalisingTransform(b.V, QVector3D(1.1f, 0.0f, 0.0f));
-  double worst = 0, moved = 0;
-  for (int v = 0; v < b.vertexCount(); ++v) {
-    const auto shown = viewer->surfaceVertex(ui::modelLayerName(1), v);
-    QVERIFY(shown);
-    const auto at = [&](const core::MatX3d& V, const QMatrix4x4& m) {
-      return m.map(QVector3D(static_cast<float>(V(v, 0)), static_cast<float>(V(v, 1)), static_cast<float>(V(v, 2))));
-    };
-    worst = std::max(worst, static_cast<double>((*shown - at(aligned.V, place)).length()));
-    moved = std::max(moved, static_cast<double>((*shown - at(b.V, unalignedPlace)).length()));
+  for (ui::View view : {ui::View::HullDistance, ui::View::Regions, ui::View::Features}) {
+    w.setView(view);
+    QVERIFY(viewer->hasLayer(ui::modelLayerName(1)));
+    double worstHere = 0, movedHere = 0;
+    for (int v = 0; v < b.vertexCount(); ++v) {
+      const auto shown = viewer->surfaceVertex(ui::modelLayerName(1), v);
+      QVERIFY(shown);
+      const auto at = [&](const core::MatX3d& V, const QMatrix4x4& m) {
+        return m.map(QVector3D(static_cast<float>(V(v, 0)), static_cast<float>(V(v, 1)), static_cast<float>(V(v, 2))));
+      };
+      worstHere = std::max(worstHere, static_cast<double>((*shown - at(aligned.V, place)).length()));
+      movedHere = std::max(movedHere, static_cast<double>((*shown - at(b.V, unalignedPlace)).length()));
+    }
+    qInfo("%s view, B: max distance %.3g to the aligned vertices, up to %.3g from the unaligned ones",
+          qPrintable(ui::viewKey(view)), worstHere, movedHere);
+    QVERIFY(worstHere < 1e-5);
+    QVERIFY(movedHere > 0.1);
   }
-  qInfo("feature view, B: max distance %.3g to the aligned vertices, up to %.3g from the unaligned ones", worst, moved);
-  QVERIFY(worst < 1e-5);
-  QVERIFY(moved > 0.1);
   // The pair lines now join corresponding parts: a pair's two ends sit at about the same place
   // relative to their model's centre (A at -1.1, B at +1.1), much closer than before alignment.
   const core::Mesh& a = c.model(0)->mesh;
@@ -246,7 +251,6 @@ void GuiParallelTest::featureViewShowsBAligned() {
   // Pixels: both halves of the view show a model.
   const QImage img = viewer->grabFramebuffer();
   test::keepImage(img, QStringLiteral("parallel-features-aligned.png"));
-  img.save(QStringLiteral("/tmp/spheremorph-features-aligned.png"));
   const QColor bg = ui::MeshViewer::backgroundColor();
   const auto left = measure(img, bg, QRect(0, 0, img.width() / 2, img.height()));
   const auto right = measure(img, bg, QRect(img.width() / 2, 0, img.width() - img.width() / 2, img.height()));

@@ -21,9 +21,26 @@ bool analysisMatches(const SceneInputs& in) {
          in.correspondence->analysisB.concavity.normalised.size() == in.models[1]->mesh.vertexCount();
 }
 
-// Side-by-side placement: each model scaled to radius 1, A left and B right of the origin.
-QMatrix4x4 sideTransform(const SceneInputs& in, int slot) {
-  return normalisingTransform(in.models[slot]->mesh.V, QVector3D(slot == 0 ? -1.1f : 1.1f, 0.0f, 0.0f));
+// Side-by-side placement of a shown mesh: scaled to radius 1, A left and B right of the origin.
+QMatrix4x4 sidePlacement(const core::Mesh& shown, int slot) {
+  return normalisingTransform(shown.V, QVector3D(slot == 0 ? -1.1f : 1.1f, 0.0f, 0.0f));
+}
+
+// Side-by-side placement of a model as loaded.
+QMatrix4x4 sideTransform(const SceneInputs& in, int slot) { return sidePlacement(in.models[slot]->mesh, slot); }
+
+// How the analysis views (hull distance, regions, feature pairs) show a model: B moved into A's
+// frame by the automatic alignment (thesis §3.2, Algorithm 4), so both face the same way and
+// corresponding parts sit side by side. The stored model stays as loaded; without a
+// correspondence B is shown as it is.
+Eigen::Matrix4d shownAlignment(const SceneInputs& in, int slot) {
+  if (slot == 0 || !in.correspondence || in.correspondence->status != core::Status::Ok) return Eigen::Matrix4d::Identity();
+  return in.correspondence->bTransform;
+}
+
+// The model in `slot` as the analysis views show it (see shownAlignment()).
+core::Mesh shownMesh(const SceneInputs& in, int slot) {
+  return core::transformedMesh(in.models[slot]->mesh, shownAlignment(in, slot));
 }
 
 void addModel(MeshViewer& viewer, const ModelState& model, int slot, const QMatrix4x4& transform) {
@@ -61,14 +78,15 @@ void push(std::vector<float>& out, const QColor& c) {
 void addRegions(MeshViewer& viewer, const SceneInputs& in) {
   for (int slot = 0; slot < 2; ++slot) {
     const auto& analysis = slot == 0 ? in.correspondence->analysisA : in.correspondence->analysisB;
-    const auto& mesh = in.models[slot]->mesh;
+    const core::Mesh mesh = shownMesh(in, slot);
+    const Eigen::Matrix4d align = shownAlignment(in, slot);
     const auto& labels = analysis.graph.reducedRegions.label;
     SurfaceData s = surfaceFromMesh(mesh, QColor(200, 200, 200));
     for (int v = 0; v < mesh.vertexCount() && v < static_cast<int>(labels.size()); ++v) {
       const QColor c = categoryColor(labels[static_cast<std::size_t>(v)]);
       for (int k = 0; k < 3; ++k) s.colors[3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(k)] = static_cast<float>(k == 0 ? c.redF() : k == 1 ? c.greenF() : c.blueF());
     }
-    const QMatrix4x4 t = sideTransform(in, slot);
+    const QMatrix4x4 t = sidePlacement(mesh, slot);
     s.transform = t;
     viewer.setSurface(modelLayerName(slot), std::move(s));
     // The reduced region graph: nodes at the regions' centroid vertices, edges between adjacent regions.
@@ -80,8 +98,9 @@ void addRegions(MeshViewer& viewer, const SceneInputs& in) {
     std::vector<QVector3D> at(graph.nodes.size());
     for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
       const auto& node = graph.nodes[i];
+      const Eigen::Vector3d c = (align * node.centroid.homogeneous()).head<3>();
       at[i] = node.centroidVertex >= 0 ? vertexAt(mesh, node.centroidVertex)
-                                       : QVector3D(static_cast<float>(node.centroid.x()), static_cast<float>(node.centroid.y()), static_cast<float>(node.centroid.z()));
+                                       : QVector3D(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
       push(nodes.positions, at[i]);
       push(nodes.colors, QColor(250, 250, 250));
     }
@@ -102,16 +121,8 @@ void addRegions(MeshViewer& viewer, const SceneInputs& in) {
   }
 }
 
-// B as the feature view shows it: moved into A's frame by the automatic alignment (thesis §3.2,
-// Algorithm 4), so both models face the same way and the pair lines join corresponding parts.
-// The stored model stays as loaded; without a correspondence B is shown as it is.
-core::Mesh alignedB(const SceneInputs& in) {
-  if (!in.correspondence || in.correspondence->status != core::Status::Ok) return in.models[1]->mesh;
-  return core::transformedMesh(in.models[1]->mesh, in.correspondence->bTransform);
-}
-
 void updatePairLayers(MeshViewer& viewer, const SceneInputs& in, const core::Mesh& b) {
-  const QMatrix4x4 ta = sideTransform(in, 0), tb = normalisingTransform(b.V, QVector3D(1.1f, 0.0f, 0.0f));
+  const QMatrix4x4 ta = sideTransform(in, 0), tb = sidePlacement(b, 1);
   const auto& a = in.models[0]->mesh;
   PointData ends;
   ends.size = 9.0f;
@@ -149,10 +160,10 @@ void updatePairLayers(MeshViewer& viewer, const SceneInputs& in, const core::Mes
 }
 
 void addFeatures(MeshViewer& viewer, const SceneInputs& in) {
-  const core::Mesh b = alignedB(in);
+  const core::Mesh b = shownMesh(in, 1);
   addModel(viewer, *in.models[0], 0, sideTransform(in, 0));
   SurfaceData s = surfaceFromMesh(b, modelColor(1));
-  s.transform = normalisingTransform(b.V, QVector3D(1.1f, 0.0f, 0.0f));
+  s.transform = sidePlacement(b, 1);
   viewer.setSurface(modelLayerName(1), std::move(s));
   updatePairLayers(viewer, in, b);
 }
@@ -163,7 +174,7 @@ QString modelLayerName(int slot) { return slot == 0 ? QStringLiteral("model A") 
 
 void updatePairLayers(MeshViewer& viewer, const SceneInputs& in) {
   if (!in.models[0] || !in.models[1]) return;
-  updatePairLayers(viewer, in, alignedB(in));
+  updatePairLayers(viewer, in, shownMesh(in, 1));
 }
 
 QColor pairColor(bool manual, bool enabled, bool selected) {
@@ -226,8 +237,9 @@ bool buildScene(MeshViewer& viewer, View view, const SceneInputs& in) {
     std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(all.size() - 1)), all.end());
     const double hi = std::max(all[static_cast<std::size_t>(0.98 * static_cast<double>(all.size() - 1))], 1e-12);
     for (int slot = 0; slot < 2; ++slot) {
-      SurfaceData s = surfaceWithVertexValues(in.models[slot]->mesh, slot == 0 ? ca.normalised : cb.normalised, 0.0, hi, scalarColorMap());
-      s.transform = sideTransform(in, slot);
+      const core::Mesh shown = shownMesh(in, slot);
+      SurfaceData s = surfaceWithVertexValues(shown, slot == 0 ? ca.normalised : cb.normalised, 0.0, hi, scalarColorMap());
+      s.transform = sidePlacement(shown, slot);
       viewer.setSurface(modelLayerName(slot), std::move(s));
     }
     LegendData legend;
