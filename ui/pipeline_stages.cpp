@@ -1,13 +1,13 @@
 // The pipeline stages after loading, run by PipelineController: sphere maps (A and B at once on
 // two threads when both are due), the feature correspondence, the feature-constrained map of B,
 // the merge and the morph's GPU data.
+#include "core/common/parallel_for.h"
 #include "core/common/parallel_progress.h"
 #include "core/merge/sphere_predicates.h"
 #include "ui/morph_builder.h"
 #include "ui/pipeline_controller.h"
 
 #include <exception>
-#include <thread>
 
 namespace spheremorph::ui {
 
@@ -169,7 +169,7 @@ void PipelineController::runSpheres() {
   opts.epsilon = options_.orientationEpsilon;
   const Eigen::Matrix4d transformB = alignmentOfB();
   enqueueStage({Stage::SphereA, Stage::SphereB}, tr("Sphere maps of A and B"), [this, models, opts, transformB](core::Progress& progress) -> Commit {
-    // B's map runs on a second thread while A's runs here (both inherit this worker's lower
+    // The two maps run at once, here and on a second thread (which inherits this worker's lower
     // priority); the parent sees the mean of their fractions and cancels both.
     core::ParallelProgress both(progress, 2);
     std::shared_ptr<const SphereState> states[2];
@@ -182,9 +182,7 @@ void PipelineController::runSpheres() {
         thrown[i] = std::current_exception();
       }
     };
-    std::thread second(mapModel, 1);
-    mapModel(0);
-    second.join();
+    core::parallelFor(2, 2, [&](int i, int) { mapModel(i); });
     if (progress.cancelled() || (thrown[0] && isCancel(thrown[0])) || (thrown[1] && isCancel(thrown[1]))) throwCancelled();
     const Stage stages[2] = {Stage::SphereA, Stage::SphereB};
     Commit commit = [this, models, states, stages] {

@@ -5,6 +5,7 @@
 #include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
+#include "core/common/parallel_for.h"
 #include "core/common/parallel_progress.h"
 #include "core/common/progress.h"
 #include "core/common/status.h"
@@ -19,10 +20,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <optional>
-#include <thread>
 
 namespace spheremorph::cli {
 
@@ -188,24 +187,15 @@ int runMorph(const std::vector<std::string>& argvIn) {
   core::SphereMapResult maps[2];
   double mapSeconds[2] = {0, 0};
   {
-    // The two maps are independent: B's is computed on a second thread while A's runs here.
+    // The two maps are independent: they are computed at once, on two threads.
     core::SubProgress sub(progress, sphereStart, sphereEnd);
     core::ParallelProgress both(sub, 2);
-    std::exception_ptr thrown[2];  // rethrown here, after the join, to the command's handler
-    auto mapModel = [&](int i) {
-      try {
-        const auto start = Clock::now();
-        maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, both.child(i));
-        mapSeconds[i] = since(start);
-      } catch (...) {
-        thrown[i] = std::current_exception();
-      }
-    };
-    std::thread second(mapModel, 1);
-    mapModel(0);
-    second.join();
-    for (const auto& e : thrown)
-      if (e) std::rethrow_exception(e);
+    // An exception in either map reaches the command's handler after both have stopped.
+    core::parallelFor(2, 2, [&](int i, int) {
+      const auto start = Clock::now();
+      maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, both.child(i));
+      mapSeconds[i] = since(start);
+    });
   }
   const char* keys[2] = {"spheremap_a", "spheremap_b"};
   for (int i = 0; i < 2; ++i) {
