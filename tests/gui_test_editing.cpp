@@ -95,9 +95,7 @@ private:
 void GuiEditingTest::initTestCase() {
   QVERIFY(dir_.isValid());
   window_ = std::make_unique<ui::MainWindow>();
-  window_->setQuiet(true);
-  window_->show();
-  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QVERIFY(test::showQuietly(*window_));
   window_->openModels({sample("cactus.off"), sample("hand.off")});
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(*window_), kPipelineTimeoutMs);
   QVERIFY2(window_->controller()->lastError().isEmpty(), qPrintable(window_->controller()->lastError()));
@@ -405,9 +403,7 @@ void GuiEditingTest::savedProjectReopensToTheSameMorph() {
   QVERIFY(!QFile::exists(path + QStringLiteral(".tmp")));
 
   ui::MainWindow reopened;
-  reopened.setQuiet(true);
-  reopened.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&reopened));
+  QVERIFY(test::showQuietly(reopened));
   QVERIFY(reopened.openProject(path));
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(reopened), kPipelineTimeoutMs);
   QCOMPARE(reopened.controller()->model(0)->path, w.controller()->model(0)->path);

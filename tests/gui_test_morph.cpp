@@ -67,9 +67,7 @@ private:
 
 void GuiMorphTest::initTestCase() {
   window_ = std::make_unique<ui::MainWindow>();
-  window_->setQuiet(true);
-  window_->show();
-  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QVERIFY(test::showQuietly(*window_));
   window_->openModels({sample("cactus.off"), sample("hand.off")});
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(*window_), 600000);
   QVERIFY2(window_->controller()->lastError().isEmpty(), qPrintable(window_->controller()->lastError()));
@@ -195,9 +193,7 @@ void GuiMorphTest::texturedModelsBlendTheirTextures() {
   const QString a = writeTexturedObj(dir.path(), QStringLiteral("red"), QColor(220, 30, 30), 1.0);
   const QString b = writeTexturedObj(dir.path(), QStringLiteral("green"), QColor(30, 200, 30), 0.6);
   ui::MainWindow w;
-  w.setQuiet(true);
-  w.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(test::showQuietly(w));
   w.openModels({a, b});
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), 300000);
   QVERIFY2(!w.controller()->morph()->gpu->diffuseA.isNull() && !w.controller()->morph()->gpu->diffuseB.isNull(), "both textures loaded");

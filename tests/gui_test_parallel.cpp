@@ -105,9 +105,7 @@ private:
 
 void GuiParallelTest::initTestCase() {
   window_ = std::make_unique<ui::MainWindow>();
-  window_->setQuiet(true);
-  window_->show();
-  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QVERIFY(test::showQuietly(*window_));
   ui::PipelineController* c = window_->controller();
   QElapsedTimer clock;
   clock.start();
@@ -262,9 +260,7 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   // Two larger models (37.7k and 26k vertices), features off: both maps start right after loading
   // and run for seconds.
   ui::MainWindow w;
-  w.setQuiet(true);
-  w.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(test::showQuietly(w));
   ui::PipelineController* c = w.controller();
   ui::PipelineOptions options = c->options();
   options.features = false;

@@ -110,6 +110,13 @@ inline bool pipelineDone(const ui::MainWindow& w) {
   return w.controller()->morph() && w.controller()->isCurrent(ui::Stage::Morph) && !w.controller()->isBusy();
 }
 
+// Shows `w` with its message boxes turned off and waits until it is on screen; false if it never is.
+inline bool showQuietly(ui::MainWindow& w) {
+  w.setQuiet(true);
+  w.show();
+  return QTest::qWaitForWindowExposed(&w);
+}
+
 // Generous bound (ms) for a whole pipeline run in a GUI test (sanitizer builds on two busy cores).
 constexpr int kPipelineTimeoutMs = 900000;
 
