@@ -32,6 +32,14 @@ private slots:
     if (c.unreadable && ::geteuid() == 0) {
       // root reads anything: read the file as an ordinary user instead.
       if (QStandardPaths::findExecutable("runuser").isEmpty()) QSKIP("runuser is not available to drop root");
+      // That user may not reach the build tree (a checkout inside a private folder, such as one
+      // made by mktemp -d): it then runs a copy of the CLI placed next to the corpus.
+      if (QProcess::execute("runuser", {"-u", "nobody", "--", "test", "-x", program}) != 0) {
+        const QString copy = QFileInfo(QString::fromStdString(c.path)).absolutePath() + "/spheremorph-cli";
+        QVERIFY(QFile::exists(copy) || QFile::copy(program, copy));
+        QVERIFY(QFile::setPermissions(copy, QFile::permissions(copy) | QFileDevice::ExeOther | QFileDevice::ReadOther));
+        program = copy;
+      }
       args.prepend(program);
       args = QStringList{"-u", "nobody", "--"} + args;
       program = "runuser";
