@@ -4,5 +4,8 @@ foreach(src ${SPHEREMORPH_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE spheremorph_core)
-  target_compile_definitions(bench_${name} PRIVATE SPHEREMORPH_DATA_DIR="${SPHEREMORPH_DATA_DIR}")
+  # Benchmarks that measure what the command-line tool writes run it from here.
+  target_compile_definitions(bench_${name} PRIVATE SPHEREMORPH_DATA_DIR="${SPHEREMORPH_DATA_DIR}"
+                                                   SPHEREMORPH_CLI="$<TARGET_FILE:spheremorph-cli>")
+  add_dependencies(bench_${name} spheremorph-cli)
 endforeach()

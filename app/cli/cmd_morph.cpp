@@ -16,11 +16,15 @@
 #include "core/io/save_mesh.h"
 #include "core/merge/merge_maps.h"
 #include "core/mesh/validate.h"
+#include "core/morph/map_distortion.h"
+#include "core/morph/morph_path.h"
 #include "core/sphere/sphere_map.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 namespace spheremorph::cli {
@@ -31,7 +35,7 @@ const char* kHelp =
     "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
     "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
-    "                             [--json FILE]\n"
+    "                             [--path rigid|linear] [--json FILE]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -48,9 +52,13 @@ const char* kHelp =
     "  --epsilon-deg  freedom of every edge's arc in the feature optimisation (default 0.5)\n"
     "  --feature-solver  optimiser of the feature map: barrier (default, the tailored log-barrier\n"
     "              Newton method) or ipopt (the reference; much slower on large models)\n"
+    "  --path      how the in-betweens move: rigid (default; every part turns and stretches as\n"
+    "              rigidly as it can, as-rigid-as-possible interpolation) or linear (every vertex\n"
+    "              on a straight line, the thesis)\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --json      write the report (merged_vertices, merged_faces, intersections, timings,\n"
-    "              spheremap_a, spheremap_b, b_transform, a_vertex_to_merged, b_vertex_to_merged)\n"
+    "              spheremap_a, spheremap_b, b_transform, map_distortion, path, path_stats,\n"
+    "              frames_quality, a_vertex_to_merged, b_vertex_to_merged)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
 
 using Clock = std::chrono::steady_clock;
@@ -82,7 +90,7 @@ int runMorph(const std::vector<std::string>& argvIn) {
   int exitCode = kOk;
   const std::optional<Args> parsed = parseCommand("morph", kHelp, argv, std::set<std::string>{},
                    std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache",
-                                         "--epsilon-deg", "--feature-solver"}, exitCode);
+                                         "--epsilon-deg", "--feature-solver", "--path"}, exitCode);
   if (!parsed) return exitCode;
   const Args& args = *parsed;
   auto usage = [&](const std::string& why) { return usageError("morph", why, kHelp); };
@@ -111,11 +119,15 @@ int runMorph(const std::vector<std::string>& argvIn) {
   core::FeatureMapSolver featureSolver = core::FeatureMapSolver::Barrier;
   if (auto v = args.value("--feature-solver"); v && !core::parseFeatureMapSolver(*v, featureSolver))
     return usage("unknown --feature-solver '" + *v + "' (barrier or ipopt)");
+  core::PathMethod pathMethod = core::PathMethod::Rigid;
+  if (auto v = args.value("--path"); v && !core::parsePathMethod(*v, pathMethod))
+    return usage("unknown --path '" + *v + "' (rigid or linear)");
   const std::string outDir = *args.value("--out");
   const std::string pathA = args.positional()[0], pathB = args.positional()[1];
 
   core::Json report = core::Json::object();
   report.set("a", pathA).set("b", pathB).set("frames", frames).set("format", format).set("features", features);
+  report.set("path", core::pathMethodName(pathMethod));
   core::Json timings = core::Json::object();
   auto finish = [&](int code, const std::string& message) {
     report.set("status", core::statusName(static_cast<core::Status>(code))).set("message", message);
@@ -245,20 +257,46 @@ int runMorph(const std::vector<std::string>& argvIn) {
   }
   report.set("b_transform", transform);
 
+  const core::MapDistortion distortion = core::measureMapDistortion(m.VA, m.VB, m.F);
+  report.set("map_distortion", core::Json::object()
+                                   .set("mean", distortion.mean)
+                                   .set("p50", distortion.p50)
+                                   .set("p95", distortion.p95)
+                                   .set("p99", distortion.p99)
+                                   .set("area_over_10", distortion.areaOver10));
+
+  // Morph path.
+  std::shared_ptr<const core::MorphPath> morphPath;
+  if (pathMethod == core::PathMethod::Rigid) {
+    t = Clock::now();
+    core::SubProgress pathProgress(progress, 0.9, 0.92);
+    const core::MorphPathResult built = core::buildMorphPath(m, {}, pathProgress);
+    timings.set("path_setup", since(t));
+    if (built.status != core::Status::Ok) return finish(static_cast<int>(built.status), built.message);
+    morphPath = built.path;
+    report.set("path_stats", core::Json::object()
+                                 .set("rigid_faces", built.stats.rigidFaces)
+                                 .set("following_faces", built.stats.followingFaces)
+                                 .set("max_turn_deg", built.stats.maxTurnDeg)
+                                 .set("condition_estimate", built.stats.conditionEstimate)
+                                 .set("end_residual", built.stats.endResidual));
+  }
+
   // Export.
   t = Clock::now();
+  core::FrameExportResult written;
   core::Json files = core::Json::array();
   try {
     if (format == "gltf") {
       std::filesystem::create_directories(outDir);
       const std::string path = (std::filesystem::path(outDir) / "morph.gltf").string();
-      core::writeGltfMorph(m, path, progress);
-      files.push(path);
+      written = core::writeGltfMorph(m, path, progress, morphPath.get());
+      report.set("gltf_key_frames", static_cast<int>(written.quality.size()))
+          .set("gltf_key_deviation", written.keyDeviation);
     } else {
       core::SubProgress exportProgress(progress, 0.9, 1.0);
-      const core::FrameExportResult written = core::writeMeshFrames(
-          m, frames, outDir, format == "ply" ? core::FrameFormat::Ply : core::FrameFormat::Obj, exportProgress);
-      for (const auto& f : written.files) files.push(f);
+      written = core::writeMeshFrames(m, frames, outDir, format == "ply" ? core::FrameFormat::Ply : core::FrameFormat::Obj,
+                                      exportProgress, morphPath.get());
       if (written.status == core::Status::Cancelled) return finish(kCancelled, "cancelled while writing frames");
     }
   } catch (const std::filesystem::filesystem_error& e) {
@@ -266,14 +304,28 @@ int runMorph(const std::vector<std::string>& argvIn) {
   } catch (const core::Error& e) {
     return finish(static_cast<int>(e.status()), e.what());
   }
+  for (const auto& f : written.files) files.push(f);
   timings.set("export", since(t));
+  timings.set("path_frames", written.pathSeconds);
+  core::Json quality = core::Json::array();
+  for (const core::FrameQuality& q : written.quality)
+    quality.push(core::Json::object()
+                     .set("t", q.t)
+                     .set("flipped", q.flipped)
+                     .set("collapsed", q.collapsed)
+                     .set("volume_ratio", q.volumeRatio)
+                     .set("edge_stretch_p99", q.edgeStretchP99));
+  report.set("frames_quality", quality);
   report.set("files", files);
   report.set("a_vertex_to_merged", intArray(m.aVertexToMerged));
   report.set("b_vertex_to_merged", intArray(m.bVertexToMerged));
   progress.clear();
-  std::printf("%s + %s: %d merged vertices, %d merged faces, %d intersections; wrote %zu file(s) to %s\n",
-              a.name.c_str(), b.name.c_str(), m.vertexCount(), m.faceCount(), m.intersections,
-              files.asArray().size(), outDir.c_str());
+  double worstFlipped = 0;
+  for (const core::FrameQuality& q : written.quality) worstFlipped = std::max(worstFlipped, q.flipped);
+  std::printf("%s + %s: %d merged vertices, %d merged faces, %d intersections; map distortion %.2f (mean); "
+              "%s path, at most %.2f %% of faces flipped in a frame; wrote %zu file(s) to %s\n",
+              a.name.c_str(), b.name.c_str(), m.vertexCount(), m.faceCount(), m.intersections, distortion.mean,
+              core::pathMethodName(pathMethod), 100.0 * worstFlipped, files.asArray().size(), outDir.c_str());
   return finish(kOk, "ok");
 }
 

@@ -45,7 +45,8 @@ public:
   explicit Builder(Progress& progress) : progress_(progress) {}
   // Appends float data (rows x cols) as an accessor; returns its index.
   template <typename Matrix>
-  int addFloats(const Matrix& m, int cols, const char* type, bool minMax) {
+  // target: the buffer view's binding (34962 vertex attributes; 0 for animation data, which has none).
+  int addFloats(const Matrix& m, int cols, const char* type, bool minMax, int target = 34962) {
     align();
     const std::size_t offset = buffer_.size();
     Eigen::VectorXd lo = Eigen::VectorXd::Constant(cols, 1e300), hi = Eigen::VectorXd::Constant(cols, -1e300);
@@ -59,7 +60,7 @@ public:
       }
     }
     Json acc = Json::object();
-    acc.set("bufferView", addView(offset, buffer_.size() - offset, 34962))
+    acc.set("bufferView", addView(offset, buffer_.size() - offset, target))
         .set("componentType", 5126)
         .set("count", static_cast<long long>(m.rows()))
         .set("type", type);
@@ -103,7 +104,8 @@ private:
   void append(const void* p, std::size_t n) { buffer_.append(static_cast<const char*>(p), n); }
   int addView(std::size_t offset, std::size_t length, int target) {
     Json v = Json::object();
-    v.set("buffer", 0).set("byteOffset", static_cast<long long>(offset)).set("byteLength", static_cast<long long>(length)).set("target", target);
+    v.set("buffer", 0).set("byteOffset", static_cast<long long>(offset)).set("byteLength", static_cast<long long>(length));
+    if (target != 0) v.set("target", target);
     views_.push(v);
     return static_cast<int>(views_.asArray().size()) - 1;
   }
@@ -113,10 +115,30 @@ private:
   Json accessors_ = Json::array();
 };
 
+// The glTF animation that plays the base mesh and then each of `targets` morph targets in turn
+// over `seconds`: key k at k·seconds/targets, where target k (1-based) has weight 1.
+Json sequenceAnimation(Builder& b, int targets, double seconds) {
+  Eigen::VectorXd times(targets + 1);
+  Eigen::MatrixXd weights = Eigen::MatrixXd::Zero((targets + 1) * targets, 1);
+  for (int k = 0; k <= targets; ++k) {
+    times(k) = seconds * k / targets;
+    if (k > 0) weights(k * targets + (k - 1), 0) = 1.0;
+  }
+  Json sampler = Json::object();
+  sampler.set("input", b.addFloats(times, 1, "SCALAR", true, 0))
+      .set("output", b.addFloats(weights, 1, "SCALAR", false, 0))
+      .set("interpolation", "LINEAR");
+  Json channel = Json::object();
+  channel.set("sampler", 0).set("target", Json::object().set("node", 0).set("path", "weights"));
+  Json animation = Json::object();
+  animation.set("name", "morph").set("samplers", Json::array().push(sampler)).set("channels", Json::array().push(channel));
+  return animation;
+}
+
 } // namespace
 
 std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary,
-                       Progress& progress) {
+                       Progress& progress, double sequenceSeconds) {
   Builder b(progress);
   Json attributes = Json::object();
   attributes.set("POSITION", b.addFloats(mesh.V, 3, "VEC3", true));
@@ -146,6 +168,8 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
     meshJson.set("extras", Json::object().set("targetNames", names));
   }
   meshJson.set("name", mesh.name.empty() ? std::string("mesh") : mesh.name);
+  const bool animate = sequenceSeconds > 0 && !targets.empty();
+  const Json animation = animate ? sequenceAnimation(b, static_cast<int>(targets.size()), sequenceSeconds) : Json();
 
   Json material = Json::object();
   const Eigen::Vector3d diffuse = mesh.materials.empty() ? Eigen::Vector3d(0.8, 0.8, 0.8) : mesh.materials.front().diffuse;
@@ -174,6 +198,7 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
       .set("buffers", Json::array().push(bufferJson))
       .set("bufferViews", b.views())
       .set("accessors", b.accessors());
+  if (animate) doc.set("animations", Json::array().push(animation));
   std::string json = doc.dump(binary ? 0 : 2);
   if (!binary) {
     // The last occurrence: "buffers" is written after "meshes", where a name could hold the same text.

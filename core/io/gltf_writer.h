@@ -17,8 +17,11 @@ struct GltfMorphTarget {
 
 // Serialises `mesh` (positions, normals, UVs when present, indices) with `targets` as a glTF 2.0
 // document. binary=false gives .gltf JSON with an embedded base64 buffer, true gives .glb bytes.
-// Throws Error(Cancelled) when `progress` is cancelled during the encoding.
+// With sequenceSeconds > 0 it also writes an animation of the weights that plays the base mesh,
+// then target 1, 2, ... in turn (one weight 1 and the others 0 at evenly spaced key times, blended
+// linearly in between) over that many seconds. Throws Error(Cancelled) when `progress` is
+// cancelled during the encoding.
 std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary,
-                       Progress& progress = nullProgress());
+                       Progress& progress = nullProgress(), double sequenceSeconds = 0);
 
 } // namespace spheremorph::core

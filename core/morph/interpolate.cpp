@@ -43,4 +43,14 @@ Mesh interpolateMorph(const MergedMesh& merged, double t) {
   return m;
 }
 
+Mesh morphFrame(const MergedMesh& merged, const MorphPath* path, double t) {
+  if (!(t >= 0.0 && t <= 1.0)) throw Error(Status::BadInput, "the morph parameter t must lie in [0, 1], got " + std::to_string(t));
+  Mesh m = interpolateMorph(merged, t);
+  if (path) {
+    m.V = path->positions(t);
+    m.N = path->normals(t);
+  }
+  return m;
+}
+
 } // namespace spheremorph::core

@@ -1,0 +1,99 @@
+// Benchmark of the morph path (rigid against linear), measured from what the CLI writes: for each
+// pair `spheremorph-cli morph A B --features auto --frames 5 --path P --json` runs once per path,
+// and the table shows the report's frames_quality (../shared/METRICS.md) at t = 0.25, 0.5, 0.75,
+// its path timings, and the self-intersecting face pairs of the t = 0.5 frame (CGAL PMP,
+// reported only).
+//   bench_morph_path [--cache DIR] [--features auto|none] [A.off B.off ...]
+#include "core/common/json.h"
+#include "core/io/load_mesh.h"
+#include "core/mesh/self_intersections.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace spheremorph::core;
+
+namespace {
+
+std::string samplePath(const std::string& n) {
+  return n.find('/') != std::string::npos ? n : std::string(SPHEREMORPH_DATA_DIR) + "/" + n;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs the CLI's morph of a and b along `path`; returns its report, or null on failure.
+Json runMorph(const std::string& a, const std::string& b, const std::string& path, const std::string& features,
+              const std::string& cache, const std::string& out, double& wall) {
+  const std::string json = out + "/report.json";
+  const std::string cmd = std::string(SPHEREMORPH_CLI) + " morph '" + samplePath(a) + "' '" + samplePath(b) +
+                          "' --frames 5 --features " + features + " --path " + path + " --cache '" + cache +
+                          "' --out '" + out + "' --json '" + json + "' > /dev/null";
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = std::system(cmd.c_str());
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (rc != 0) {
+    std::printf("%s + %s (%s): the CLI failed (exit status %d)\n", a.c_str(), b.c_str(), path.c_str(), rc);
+    return Json();
+  }
+  return Json::parse(readFile(json));
+}
+
+void row(const std::string& label, const std::string& path, const Json& r, double wall, const std::string& out) {
+  const double faces = r.at("merged_faces").asNumber();
+  const Json& timings = r.at("timings");
+  const double setup = timings.find("path_setup") ? timings.at("path_setup").asNumber() : 0.0;
+  const double perFrame = timings.at("path_frames").asNumber() / 5.0;
+  std::printf("%-22s %-6s %8.0f %7.3f %9.4f", label.c_str(), path.c_str(), faces, setup, perFrame / (faces / 1e5));
+  const auto& q = r.at("frames_quality").asArray();
+  for (int k = 1; k <= 3; ++k) std::printf(" %7.3f", 100 * q[k].at("flipped").asNumber());
+  for (int k = 1; k <= 3; ++k) std::printf(" %6.3f", q[k].at("volume_ratio").asNumber());
+  std::printf(" %7.3f", 100 * q[2].at("collapsed").asNumber());
+  std::printf(" %6.3f", q[2].at("edge_stretch_p99").asNumber());
+  const Mesh mid = loadMesh(out + "/frame_0002.obj").mesh;
+  std::printf(" %8lld %7.1f\n", static_cast<long long>(countSelfIntersections(mid.V, mid.F)), wall);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::string cache = "/tmp/spheremorph-bench-cache", features = "auto";
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--cache") && i + 1 < argc) cache = argv[++i];
+    else if (!std::strcmp(argv[i], "--features") && i + 1 < argc) features = argv[++i];
+    else names.push_back(argv[i]);
+  }
+  if (names.empty())
+    names = {"cow.off", "bull.off", "camel.off", "bear_bis.off", "dino.off", "bull.off", "cow.off", "triceratops.off"};
+  if (names.size() % 2) {
+    std::fprintf(stderr, "bench_morph_path: give models in pairs\n");
+    return 1;
+  }
+  std::printf("morph path benchmark (spheremorph-cli morph --features %s --frames 5; flipped and collapsed in %%)\n",
+              features.c_str());
+  std::printf("%-22s %-6s %8s %7s %9s %7s %7s %7s %6s %6s %6s %7s %6s %8s %7s\n", "pair", "path", "merged_F", "setup_s",
+              "s/fr/100k", "flip.25", "flip.5", "flip.75", "vol.25", "vol.5", "vol.75", "coll.5", "str.5", "selfX.5",
+              "wall_s");
+  const std::string out = "/tmp/spheremorph-bench-path";
+  for (std::size_t i = 0; i + 1 < names.size(); i += 2) {
+    const std::string label = names[i].substr(0, names[i].find('.')) + "->" + names[i + 1].substr(0, names[i + 1].find('.'));
+    for (const char* path : {"linear", "rigid"}) {
+      double wall = 0;
+      const Json r = runMorph(names[i], names[i + 1], path, features, cache, out, wall);
+      if (!r.isNull()) row(label, path, r, wall, out);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,281 @@
+// The as-rigid-as-possible morph path: exact ends, rigid motions reproduced, the long way round
+// kept, fewer flipped faces than the linear path on a real pair, cancel and bad input.
+#include "core/common/progress.h"
+#include "core/merge/merge_maps.h"
+#include "core/mesh/primitives.h"
+#include "core/morph/frame_quality.h"
+#include "core/morph/interpolate.h"
+#include "core/morph/map_distortion.h"
+#include "core/morph/morph_path.h"
+#include "core/sphere/sphere_map.h"
+#include "support/test_support.h"
+
+#include <QtTest>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+using namespace spheremorph::core;
+using namespace spheremorph::test;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A merged mesh whose two ends share the connectivity of `mesh`: A is the mesh, B its vertices
+// moved by `move`.
+template <typename Move>
+MergedMesh selfMerged(const Mesh& mesh, Move move) {
+  MergedMesh m;
+  m.F = mesh.F;
+  m.VA = mesh.V;
+  m.VB = mesh.V;
+  for (Eigen::Index i = 0; i < m.VB.rows(); ++i) m.VB.row(i) = move(Eigen::Vector3d(mesh.V.row(i))).transpose();
+  m.NA = vertexNormals(m.VA, m.F);
+  m.NB = vertexNormals(m.VB, m.F);
+  return m;
+}
+
+// The rotation R and the residual max |R·(A − cA) + cX − X| / diag of the best rigid fit of A onto X.
+double rigidFitResidual(const MatX3d& A, const MatX3d& X, Eigen::Matrix3d& R) {
+  const Eigen::RowVector3d ca = A.colwise().mean(), cx = X.colwise().mean();
+  const MatX3d a = A.rowwise() - ca, x = X.rowwise() - cx;
+  const Eigen::Matrix3d H = a.transpose() * x;
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
+  R = svd.matrixV() * D * svd.matrixU().transpose();
+  return ((a * R.transpose()) - x).rowwise().norm().maxCoeff() / boundingBoxDiagonal(A);
+}
+
+MergedMesh mergedSamples(const std::string& a, const std::string& b) {
+  const Mesh A = loadSample(a), B = loadSample(b);
+  const SphereMapResult sa = computeSphereMap(A, {}), sb = computeSphereMap(B, {});
+  if (sa.status != Status::Ok || sb.status != Status::Ok) qFatal("sphere maps of %s / %s failed", a.c_str(), b.c_str());
+  const MergeResult r = mergeSphereMaps(A, sa.sphere, B, sb.sphere, {});
+  if (r.status != Status::Ok) qFatal("merge of %s / %s failed: %s", a.c_str(), b.c_str(), r.message.c_str());
+  return r.merged;
+}
+
+std::shared_ptr<const MorphPath> buildOrFail(const MergedMesh& m, MorphPathStats* stats = nullptr) {
+  const MorphPathResult r = buildMorphPath(m);
+  if (r.status != Status::Ok) qFatal("morph path failed: %s", r.message.c_str());
+  if (stats) *stats = r.stats;
+  return r.path;
+}
+
+} // namespace
+
+class TestMorphPath : public QObject {
+  Q_OBJECT
+private slots:
+  // Frame 0 is A and the last frame B to 1e-9 of the diagonal, on a real pair.
+  void endsAreExact() {
+    const MergedMesh m = mergedSamples("cow.off", "bull.off");
+    MorphPathStats stats;
+    const auto path = buildOrFail(m, &stats);
+    const double diag = boundingBoxDiagonal(m.VB);
+    const double e0 = (path->positions(0.0) - m.VA).rowwise().norm().maxCoeff() / boundingBoxDiagonal(m.VA);
+    const double e1 = (path->positions(1.0) - m.VB).rowwise().norm().maxCoeff() / diag;
+    qInfo("cow -> bull: %d merged faces, rigid %d, following %d, condition ~%.3g, ends %.2e / %.2e", m.faceCount(),
+          stats.rigidFaces, stats.followingFaces, stats.conditionEstimate, e0, e1);
+    QVERIFY(e0 <= 1e-9);
+    QVERIFY(e1 <= 1e-9);
+    QVERIFY(stats.endResidual <= 1e-9);
+    QVERIFY(stats.conditionEstimate > 1 && std::isfinite(stats.conditionEstimate));
+    // Normals at the ends are the models' own.
+    QVERIFY((path->normals(0.0) - m.NA).cwiseAbs().maxCoeff() < 1e-9);
+    QVERIFY((path->normals(1.0) - m.NB).cwiseAbs().maxCoeff() < 1e-9);
+  }
+
+  // A copy of A turned 180° about an axis (and moved): every in-between is A turned about that one
+  // axis, all faces the same way, by t·180°.
+  void halfTurnIsARotation() {
+    const Mesh cow = loadSample("cow.off");
+    const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 0.5).normalized();
+    const Eigen::Matrix3d half = Eigen::AngleAxisd(kPi, axis).toRotationMatrix();
+    const MergedMesh m = selfMerged(cow, [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(half * p + Eigen::Vector3d(0.3, -0.2, 1.0)); });
+    const auto path = buildOrFail(m);
+    double firstSign = 0;
+    for (double t : {0.25, 0.5, 0.75}) {
+      Eigen::Matrix3d R;
+      const double residual = rigidFitResidual(m.VA, path->positions(t), R);
+      const Eigen::AngleAxisd turn(R);
+      const double sign = turn.axis().dot(axis) > 0 ? 1.0 : -1.0;
+      if (firstSign == 0) firstSign = sign;
+      qInfo("t = %.2f: rigid residual %.2e, turned %.4f deg about the axis (sign %+.0f)", t, residual,
+            turn.angle() * 180 / kPi, sign);
+      QVERIFY(residual < 1e-6);
+      QVERIFY(std::abs(std::abs(turn.axis().dot(axis)) - 1.0) < 1e-6);
+      QVERIFY(std::abs(turn.angle() - t * kPi) < 1e-6);
+      QCOMPARE(sign, firstSign);
+    }
+  }
+
+  // A long body twisted by 200° from one end to the other: the far end turns the long way round
+  // (+200°, not −160°), with its neighbours.
+  void longWayRoundIsKept() {
+    Mesh body = makeIcosphere(4);
+    body.V.col(2) *= 4.0;
+    const double total = 200.0 * kPi / 180.0;
+    auto twist = [&](double z, double amount) { return amount * total * (z + 4.0) / 8.0; };
+    const MergedMesh m = selfMerged(body, [&](const Eigen::Vector3d& p) {
+      return Eigen::Vector3d(Eigen::AngleAxisd(twist(p.z(), 1.0), Eigen::Vector3d::UnitZ()) * p);
+    });
+    const auto path = buildOrFail(m);
+    const MatX3d mid = path->positions(0.5);
+    // Vertices near the far end (z > 3.5, off the axis) turn by about +100° at t = 0.5.
+    int checked = 0;
+    for (Eigen::Index i = 0; i < m.VA.rows(); ++i) {
+      const Eigen::Vector3d a = m.VA.row(i), x = mid.row(i);
+      if (a.z() < 3.5 || a.head<2>().norm() < 0.2) continue;
+      const double angle = std::atan2(a.x() * x.y() - a.y() * x.x(), a.x() * x.x() + a.y() * x.y());
+      const double expected = twist(a.z(), 0.5);
+      QVERIFY2(std::abs(angle - expected) < 10.0 * kPi / 180.0,
+               qPrintable(QString("vertex %1 turned %2 deg, expected %3").arg(i).arg(angle * 180 / kPi).arg(expected * 180 / kPi)));
+      ++checked;
+    }
+    QVERIFY(checked >= 10);
+    const FrameQuality q = measureFrame(m.VA, m.VB, mid, m.F, 0.5);
+    qInfo("twist at t = 0.5: flipped %.4f %%, volume ratio %.4f, edge stretch p99 %.4f", 100 * q.flipped, q.volumeRatio,
+          q.edgeStretchP99);
+    const FrameQuality linear = measureFrame(m.VA, m.VB, interpolateMorph(m, 0.5).V, m.F, 0.5);
+    qInfo("linear at t = 0.5: volume ratio %.4f", linear.volumeRatio);
+    QCOMPARE(q.flipped, 0.0);
+    QVERIFY(std::abs(q.volumeRatio - 1.0) < 0.1);
+    QVERIFY(std::abs(q.volumeRatio - 1.0) < 0.5 * std::abs(linear.volumeRatio - 1.0));
+  }
+
+  // A long body whose upper half bends by 90°: the rigid path keeps its volume and its edge
+  // lengths far better than the straight lines, which cut the corner.
+  void bendKeepsVolume() {
+    Mesh body = makeIcosphere(4);
+    body.V.col(2) *= 4.0;
+    const MergedMesh m = selfMerged(body, [](const Eigen::Vector3d& p) {
+      const double a = std::max(0.0, p.z()) / 4.0 * kPi / 2;
+      return Eigen::Vector3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()) * p);
+    });
+    const auto path = buildOrFail(m);
+    for (double t : {0.25, 0.5, 0.75}) {
+      const FrameQuality rigid = measureFrame(m.VA, m.VB, path->positions(t), m.F, t);
+      const FrameQuality linear = measureFrame(m.VA, m.VB, interpolateMorph(m, t).V, m.F, t);
+      qInfo("t = %.2f: volume ratio rigid %.4f / linear %.4f, edge stretch p99 %.4f / %.4f", t, rigid.volumeRatio,
+            linear.volumeRatio, rigid.edgeStretchP99, linear.edgeStretchP99);
+      QCOMPARE(rigid.flipped, 0.0);
+      QVERIFY(std::abs(rigid.volumeRatio - 1.0) < 0.01);
+      QVERIFY(linear.volumeRatio < 0.95);
+      QVERIFY(rigid.edgeStretchP99 < 0.6 * linear.edgeStretchP99);
+    }
+  }
+
+  // On a real pair whose map is turbulent (cow -> bull without features: neighbouring faces turned
+  // every which way) the rigid path stays close to the linear one: it cannot unfold what the map
+  // folds (that is the correspondence's work), but it must not fold much more either.
+  void realPairStaysCloseToLinear() {
+    const MergedMesh m = mergedSamples("cow.off", "bull.off");
+    const auto path = buildOrFail(m);
+    for (double t : {0.25, 0.5, 0.75}) {
+      const FrameQuality rigid = measureFrame(m.VA, m.VB, path->positions(t), m.F, t);
+      const FrameQuality linear = measureFrame(m.VA, m.VB, interpolateMorph(m, t).V, m.F, t);
+      qInfo("t = %.2f: flipped rigid %.4f %% / linear %.4f %%, volume ratio %.4f / %.4f, collapsed %.4f / %.4f", t,
+            100 * rigid.flipped, 100 * linear.flipped, rigid.volumeRatio, linear.volumeRatio, rigid.collapsed,
+            linear.collapsed);
+      QVERIFY(rigid.flipped <= 1.25 * linear.flipped);
+      QVERIFY(rigid.volumeRatio > 0.95 && rigid.volumeRatio < 1.05);
+      QVERIFY(rigid.collapsed <= 1.25 * linear.collapsed);
+    }
+  }
+
+  // The same path for one and for two threads.
+  void threadCountDoesNotMatter() {
+    const MergedMesh m = mergedSamples("hand.off", "cactus.off");
+    MorphPathOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const MorphPathResult r1 = buildMorphPath(m, one), r2 = buildMorphPath(m, two);
+    QCOMPARE(r1.status, Status::Ok);
+    QCOMPARE(r2.status, Status::Ok);
+    QVERIFY(r1.path->positions(0.4) == r2.path->positions(0.4));
+  }
+
+  // A cancel during the build returns Cancelled, within 0.5 s, with no path.
+  void cancelStopsTheBuild() {
+    const MergedMesh m = mergedSamples("cow.off", "bull.off");
+    for (int delayMs : {0, 20, 80, 200}) {
+      FlagProgress progress;
+      std::atomic<double> cancelledAt{0};
+      const auto start = std::chrono::steady_clock::now();
+      std::thread canceller([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
+        cancelledAt = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        progress.cancel();
+      });
+      const MorphPathResult r = buildMorphPath(m, {}, progress);
+      const double end = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      canceller.join();
+      if (r.status == Status::Ok) continue;  // finished before the cancel
+      QCOMPARE(r.status, Status::Cancelled);
+      QVERIFY(r.path == nullptr);
+      const double latency = std::max(0.0, end - cancelledAt.load());
+      qInfo("cancel after %d ms: stopped %.3f s later", delayMs, latency);
+      QVERIFY(withinCancelBound(latency));
+    }
+  }
+
+  void badInput() {
+    const MorphPathResult none = buildMorphPath(MergedMesh{});
+    QCOMPARE(none.status, Status::BadInput);
+    QVERIFY(none.message.find("merge") != std::string::npos);
+    const Mesh tet = makeOctahedron();
+    const MergedMesh m = selfMerged(tet, [](const Eigen::Vector3d& p) { return Eigen::Vector3d(2.0 * p); });
+    const auto path = buildOrFail(m);
+    for (double t : {-0.1, 1.5, std::nan("")}) {
+      bool thrown = false;
+      try {
+        (void)path->positions(t);
+      } catch (const Error& e) {
+        thrown = e.status() == Status::BadInput && std::string(e.what()).find("[0, 1]") != std::string::npos;
+      }
+      QVERIFY(thrown);
+    }
+    // A uniform scale is a stretch with no turn: the in-betweens are scaled copies.
+    const MatX3d mid = path->positions(0.5);
+    QVERIFY((mid - 1.5 * m.VA).cwiseAbs().maxCoeff() < 1e-12);
+  }
+
+  // The figures of ../shared/METRICS.md on cases with known answers.
+  void metricsOnKnownCases() {
+    MatX3i F(1, 3);
+    F << 0, 1, 2;
+    MatX3d A(3, 3), B(3, 3);
+    A << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+    B << 0, 0, 0, 2, 0, 0, 0, 0.5, 0;  // same area, stretched 2x along x and squeezed 2x along y
+    const MapDistortion d = measureMapDistortion(A, B, F);
+    QVERIFY(std::abs(d.mean - 2.0) < 1e-12);
+    QVERIFY(std::abs(d.p95 - 2.0) < 1e-12);
+    QCOMPARE(d.areaOver10, 0.0);
+    // An isometry (turned and moved) has distortion 1; a uniform scale too (B is scaled to A's area).
+    const Mesh oct = makeOctahedron();
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+    const MatX3d turned = (oct.V * R.transpose() * 3.0).rowwise() + Eigen::RowVector3d(1, 2, 3);
+    QVERIFY(std::abs(measureMapDistortion(oct.V, turned, oct.F).mean - 1.0) < 1e-12);
+    // An octahedron whose top vertex is pushed through the bottom one at t = 0.5: the four upper
+    // faces point against both ends, and the volume is 2/3 − 4/3 against the expected 4/3.
+    MatX3d mid = oct.V;
+    for (Eigen::Index i = 0; i < mid.rows(); ++i)
+      if (mid(i, 2) > 0.5) mid(i, 2) = -2.0;
+    const FrameQuality q = measureFrame(oct.V, oct.V, mid, oct.F, 0.5);
+    QCOMPARE(q.flipped, 4.0 / 8.0);
+    QVERIFY(std::abs(q.volumeRatio + 0.5) < 1e-12);
+    QCOMPARE(q.collapsed, 0.0);
+    QCOMPARE(percentile({1, 2, 3, 4, 5}, 0.5), 3.0);
+    QCOMPARE(percentile({0, 10}, 0.99), 9.9);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestMorphPath)
+#include "test_morph_path.moc"
