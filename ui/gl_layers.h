@@ -15,6 +15,7 @@ struct DrawContext {
   QMatrix4x4 view;
   QMatrix4x4 projection;
   QSize viewportPixels;
+  float morphT = 0;  // the morph's t (the morph layer picks its key frames by it)
 };
 
 // One vertex array with its buffers, drawn with a shader program owned by the viewer.

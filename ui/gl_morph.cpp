@@ -2,6 +2,8 @@
 
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace spheremorph::ui {
@@ -13,6 +15,7 @@ QOpenGLExtraFunctions& gl() { return *QOpenGLContext::currentContext()->extraFun
 // Attribute layout of one interleaved vertex: (location, components) in order.
 constexpr int kComponents[10] = {3, 3, 3, 3, 2, 2, 4, 4, 3, 3};
 constexpr int kStride = 30;  // floats per vertex
+constexpr GLuint kKeyLocation = 10;  // the key frames' four attributes follow
 
 std::unique_ptr<QOpenGLTexture> makeTexture(const QImage& image) {
   if (image.isNull()) return nullptr;
@@ -65,6 +68,19 @@ GpuMorph::GpuMorph(const MorphData& data) {
   indices_.setUsagePattern(QOpenGLBuffer::StaticDraw);
   indices_.allocate(data.indices.data(), static_cast<int>(data.indices.size() * sizeof(quint32)));
   indexCount_ = static_cast<int>(data.indices.size());
+  if (data.keyIntervals() > 0) {
+    keyPositions_ = data.keyPositions;
+    keyNormals_ = data.keyNormals;
+    keys_.create();
+    keys_.bind();
+    keys_.setUsagePattern(QOpenGLBuffer::DynamicDraw);
+    keys_.allocate(static_cast<int>(12 * n * sizeof(float)));
+    for (GLuint a = 0; a < 4; ++a) {
+      f.glEnableVertexAttribArray(kKeyLocation + a);
+      f.glVertexAttribPointer(kKeyLocation + a, 3, GL_FLOAT, GL_FALSE, 0,
+                              reinterpret_cast<const void*>(static_cast<std::uintptr_t>(a) * 3 * n * sizeof(float)));
+    }
+  }
   vao_.release();
 
   textures_[0] = makeTexture(data.diffuseA);
@@ -77,6 +93,21 @@ GpuMorph::GpuMorph(const MorphData& data) {
 
 GpuMorph::~GpuMorph() = default;
 
+void GpuMorph::selectKeys(QOpenGLShaderProgram& program, float t) {
+  const int K = keyIntervals();
+  program.setUniformValue("uPath", K > 0);
+  if (K == 0) return;
+  const int k = std::clamp(static_cast<int>(std::floor(t * static_cast<float>(K))), 0, K - 1);
+  program.setUniformValue("uKeyT", std::clamp(t * static_cast<float>(K) - static_cast<float>(k), 0.0f, 1.0f));
+  if (k == uploadedInterval_) return;
+  const std::size_t bytes = keyPositions_[0].size() * sizeof(float);
+  keys_.bind();
+  const std::vector<float>* parts[4] = {&keyPositions_[k], &keyPositions_[k + 1], &keyNormals_[k], &keyNormals_[k + 1]};
+  for (int a = 0; a < 4; ++a) keys_.write(static_cast<int>(a * bytes), parts[a]->data(), static_cast<int>(bytes));
+  keys_.release();
+  uploadedInterval_ = k;
+}
+
 void GpuMorph::draw(QOpenGLShaderProgram& program, const DrawContext& ctx) {
   const QMatrix4x4 modelView = ctx.view * transform_;
   program.setUniformValue("uModelView", modelView);
@@ -84,6 +115,7 @@ void GpuMorph::draw(QOpenGLShaderProgram& program, const DrawContext& ctx) {
   program.setUniformValue("uNormalMatrix", modelView.normalMatrix());
   program.setUniformValue("uColorA", colorA_);
   program.setUniformValue("uColorB", colorB_);
+  selectKeys(program, ctx.morphT);
   const char* samplers[4] = {"uDiffuseA", "uDiffuseB", "uNormalMapA", "uNormalMapB"};
   const char* flags[4] = {"uHasDiffuseA", "uHasDiffuseB", "uHasNormalMapA", "uHasNormalMapB"};
   for (int i = 0; i < 4; ++i) {
@@ -111,6 +143,7 @@ std::vector<float> GpuMorph::capturePositions(QOpenGLShaderProgram& capture, flo
   capture.setUniformValue("uModelView", QMatrix4x4());
   capture.setUniformValue("uProjection", QMatrix4x4());
   capture.setUniformValue("uNormalMatrix", QMatrix3x3());
+  selectKeys(capture, t);
   f.glEnable(GL_RASTERIZER_DISCARD);
   f.glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback);
   vao_.bind();

@@ -253,6 +253,7 @@ void MeshViewer::drawLayers(const QSize& pixels, float aspect) {
   ctx.view = camera_.viewMatrix();
   ctx.projection = camera_.projectionMatrix(aspect);
   ctx.viewportPixels = pixels;
+  ctx.morphT = morphT_;
   glViewport(0, 0, pixels.width(), pixels.height());
   const QColor bg = backgroundColor();
   glClearColor(static_cast<float>(bg.redF()), static_cast<float>(bg.greenF()), static_cast<float>(bg.blueF()), 1.0f);

@@ -56,4 +56,14 @@ MorphData morphDataFromMerged(const core::MergedMesh& m) {
   return d;
 }
 
+MorphData morphDataFromMerged(const core::MergedMesh& merged, const core::PathKeyFrames& keys) {
+  MorphData d = morphDataFromMerged(merged);
+  const int n = merged.vertexCount();
+  for (std::size_t k = 0; k < keys.positions.size(); ++k) {
+    d.keyPositions.push_back(toFloats(keys.positions[k], n, 3));
+    d.keyNormals.push_back(toFloats(keys.normals[k], n, 3));
+  }
+  return d;
+}
+
 } // namespace spheremorph::ui

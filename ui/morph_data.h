@@ -20,8 +20,14 @@ struct MorphData {
   QImage diffuseA, diffuseB;                  // null: use the flat colour
   QImage normalMapA, normalMapB;              // null: use the interpolated vertex normal
   QMatrix4x4 transform;                       // display placement
+  // The rigid morph path as key frames at t = k/K (k = 0..K), each #V*3; empty: the linear morph.
+  // Between two keys the GPU blends them linearly (core::samplePathKeyFrames bounds the error).
+  std::vector<std::vector<float>> keyPositions, keyNormals;
 
   [[nodiscard]] int vertexCount() const { return static_cast<int>(positionsA.size() / 3); }
+  // Number of key intervals K of the path (0 for the linear morph).
+  [[nodiscard]] int keyIntervals() const { return keyPositions.size() > 1 ? static_cast<int>(keyPositions.size()) - 1 : 0; }
+
 };
 
 } // namespace spheremorph::ui

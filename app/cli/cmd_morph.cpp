@@ -279,7 +279,10 @@ int runMorph(const std::vector<std::string>& argvIn) {
                                  .set("following_faces", built.stats.followingFaces)
                                  .set("max_turn_deg", built.stats.maxTurnDeg)
                                  .set("condition_estimate", built.stats.conditionEstimate)
-                                 .set("end_residual", built.stats.endResidual));
+                                 .set("end_residual", built.stats.endResidual)
+                                 .set("rotation_seconds", built.stats.rotationSeconds)
+                                 .set("factor_seconds", built.stats.factorSeconds)
+                                 .set("check_seconds", built.stats.checkSeconds));
   }
 
   // Export.

@@ -37,6 +37,10 @@ FrameExportResult writeMeshFrames(const MergedMesh& merged, int frames, const st
     const auto start = std::chrono::steady_clock::now();
     const Mesh frame = morphFrame(merged, path, t);
     result.pathSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (progress.cancelled()) {
+      result.status = Status::Cancelled;
+      return result;
+    }
     result.quality.push_back(measureFrame(merged.VA, merged.VB, frame.V, merged.F, t));
     try {
       saveMesh(frame, file, progress);

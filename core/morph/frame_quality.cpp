@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <unordered_set>
 
 namespace spheremorph::core {
 
@@ -14,16 +12,15 @@ Eigen::Vector3d faceNormal(const MatX3d& V, const MatX3i& F, Eigen::Index f) {
   return (p1 - p0).cross(p2 - p0);
 }
 
-// |len_t / ((1−t)·len_A + t·len_B) − 1| of every undirected edge of F (each once).
-void edgeLengths(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, std::vector<double>& stretch,
-                 double t) {
-  std::unordered_set<std::uint64_t> seen;
-  seen.reserve(static_cast<std::size_t>(F.rows()) * 2);
+// |len_t / ((1−t)·len_A + t·len_B) − 1| of every edge, once: on a closed oriented manifold each
+// edge is one half-edge i → j with i < j and one with i > j.
+void edgeStretch(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, double t,
+                 std::vector<double>& stretch) {
+  stretch.reserve(static_cast<std::size_t>(F.rows()) * 3 / 2);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int i = F(f, k), j = F(f, (k + 1) % 3);
-      const auto key = (static_cast<std::uint64_t>(std::min(i, j)) << 32) | static_cast<std::uint32_t>(std::max(i, j));
-      if (!seen.insert(key).second) continue;
+      if (i > j) continue;
       const double expected = (1.0 - t) * (VA.row(i) - VA.row(j)).norm() + t * (VB.row(i) - VB.row(j)).norm();
       if (expected > 0) stretch.push_back(std::abs((Vt.row(i) - Vt.row(j)).norm() / expected - 1.0));
     }
@@ -33,11 +30,13 @@ void edgeLengths(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const Mat
 
 double percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
   const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lo), values.end());
+  const double low = values[lo];
+  const double high = hi == lo ? low : *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
+  return low + (pos - static_cast<double>(lo)) * (high - low);
 }
 
 FrameQuality measureFrame(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, double t) {
@@ -56,7 +55,7 @@ FrameQuality measureFrame(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, 
   const double expected = (1.0 - t) * signedVolume(VA, F) + t * signedVolume(VB, F);
   q.volumeRatio = expected != 0 ? signedVolume(Vt, F) / expected : 0.0;
   std::vector<double> stretch;
-  edgeLengths(VA, VB, Vt, F, stretch, t);
+  edgeStretch(VA, VB, Vt, F, t, stretch);
   q.edgeStretchP99 = percentile(std::move(stretch), 0.99);
   return q;
 }

@@ -14,7 +14,8 @@ struct FrameQuality {
   double edgeStretchP99 = 0;   // 99th percentile over edges of |len_t / ((1−t)·len_A + t·len_B) − 1|
 };
 
-// Measures the frame Vt at t of a morph from VA to VB (all #V x 3 on the faces F).
+// Measures the frame Vt at t of a morph from VA to VB (all #V x 3 on the faces F, a closed
+// oriented manifold as every merged mesh is).
 FrameQuality measureFrame(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, double t);
 
 // The q-th percentile (q in [0, 1]) of `values`, interpolated linearly between ranks (numpy's

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <queue>
 
@@ -308,6 +309,8 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   if (n < 3 || merged.faceCount() == 0 || merged.VB.rows() != n)
     return {Status::BadInput, "the morph path needs a merged mesh (merge the two models first)", nullptr, {}};
   const int threads = options.threads > 0 ? options.threads : parallelThreads();
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   progress.report(0.0, "morph path: rotations");
   const Connectivity conn = buildConnectivity(merged.F, n);
   const FaceRotations rotations = faceRotations(merged, options, threads);
@@ -317,6 +320,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   path->rotationLog_ = unwrapRotations(rotations, conn, omega0, options.coherenceDeg * kPi / 180.0);
   const int coherent = keepCoherentRotations(path->rotationLog_, rotations, conn, omega0, options);
   if (cancelled()) return result;
+  result.stats.rotationSeconds = seconds();
   progress.report(0.3, "morph path: factorisation");
   auto solver = std::make_shared<MorphPath::Solver>();
   solver->n = n;
@@ -326,6 +330,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   if (!solver->chol.factorize(L, threads))
     return {Status::Failed, "the morph path's Laplacian is not positive definite (is the merged mesh connected?)", nullptr, {}};
   if (cancelled()) return result;
+  result.stats.factorSeconds = seconds() - result.stats.rotationSeconds;
   progress.report(0.7, "morph path: edges");
   const int nf = merged.faceCount();
   path->halfEdgeA_.resize(3 * nf, 3);
@@ -357,6 +362,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   path->solver_ = solver;
   if (cancelled()) return result;
 
+  const double built = seconds();
   progress.report(0.8, "morph path: checks");
   result.stats.rigidFaces = coherent;
   result.stats.followingFaces = nf - coherent;
@@ -367,6 +373,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
       std::max(maxRowDistance(path->positions(0.0), merged.VA), maxRowDistance(path->positions(1.0), merged.VB)) /
       (diag > 0 ? diag : 1.0);
   result.path = std::move(path);
+  result.stats.checkSeconds = seconds() - built;
   progress.report(1.0, "morph path");
   return result;
 }

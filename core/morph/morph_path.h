@@ -48,7 +48,10 @@ struct MorphPathStats {
   int followingFaces = 0;          // faces that follow the whole model's rotation
   double maxTurnDeg = 0;           // the largest rotation angle of a face, after unwrapping
   double conditionEstimate = 0;    // λ_max/λ_min estimate of the pinned Laplacian (power iterations)
-  double endResidual = 0;          // max |frame(1) − B| / bounding-box diagonal of B, measured
+  double endResidual = 0;          // max |frame(t) − end| / bounding-box diagonal at t = 0 and 1, measured
+  double rotationSeconds = 0;      // polar decompositions and unwrapping
+  double factorSeconds = 0;        // the Laplacian's analysis and factorisation
+  double checkSeconds = 0;         // the condition estimate and the end residuals
 };
 
 class MorphPath;
