@@ -1,5 +1,7 @@
 #include "core/sphere/sphere_cache.h"
 
+#include "core/common/hash.h"
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,25 +12,15 @@ namespace spheremorph::core {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'M', 'S', 'P', 'H', 'R', '0', '1'};
-
-void hashBytes(std::uint64_t& h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-}
 } // namespace
 
 std::uint64_t sphereCacheKey(const MatX3d& V, const MatX3i& F, const std::string& salt) {
-  std::uint64_t h = 1469598103934665603ull;
-  const std::int64_t vertices = V.rows(), faces = F.rows();
-  hashBytes(h, &vertices, sizeof vertices);
-  hashBytes(h, &faces, sizeof faces);
-  hashBytes(h, V.data(), sizeof(double) * V.size());
-  hashBytes(h, F.data(), sizeof(int) * F.size());
-  hashBytes(h, salt.data(), salt.size());
-  return h;
+  // The byte sequence of the first cache format, so existing cache files stay valid.
+  Hasher h;
+  h.add(static_cast<std::int64_t>(V.rows())).add(static_cast<std::int64_t>(F.rows()));
+  h.bytes(V.data(), sizeof(double) * static_cast<std::size_t>(V.size()));
+  h.bytes(F.data(), sizeof(int) * static_cast<std::size_t>(F.size()));
+  return h.bytes(salt.data(), salt.size()).key();
 }
 
 std::string sphereCachePath(const std::string& dir, std::uint64_t key) {
