@@ -93,7 +93,35 @@ Json featureAnalysisJson(const FeatureAnalysis& a, const Mesh& mesh) {
   return j;
 }
 
+namespace {
+
+// The message of a manual pair that names a vertex either model lacks; "" when all are valid.
+std::string invalidManualPair(const FeaturePairs& pairs, const Mesh& a, const Mesh& b) {
+  for (const FeaturePair& p : pairs.pairs)
+    if (p.a < 0 || p.a >= a.vertexCount() || p.b < 0 || p.b >= b.vertexCount())
+      return "manual pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") refers to a vertex that does not exist";
+  return "";
+}
+
+} // namespace
+
 FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Mesh& b,
+                                                         const FeatureCorrespondenceOptions& options, Progress& progress) {
+  if (std::string bad = invalidManualPair(options.manualPairs, a, b); !bad.empty()) {
+    FeatureCorrespondenceResult r;
+    r.status = Status::BadInput;
+    r.message = bad;
+    return r;
+  }
+  SubProgress pa(progress, 0.0, 0.25), pb(progress, 0.25, 0.5), rest(progress, 0.5, 1.0);
+  const FeatureAnalysis analysisA = computeFeatureAnalysis(a, options.analysis, pa);
+  FeatureAnalysis analysisB;
+  if (analysisA.status == Status::Ok) analysisB = computeFeatureAnalysis(b, options.analysis, pb);
+  return computeFeatureCorrespondence(a, analysisA, b, analysisB, options, rest);
+}
+
+FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const FeatureAnalysis& analysisA, const Mesh& b,
+                                                         const FeatureAnalysis& analysisB,
                                                          const FeatureCorrespondenceOptions& options, Progress& progress) {
   FeatureCorrespondenceResult r;
   auto stop = [&](Status s, const std::string& m) {
@@ -101,14 +129,10 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Me
     r.message = m;
     return r;
   };
-  for (const FeaturePair& p : options.manualPairs.pairs)
-    if (p.a < 0 || p.a >= a.vertexCount() || p.b < 0 || p.b >= b.vertexCount())
-      return stop(Status::BadInput, "manual pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) +
-                                        ") refers to a vertex that does not exist");
-  SubProgress pa(progress, 0.0, 0.25), pb(progress, 0.25, 0.5);
-  r.analysisA = computeFeatureAnalysis(a, options.analysis, pa);
+  if (std::string bad = invalidManualPair(options.manualPairs, a, b); !bad.empty()) return stop(Status::BadInput, bad);
+  r.analysisA = analysisA;
   if (r.analysisA.status != Status::Ok) return stop(r.analysisA.status, r.analysisA.message);
-  r.analysisB = computeFeatureAnalysis(b, options.analysis, pb);
+  r.analysisB = analysisB;
   if (r.analysisB.status != Status::Ok) return stop(r.analysisB.status, r.analysisB.message);
   logTo(options.log, LogLevel::Info, "features: A " + r.analysisA.message + "; B " + r.analysisB.message);
 
@@ -121,7 +145,7 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Me
   if (options.align) {
     AlignmentOptions ao = options.alignment;
     if (!ao.log) ao.log = options.log;
-    SubProgress pal(progress, 0.5, 0.95);
+    SubProgress pal(progress, 0.0, 0.9);
     r.alignment = computeAlignment(a, ga, ra, b, gb, rb, ao, pal);
     if (r.alignment.status != Status::Ok) return stop(r.alignment.status, r.alignment.message);
     r.bTransform = r.alignment.transform;

@@ -82,6 +82,12 @@ struct FeatureCorrespondenceResult {
 FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Mesh& b,
                                                          const FeatureCorrespondenceOptions& options, Progress& progress);
 
+// (a) from analyses computed before (computeFeatureAnalysis() of a and of b, e.g. kept by the
+// pipeline per model): aligns B to A and pairs their feature points.
+FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const FeatureAnalysis& analysisA, const Mesh& b,
+                                                         const FeatureAnalysis& analysisB,
+                                                         const FeatureCorrespondenceOptions& options, Progress& progress);
+
 // (b) After mapping: optimises B's map (sphereB, #VB x 3) towards A's (sphereA, #VA x 3) for the
 // enabled pairs, with epsilon = options.epsilonDeg; see computeFeatureMap().
 FeatureMapResult computeFeatureCorrespondenceMap(const MatX3i& FB, const MatX3d& sphereA, const MatX3d& sphereB,
