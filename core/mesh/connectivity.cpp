@@ -69,18 +69,6 @@ Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
   return c;
 }
 
-std::vector<int> Connectivity::outgoingHalfEdges(int v) const {
-  std::vector<int> out;
-  const int start = outgoing[v];
-  if (start < 0) return out;
-  int h = start;
-  do {
-    out.push_back(h);
-    h = rotateCcw(h);
-  } while (h >= 0 && h != start);
-  return out;
-}
-
 std::vector<int> Connectivity::oneRing(int v) const {
   std::vector<int> ring;
   const int start = outgoing[v];

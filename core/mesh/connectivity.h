@@ -28,8 +28,6 @@ struct Connectivity {
   [[nodiscard]] int rotateCcw(int h) const { return twin[prev(h)]; }
   // Neighbouring vertices of v in counter-clockwise order (closed meshes: the full ring).
   [[nodiscard]] std::vector<int> oneRing(int v) const;
-  // Half-edges leaving v in counter-clockwise order.
-  [[nodiscard]] std::vector<int> outgoingHalfEdges(int v) const;
 };
 
 // Builds connectivity for faces F over `vertexCount` vertices. Throws Error(BadInput) when an

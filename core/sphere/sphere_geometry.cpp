@@ -61,13 +61,6 @@ double sphereObjective(const MatX3d& sphere, const MatX3d& P) {
   return (sphere.array() * P.array()).sum();
 }
 
-double minFaceDet(const MatX3d& X, const MatX3i& F) {
-  double m = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < F.rows(); ++f)
-    m = std::min(m, tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2))));
-  return m;
-}
-
 std::vector<std::vector<int>> colourVertices(const VertexStars& stars, int nV) {
   std::vector<int> colour(nV, -1);
   std::vector<std::vector<int>> groups;

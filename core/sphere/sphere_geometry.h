@@ -48,9 +48,6 @@ MatX3d normalisedTargets(const MatX3d& V, const MatX3i& F, Eigen::Vector3d* cent
 // Σ P·map(P) (thesis eq. 2.6).
 double sphereObjective(const MatX3d& sphere, const MatX3d& P);
 
-// Smallest triple product det[V_a V_b V_c] over the faces (double arithmetic).
-double minFaceDet(const MatX3d& X, const MatX3i& F);
-
 // The automatic orientation margin ε (thesis eq. 2.5 with margin, there to keep triangles from
 // getting thin): 12.5 % of the mean triple product of a uniform map, i.e. 0.25·4π/#F (with area
 // margins: area ratio >= 0.125 where margins hold). Measured with uncapped area margins: 0.2
