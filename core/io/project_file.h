@@ -2,23 +2,12 @@
 // A Spheremorph project as data: the two models, the pipeline's options, the feature pairs and
 // the view. Plain C++ (the GUI writes it with QSaveFile); JSON on disk.
 #include "core/features/feature_pairs.h"
-#include "core/sphere/sphere_map.h"
+#include "core/pipeline/pipeline_options.h"
 
 #include <array>
 #include <string>
 
 namespace spheremorph::core {
-
-// Parameters of the whole pipeline that users set (the GUI's side panel, project files).
-struct PipelineOptions {
-  InitialMapMethod initialMap = InitialMapMethod::Laplace;
-  double orientationEpsilon = -1;  // eq. 2.5 margin; < 0: automatic
-  double featureEpsilonDeg = 0.5;  // eq. 3.3 arc freedom in degrees
-  bool features = true;            // run the feature-based correspondence at all
-  bool autoPairs = true;           // pair feature points automatically
-  int frameCount = 30;             // frames for export and playback
-  bool operator==(const PipelineOptions&) const = default;
-};
 
 // Camera of the viewer: orbit target, distance and rotation quaternion (w, x, y, z).
 struct ProjectCamera {

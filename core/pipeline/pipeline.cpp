@@ -1,0 +1,300 @@
+#include "core/pipeline/pipeline.h"
+
+#include "core/common/hash.h"
+#include "core/common/parallel_for.h"
+#include "core/common/parallel_progress.h"
+#include "core/export/morph_export.h"
+#include "core/io/load_mesh.h"
+
+#include <chrono>
+#include <exception>
+#include <filesystem>
+
+namespace spheremorph::core {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Bumped when an algorithm's defaults change, so results stored under older keys are not reused.
+constexpr int kAlgorithmVersion = 1;
+
+void addPairs(Hasher& h, const FeaturePairs& pairs) {
+  h.add(static_cast<std::uint64_t>(pairs.pairs.size()));
+  for (const FeaturePair& p : pairs.pairs) h.add(p.a).add(p.b).add(p.origin).add(p.enabled).add(p.name);
+}
+
+// A failed dependency is a broken precondition of the stage that needs it.
+template <class T>
+const std::shared_ptr<const T>& require(const std::shared_ptr<const T>& result) {
+  if (result->status != Status::Ok) throw Error(result->status, result->message);
+  return result;
+}
+
+} // namespace
+
+PipelineModel pipelineModel(std::shared_ptr<const Mesh> mesh) {
+  Hasher h;
+  h.add("model").add(mesh->V).add(mesh->F).add(mesh->N).add(mesh->UV).add(mesh->T).add(mesh->faceMaterial).add(mesh->name);
+  for (const Material& m : mesh->materials)
+    h.add(m.name).add(m.diffuse.x()).add(m.diffuse.y()).add(m.diffuse.z()).add(m.diffuseTexture).add(m.normalMap);
+  return PipelineModel{std::move(mesh), h.key()};
+}
+
+PipelineModel loadPipelineModel(const std::string& path) {
+  return pipelineModel(std::make_shared<const Mesh>(loadMesh(path).mesh));
+}
+
+StageKeys stageKeys(const PipelineInputs& in) {
+  StageKeys k;
+  const PipelineOptions& o = in.options;
+  for (int i = 0; i < 2; ++i) k.model[i] = in.models[i].key;
+  if (o.features) {
+    for (int i = 0; i < 2; ++i) k.analysis[i] = Hasher().add("analysis").add(kAlgorithmVersion).add(k.model[i]).key();
+    Hasher h;
+    h.add("correspondence").add(kAlgorithmVersion).add(k.model[0]).add(k.model[1]).add(k.analysis[0]).add(k.analysis[1]);
+    h.add(o.autoPairs);
+    addPairs(h, in.givenPairs);
+    k.correspondence = h.key();
+    k.alignedB = Hasher().add("aligned").add(k.model[1]).add(k.correspondence).key();
+  } else {
+    k.alignedB = k.model[1];
+  }
+  const SphereMapOptions so = sphereMapOptions(o);
+  const StageKey mapped[2] = {k.model[0], k.alignedB};
+  for (int i = 0; i < 2; ++i)
+    k.sphere[i] = Hasher().add("sphere").add(kAlgorithmVersion).add(mapped[i]).add(so.init).add(so.solver).add(so.epsilon).key();
+  Hasher pairs;
+  if (in.editedPairs) {
+    addPairs(pairs.add("edited pairs"), *in.editedPairs);
+  } else if (o.features) {
+    pairs.add("pairs of").add(k.correspondence);
+  } else {
+    addPairs(pairs.add("given pairs"), in.givenPairs);
+  }
+  k.pairs = pairs.key();
+  k.interSurface = Hasher()
+                       .add("inter-surface")
+                       .add(kAlgorithmVersion)
+                       .add(k.sphere[0])
+                       .add(k.sphere[1])
+                       .add(k.pairs)
+                       .add(o.featureEpsilonDeg)
+                       .add(o.featureSolver)
+                       .key();
+  k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).key();
+  k.morphPath = Hasher().add("morph path").add(k.merge).key();
+  return k;
+}
+
+SphereMapOptions sphereMapOptions(const PipelineOptions& options, const std::string& cacheDir) {
+  SphereMapOptions so;
+  so.init = options.initialMap;
+  so.epsilon = options.orientationEpsilon;
+  so.cacheDir = cacheDir;
+  return so;
+}
+
+FeatureCorrespondenceOptions featureOptions(const PipelineOptions& options, const FeaturePairs& givenPairs) {
+  FeatureCorrespondenceOptions fo;
+  fo.autoPairs = options.autoPairs;
+  fo.epsilonDeg = options.featureEpsilonDeg;
+  fo.map.solver = options.featureSolver;
+  fo.manualPairs = givenPairs;
+  return fo;
+}
+
+Pipeline::Pipeline(PipelineInputs inputs, std::shared_ptr<PipelineStore> store)
+    : inputs_(std::move(inputs)), keys_(stageKeys(inputs_)), store_(std::move(store)) {
+  if (!store_) store_ = std::make_shared<PipelineStore>();
+}
+
+std::shared_ptr<const ValidationResult> Pipeline::validation(int slot) {
+  slot &= 1;
+  if (auto found = store_->find<ValidationResult>(StageId::Validate, keys_.model[slot])) return found;
+  const Mesh& mesh = *inputs_.models[slot].mesh;
+  auto r = std::make_shared<ValidationResult>();
+  r->report = validateMesh(mesh);
+  if (const std::string problem = morphabilityProblem(r->report); !problem.empty()) {
+    r->status = Status::BadInput;
+    r->message = mesh.name + ": " + problem;
+  }
+  store_->put<ValidationResult>(StageId::Validate, keys_.model[slot], r);
+  return r;
+}
+
+std::shared_ptr<const FeatureAnalysis> Pipeline::analysis(int slot, Progress& progress) {
+  slot &= 1;
+  if (!featuresOn()) throw Error(Status::Failed, "the feature analysis runs only with features on");
+  if (auto found = store_->find<FeatureAnalysis>(StageId::Analysis, keys_.analysis[slot])) return found;
+  auto r = std::make_shared<const FeatureAnalysis>(
+      computeFeatureAnalysis(*inputs_.models[slot].mesh, featureOptions(inputs_.options).analysis, progress));
+  if (r->status != Status::Cancelled) store_->put(StageId::Analysis, keys_.analysis[slot], r);
+  return r;
+}
+
+std::shared_ptr<const FeatureCorrespondenceResult> Pipeline::correspondence(Progress& progress) {
+  if (!featuresOn()) throw Error(Status::Failed, "the correspondence runs only with features on");
+  if (auto found = store_->find<FeatureCorrespondenceResult>(StageId::Correspondence, keys_.correspondence)) return found;
+  SubProgress pa(progress, 0.0, 0.4), pb(progress, 0.4, 0.8), rest(progress, 0.8, 1.0);
+  const auto a = analysis(0, pa);
+  if (a->status == Status::Cancelled) throw Error(Status::Cancelled, "cancelled");
+  const auto b = analysis(1, pb);
+  if (b->status == Status::Cancelled) throw Error(Status::Cancelled, "cancelled");
+  auto r = std::make_shared<const FeatureCorrespondenceResult>(computeFeatureCorrespondence(
+      *inputs_.models[0].mesh, *a, *inputs_.models[1].mesh, *b, featureOptions(inputs_.options, inputs_.givenPairs), rest));
+  if (r->status != Status::Cancelled) store_->put(StageId::Correspondence, keys_.correspondence, r);
+  return r;
+}
+
+std::shared_ptr<const Mesh> Pipeline::alignedB(Progress& progress) {
+  if (!featuresOn()) return inputs_.models[1].mesh;
+  if (auto found = store_->find<Mesh>(StageId::Correspondence, keys_.alignedB)) return found;
+  const auto c = require(correspondence(progress));
+  auto moved = std::make_shared<const Mesh>(transformedMesh(*inputs_.models[1].mesh, c->bTransform));
+  store_->put(StageId::Correspondence, keys_.alignedB, moved);
+  return moved;
+}
+
+std::shared_ptr<const FeaturePairs> Pipeline::pairs(Progress& progress) {
+  if (inputs_.editedPairs) return std::make_shared<const FeaturePairs>(*inputs_.editedPairs);
+  if (featuresOn()) return std::make_shared<const FeaturePairs>(require(correspondence(progress))->pairs);
+  return std::make_shared<const FeaturePairs>(inputs_.givenPairs);
+}
+
+std::shared_ptr<const SphereMapResult> Pipeline::sphereMap(int slot, Progress& progress) {
+  slot &= 1;
+  if (auto found = store_->find<SphereMapResult>(StageId::SphereMap, keys_.sphere[slot])) return found;
+  const auto mesh = slot == 0 ? inputs_.models[0].mesh : alignedB(progress);
+  auto r = std::make_shared<const SphereMapResult>(
+      computeSphereMap(*mesh, sphereMapOptions(inputs_.options, store_->persistentDir()), progress));
+  if (r->status != Status::Cancelled) store_->put(StageId::SphereMap, keys_.sphere[slot], r);
+  return r;
+}
+
+void Pipeline::sphereMaps(Progress& progress) {
+  alignedB(progress);  // before the threads: both maps then only read the store
+  ParallelProgress both(progress, 2);
+  // An exception in either map reaches the caller after both have stopped.
+  parallelFor(2, 2, [&](int i, int) { sphereMap(i, both.child(i)); });
+}
+
+std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress& progress) {
+  if (auto found = store_->find<InterSurfaceMapResult>(StageId::InterSurfaceMap, keys_.interSurface)) return found;
+  const auto sa = require(sphereMap(0, progress));
+  const auto sb = require(sphereMap(1, progress));
+  const auto used = pairs(progress);
+  auto r = std::make_shared<InterSurfaceMapResult>();
+  r->pairs = *used;
+  r->sphereB = sb->sphere;
+  if (used->enabledCount() > 0) {
+    r->featureMapUsed = true;
+    r->featureMap = computeFeatureCorrespondenceMap(alignedB(progress)->F, sa->sphere, sb->sphere, *used,
+                                                    featureOptions(inputs_.options), progress);
+    r->status = r->featureMap.status;
+    r->message = r->featureMap.message;
+    if (r->status == Status::Ok) r->sphereB = r->featureMap.sphere;
+  }
+  if (r->status != Status::Cancelled) store_->put<InterSurfaceMapResult>(StageId::InterSurfaceMap, keys_.interSurface, r);
+  return r;
+}
+
+std::shared_ptr<const MergeResult> Pipeline::merge(Progress& progress) {
+  if (auto found = store_->find<MergeResult>(StageId::Merge, keys_.merge)) return found;
+  const auto sa = require(sphereMap(0, progress));
+  const auto inter = require(interSurfaceMap(progress));
+  auto r = std::make_shared<const MergeResult>(
+      mergeSphereMaps(*inputs_.models[0].mesh, sa->sphere, *alignedB(progress), inter->sphereB, {}, progress));
+  if (r->status != Status::Cancelled) store_->put(StageId::Merge, keys_.merge, r);
+  return r;
+}
+
+PipelineOutcome Pipeline::runStep(StageId stage, Progress& progress) {
+  auto fail = [&](Status s, const std::string& message) { return PipelineOutcome{s, message, stage}; };
+  const auto t = Clock::now();
+  switch (stage) {
+  case StageId::Validate:
+    for (int i = 0; i < 2; ++i)
+      if (const auto v = validation(i); v->status != Status::Ok) return fail(v->status, v->message);
+    break;
+  case StageId::Correspondence:
+    if (const auto c = correspondence(progress); c->status != Status::Ok) return fail(c->status, "features: " + c->message);
+    timings_.emplace_back("features", since(t));
+    break;
+  case StageId::SphereMap:
+  {
+    const bool stored[2] = {store_->has(StageId::SphereMap, keys_.sphere[0]), store_->has(StageId::SphereMap, keys_.sphere[1])};
+    sphereMaps(progress);
+    for (int i = 0; i < 2; ++i)
+      timings_.emplace_back(i ? "spheremap_b" : "spheremap_a", stored[i] ? 0.0 : sphereMap(i, progress)->totalSeconds);
+  }
+    for (int i = 0; i < 2; ++i)
+      if (const auto m = sphereMap(i, progress); m->status != Status::Ok)
+        return fail(m->status, (i ? alignedB(progress)->name : inputs_.models[0].mesh->name) + ": " + m->message);
+    break;
+  case StageId::InterSurfaceMap: {
+    const auto m = interSurfaceMap(progress);
+    if (m->featureMapUsed) timings_.emplace_back("feature_map", since(t));
+    if (m->status != Status::Ok) return fail(m->status, "feature optimisation: " + m->message);
+    break;
+  }
+  case StageId::Merge:
+    if (const auto m = merge(progress); m->status != Status::Ok) return fail(m->status, m->message);
+    timings_.emplace_back("merge", since(t));
+    break;
+  default:
+    break;
+  }
+  if (progress.cancelled()) return fail(Status::Cancelled, "cancelled");
+  return {};
+}
+
+PipelineOutcome Pipeline::run(StageId last, Progress& progress) {
+  // Shares of the progress bar, measured on camel -> bear_bis (features 3.3 s, maps 2.2 s, feature map 7 s).
+  std::vector<std::pair<StageId, double>> steps = {{StageId::Validate, 0.02}};
+  if (featuresOn()) steps.emplace_back(StageId::Correspondence, 0.25);
+  steps.insert(steps.end(), {{StageId::SphereMap, 0.3}, {StageId::InterSurfaceMap, 0.3}, {StageId::Merge, 0.13}});
+  double total = 0;
+  for (const auto& s : steps)
+    if (s.first <= last) total += s.second;
+  double begin = 0;
+  for (const auto& [stage, weight] : steps) {
+    if (stage > last) break;
+    SubProgress sub(progress, begin / total, (begin + weight) / total);
+    begin += weight;
+    try {
+      if (PipelineOutcome o = runStep(stage, sub); o.status != Status::Ok) return o;
+    } catch (const Error& e) {
+      return PipelineOutcome{e.status(), e.what(), stage};
+    }
+  }
+  return {};
+}
+
+ExportResult exportMorph(const MergedMesh& merged, const ExportOptions& options, Progress& progress) {
+  ExportResult r;
+  try {
+    if (options.format == "gltf") {
+      std::filesystem::create_directories(options.dir);
+      const std::string path = (std::filesystem::path(options.dir) / "morph.gltf").string();
+      writeGltfMorph(merged, path, progress);
+      r.files.push_back(path);
+    } else {
+      const FrameExportResult written = writeMeshFrames(
+          merged, options.frames, options.dir, options.format == "ply" ? FrameFormat::Ply : FrameFormat::Obj, progress);
+      r.files = written.files;
+      r.status = written.status;
+      if (r.status == Status::Cancelled) r.message = "cancelled while writing frames";
+    }
+  } catch (const std::filesystem::filesystem_error& e) {
+    r.status = Status::Failed;
+    r.message = "cannot create " + options.dir + ": " + e.what();
+  } catch (const Error& e) {
+    r.status = e.status();
+    r.message = e.what();
+  }
+  return r;
+}
+
+} // namespace spheremorph::core

@@ -1,0 +1,163 @@
+#pragma once
+// The pipeline of a morph, described once (issue 16, STYLE "One pipeline, two drivers"): load,
+// validate, analysis, alignment and pairs, sphere maps, inter-surface map, merge, morph path,
+// export. Each stage's result is held as shared_ptr<const T> in a PipelineStore under a key that
+// hashes the stage's options and the keys of the results it used, so a changed input changes
+// exactly the keys downstream of it and only those stages run again. The CLI's `morph` and the
+// GUI's controller both drive it; a result is current when its key equals stageKeys(inputs).
+#include "core/common/progress.h"
+#include "core/common/status.h"
+#include "core/features/feature_correspondence.h"
+#include "core/merge/merge_maps.h"
+#include "core/mesh/mesh.h"
+#include "core/mesh/validate.h"
+#include "core/pipeline/pipeline_options.h"
+#include "core/pipeline/pipeline_store.h"
+#include "core/pipeline/stage.h"
+#include "core/sphere/sphere_map.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace spheremorph::core {
+
+// A model handed to the pipeline, with the key of its content (computed once).
+struct PipelineModel {
+  std::shared_ptr<const Mesh> mesh;
+  StageKey key = 0;
+};
+
+// Wraps a mesh as a pipeline model: its key hashes positions, faces, attributes and name.
+PipelineModel pipelineModel(std::shared_ptr<const Mesh> mesh);
+
+// The load stage: reads a model file (any format loadMesh() reads). Throws Error (BadInput for a
+// file that cannot be read or parsed), the I/O boundary the drivers catch.
+PipelineModel loadPipelineModel(const std::string& path);
+
+// What the pipeline computes from.
+struct PipelineInputs {
+  PipelineModel models[2];                  // A and B
+  PipelineOptions options;
+  FeaturePairs givenPairs;                  // manual pairs for the correspondence (CLI: CSV, landmarks)
+  std::optional<FeaturePairs> editedPairs;  // the user's pairs: replace the correspondence's (GUI edits)
+};
+
+// Every stage's key for one set of inputs (0: the stage does not run for these inputs).
+struct StageKeys {
+  StageKey model[2] = {0, 0};     // Load / Validate
+  StageKey analysis[2] = {0, 0};  // 0 when features are off
+  StageKey correspondence = 0;    // 0 when features are off
+  StageKey alignedB = 0;          // B in A's frame (B's own key when features are off)
+  StageKey sphere[2] = {0, 0};    // A's map; the map of aligned B
+  StageKey pairs = 0;             // the pairs the inter-surface map honours
+  StageKey interSurface = 0;
+  StageKey merge = 0;
+  StageKey morphPath = 0;         // reserved for the morph-path stage
+  bool operator==(const StageKeys&) const = default;
+};
+
+// The keys of `inputs`; cheap (the model keys are computed once, in pipelineModel()).
+StageKeys stageKeys(const PipelineInputs& inputs);
+
+// The sphere-map options both drivers use for `options` (`cacheDir`: the persistent store).
+SphereMapOptions sphereMapOptions(const PipelineOptions& options, const std::string& cacheDir = {});
+// The feature options both drivers use for `options` and the given manual pairs.
+FeatureCorrespondenceOptions featureOptions(const PipelineOptions& options, const FeaturePairs& givenPairs = {});
+
+// Result of the validate stage.
+struct ValidationResult {
+  Status status = Status::Ok;  // BadInput when the model cannot be morphed
+  std::string message;         // "<name>: <why>" when not Ok
+  ValidationReport report;
+};
+
+// Result of the inter-surface map stage: B's map as the merge uses it.
+struct InterSurfaceMapResult {
+  Status status = Status::Ok;
+  std::string message;
+  MatX3d sphereB;              // #VB x 3 unit vectors: B's map, moved towards A's at the pairs
+  FeaturePairs pairs;          // the pairs it honours
+  bool featureMapUsed = false; // false: no enabled pair, B's own map
+  FeatureMapResult featureMap; // the feature-constrained map (thesis §3.2.4) when used
+};
+
+// How a run of the pipeline ended: the first stage that failed or was cancelled, or Ok.
+struct PipelineOutcome {
+  Status status = Status::Ok;
+  std::string message;  // names the model or stage ("cow.off: ...", "features: ...")
+  StageId stage = StageId::Load;
+};
+
+// Computes stage results for one snapshot of the inputs, reusing every stored result whose key
+// matches and storing what it computes (failed results too: they are retried when the inputs
+// change). Getters compute missing dependencies first; each throws Error when a dependency failed
+// (a broken precondition: run() checks every status in order). Cancelled results are never stored.
+class Pipeline {
+public:
+  // `store` is shared by every Pipeline of a driver (and by threads); never null.
+  Pipeline(PipelineInputs inputs, std::shared_ptr<PipelineStore> store);
+
+  [[nodiscard]] const PipelineInputs& inputs() const { return inputs_; }
+  [[nodiscard]] const StageKeys& keys() const { return keys_; }
+  [[nodiscard]] const std::shared_ptr<PipelineStore>& store() const { return store_; }
+  // True when the features stages (analysis, correspondence) run for these inputs.
+  [[nodiscard]] bool featuresOn() const { return inputs_.options.features; }
+
+  // Validation of model `slot` (0 = A, 1 = B).
+  std::shared_ptr<const ValidationResult> validation(int slot);
+  // Concavity, regions, graph and feature points of model `slot` (features on only).
+  std::shared_ptr<const FeatureAnalysis> analysis(int slot, Progress& progress);
+  // Alignment of B to A and the pairs found plus the given ones (features on only).
+  std::shared_ptr<const FeatureCorrespondenceResult> correspondence(Progress& progress);
+  // B moved into A's frame by the alignment (B itself when features are off).
+  std::shared_ptr<const Mesh> alignedB(Progress& progress);
+  // The pairs the inter-surface map honours: the edited ones, else the correspondence's, else the given.
+  std::shared_ptr<const FeaturePairs> pairs(Progress& progress);
+  // The sphere map of A (slot 0) or of aligned B (slot 1); persisted in the store's folder.
+  std::shared_ptr<const SphereMapResult> sphereMap(int slot, Progress& progress);
+  // Both sphere maps, the missing ones at once on two threads (core::parallelFor).
+  void sphereMaps(Progress& progress);
+  // B's map made to honour the pairs (thesis §3.2.4), or B's own map when no pair is enabled.
+  std::shared_ptr<const InterSurfaceMapResult> interSurfaceMap(Progress& progress);
+  // The merged mesh of A and aligned B (thesis §2.3).
+  std::shared_ptr<const MergeResult> merge(Progress& progress);
+  // MorphPath: the lead's core/morph/morph_path.h plugs in here (built once from merge()'s mesh);
+  // until then the export stage takes the merged mesh.
+
+  // Runs every stage up to and including `last` (Merge at most; export is exportMorph()), with
+  // `progress` split over the stages that run; stops at the first failure or cancel.
+  PipelineOutcome run(StageId last, Progress& progress);
+  // Seconds per stage computed by run(), in order ("features", "spheremap_a", "spheremap_b",
+  // "feature_map", "merge"); a result taken from the store counts as computed in ~0 s.
+  [[nodiscard]] const std::vector<std::pair<std::string, double>>& timings() const { return timings_; }
+
+private:
+  PipelineOutcome runStep(StageId stage, Progress& progress);
+
+  PipelineInputs inputs_;
+  StageKeys keys_;
+  std::shared_ptr<PipelineStore> store_;
+  std::vector<std::pair<std::string, double>> timings_;
+};
+
+// Output of the export stage.
+struct ExportOptions {
+  std::string dir;           // output folder (created if missing)
+  int frames = 30;           // >= 2 (frame formats)
+  std::string format = "obj";  // obj, ply, or gltf (one DIR/morph.gltf)
+};
+
+// What exportMorph() wrote.
+struct ExportResult {
+  Status status = Status::Ok;
+  std::string message;
+  std::vector<std::string> files;
+};
+
+// The export stage: writes the morph of `merged` as frames or a glTF morph (every file atomically).
+ExportResult exportMorph(const MergedMesh& merged, const ExportOptions& options, Progress& progress);
+
+} // namespace spheremorph::core

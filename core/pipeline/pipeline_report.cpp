@@ -1,0 +1,67 @@
+#include "core/pipeline/pipeline_report.h"
+
+namespace spheremorph::core {
+
+namespace {
+
+Json intArray(const std::vector<int>& v) {
+  Json a = Json::array();
+  for (int x : v) a.push(x);
+  return a;
+}
+
+Json matrixRows(const Eigen::Matrix4d& M) {
+  Json rows = Json::array();
+  for (int r = 0; r < 4; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < 4; ++c) row.push(M(r, c));
+    rows.push(row);
+  }
+  return rows;
+}
+
+void addMerge(Json& report, const MergeResult& merged) {
+  const MergedMesh& m = merged.merged;
+  const MergeStats& s = merged.stats;
+  report.set("merged_vertices", m.vertexCount())
+      .set("merged_faces", m.faceCount())
+      .set("intersections", m.intersections)
+      .set("shared_vertices", s.sharedVertices)
+      .set("a_vertices_on_b_edges", s.aVerticesOnBEdges)
+      .set("b_vertices_on_a_edges", s.bVerticesOnAEdges)
+      .set("shared_edge_pieces", s.sharedEdgePieces)
+      .set("sphere_degenerate_faces", s.sphereDegenerateFaces)
+      .set("a_vertex_to_merged", intArray(m.aVertexToMerged))
+      .set("b_vertex_to_merged", intArray(m.bVertexToMerged));
+}
+
+} // namespace
+
+void addPipelineReport(Json& report, Pipeline& pipeline) {
+  const PipelineStore& store = *pipeline.store();
+  const StageKeys& k = pipeline.keys();
+  Eigen::Matrix4d bTransform = Eigen::Matrix4d::Identity();
+  if (pipeline.featuresOn()) {
+    const auto c = store.find<FeatureCorrespondenceResult>(StageId::Correspondence, k.correspondence);
+    if (c && c->status == Status::Ok) {
+      report.set("features_report", c->report);
+      bTransform = c->bTransform;
+    }
+  }
+  const Mesh* mapped[2] = {pipeline.inputs().models[0].mesh.get(), nullptr};
+  const auto aligned = store.find<Mesh>(StageId::Correspondence, k.alignedB);
+  mapped[1] = pipeline.featuresOn() ? aligned.get() : pipeline.inputs().models[1].mesh.get();
+  const char* sphereKeys[2] = {"spheremap_a", "spheremap_b"};
+  for (int i = 0; i < 2; ++i)
+    if (const auto m = store.find<SphereMapResult>(StageId::SphereMap, k.sphere[i]); m && mapped[i])
+      report.set(sphereKeys[i], sphereMapReportJson(*m, *mapped[i]));
+  const auto inter = store.find<InterSurfaceMapResult>(StageId::InterSurfaceMap, k.interSurface);
+  if (inter && inter->featureMapUsed)
+    report.set("feature_map", featureMapReportJson(inter->featureMap, inter->pairs, pipeline.inputs().options.featureEpsilonDeg));
+  if (const auto merged = store.find<MergeResult>(StageId::Merge, k.merge); merged && merged->status == Status::Ok) {
+    addMerge(report, *merged);
+    report.set("b_transform", matrixRows(bTransform));
+  }
+}
+
+} // namespace spheremorph::core

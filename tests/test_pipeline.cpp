@@ -1,0 +1,169 @@
+// core/pipeline: stage keys follow exactly the inputs each stage used, a changed input recomputes
+// only the stages downstream of it (the others are the same stored objects), a reused result equals
+// a fresh run's bit for bit, and failures and cancels stop the run at their stage.
+#include "core/pipeline/pipeline.h"
+#include "support/test_support.h"
+
+#include <QtTest>
+
+using namespace spheremorph::core;
+using namespace spheremorph::test;
+
+namespace {
+
+PipelineInputs handCactus(bool features) {
+  PipelineInputs in;
+  in.models[0] = pipelineModel(std::make_shared<const Mesh>(loadSample("hand.off")));
+  in.models[1] = pipelineModel(std::make_shared<const Mesh>(loadSample("cactus.off")));
+  in.options.features = features;
+  in.givenPairs.pairs = {FeaturePair{10, 40, PairOrigin::Manual, true, "one"}, FeaturePair{500, 600, PairOrigin::Manual, true, "two"}};
+  in.options.featureEpsilonDeg = 15;
+  return in;
+}
+
+// Runs `in` on `store` through the merge and requires success.
+Pipeline runThroughMerge(const PipelineInputs& in, const std::shared_ptr<PipelineStore>& store) {
+  Pipeline p(in, store);
+  const PipelineOutcome o = p.run(StageId::Merge, nullProgress());
+  if (o.status != Status::Ok) qFatal("pipeline failed at %s: %s", stageName(o.stage), o.message.c_str());
+  return p;
+}
+
+} // namespace
+
+class TestPipeline : public QObject {
+  Q_OBJECT
+private slots:
+  void defaultsRunFeatures() {
+    const PipelineOptions o;
+    QVERIFY(o.features);
+    QVERIFY(o.autoPairs);
+    QCOMPARE(o.featureEpsilonDeg, 0.5);
+    QCOMPARE(o.featureSolver, FeatureMapSolver::Barrier);
+  }
+
+  void keysFollowInputs() {
+    const PipelineInputs base = handCactus(true);
+    const StageKeys k = stageKeys(base);
+    QCOMPARE(stageKeys(base), k);  // deterministic
+
+    PipelineInputs eps = base;  // feature ε: the inter-surface map and what follows
+    eps.options.featureEpsilonDeg = 5;
+    const StageKeys ke = stageKeys(eps);
+    QCOMPARE(ke.correspondence, k.correspondence);
+    QCOMPARE(ke.sphere[0], k.sphere[0]);
+    QCOMPARE(ke.sphere[1], k.sphere[1]);
+    QVERIFY(ke.interSurface != k.interSurface);
+    QVERIFY(ke.merge != k.merge);
+    QVERIFY(ke.morphPath != k.morphPath);
+
+    PipelineInputs edited = base;  // an edited pair: the pairs and what follows, not the alignment
+    edited.editedPairs = base.givenPairs;
+    edited.editedPairs->pairs[0].b = 41;
+    const StageKeys kp = stageKeys(edited);
+    QCOMPARE(kp.correspondence, k.correspondence);
+    QCOMPARE(kp.sphere[1], k.sphere[1]);
+    QVERIFY(kp.pairs != k.pairs);
+    QVERIFY(kp.interSurface != k.interSurface);
+    QVERIFY(kp.merge != k.merge);
+    PipelineInputs disabled = edited;  // switching a pair off is an edit too
+    disabled.editedPairs->pairs[1].enabled = false;
+    QVERIFY(stageKeys(disabled).merge != kp.merge);
+
+    PipelineInputs solver = base;
+    solver.options.featureSolver = FeatureMapSolver::Ipopt;
+    QCOMPARE(stageKeys(solver).sphere[1], k.sphere[1]);
+    QVERIFY(stageKeys(solver).interSurface != k.interSurface);
+
+    PipelineInputs init = base;  // the initial map: both sphere maps and what follows
+    init.options.initialMap = InitialMapMethod::Thermal;
+    QCOMPARE(stageKeys(init).correspondence, k.correspondence);
+    QVERIFY(stageKeys(init).sphere[0] != k.sphere[0]);
+    QVERIFY(stageKeys(init).merge != k.merge);
+
+    PipelineInputs other = base;  // a new model B: everything of B and after, nothing of A alone
+    other.models[1] = pipelineModel(std::make_shared<const Mesh>(loadSample("cow.off")));
+    const StageKeys ko = stageKeys(other);
+    QCOMPARE(ko.analysis[0], k.analysis[0]);
+    QCOMPARE(ko.sphere[0], k.sphere[0]);
+    QVERIFY(ko.analysis[1] != k.analysis[1]);
+    QVERIFY(ko.correspondence != k.correspondence);
+    QVERIFY(ko.sphere[1] != k.sphere[1]);
+    QVERIFY(ko.merge != k.merge);
+
+    PipelineInputs off = base;  // features off: no analysis, B mapped as loaded
+    off.options.features = false;
+    const StageKeys kf = stageKeys(off);
+    QCOMPARE(kf.correspondence, StageKey(0));
+    QCOMPARE(kf.alignedB, k.model[1]);
+    QCOMPARE(kf.sphere[0], k.sphere[0]);
+    QVERIFY(kf.sphere[1] != k.sphere[1]);
+    QVERIFY(kf.merge != k.merge);
+  }
+
+  void recomputesOnlyWhatChanged() {
+    auto store = std::make_shared<PipelineStore>();
+    PipelineInputs in = handCactus(false);
+    Pipeline first = runThroughMerge(in, store);
+    const auto sa = first.sphereMap(0, nullProgress()), sb = first.sphereMap(1, nullProgress());
+    const auto inter = first.interSurfaceMap(nullProgress());
+    const auto merged = first.merge(nullProgress());
+    QVERIFY(inter->featureMapUsed);
+    QCOMPARE(inter->featureMap.pairsUsed, 2);
+
+    in.options.featureEpsilonDeg = 5;
+    Pipeline second = runThroughMerge(in, store);
+    QCOMPARE(second.sphereMap(0, nullProgress()).get(), sa.get());  // not recomputed
+    QCOMPARE(second.sphereMap(1, nullProgress()).get(), sb.get());
+    QVERIFY(second.interSurfaceMap(nullProgress()).get() != inter.get());
+    QVERIFY(second.merge(nullProgress()).get() != merged.get());
+    // Only the stages that ran report a time: the two maps came from the store.
+    for (const auto& [name, seconds] : second.timings())
+      if (name == "spheremap_a" || name == "spheremap_b") QCOMPARE(seconds, 0.0);
+
+    // The result reused from the store equals a fresh run's bit for bit.
+    const auto fresh = runThroughMerge(in, std::make_shared<PipelineStore>()).merge(nullProgress());
+    const MergedMesh& x = second.merge(nullProgress())->merged;
+    QVERIFY(x.F == fresh->merged.F);
+    QVERIFY(x.VA == fresh->merged.VA);
+    QVERIFY(x.VB == fresh->merged.VB);
+
+    in.options.featureEpsilonDeg = 15;  // back: the first results are still stored
+    Pipeline third = runThroughMerge(in, store);
+    QCOMPARE(third.merge(nullProgress()).get(), merged.get());
+
+    // Without any pair, B's own map is merged.
+    in.givenPairs.pairs.clear();
+    Pipeline plain = runThroughMerge(in, store);
+    QVERIFY(!plain.interSurfaceMap(nullProgress())->featureMapUsed);
+    QVERIFY(plain.interSurfaceMap(nullProgress())->sphereB == sb->sphere);
+  }
+
+  void failureStopsAtItsStage() {
+    PipelineInputs in = handCactus(false);
+    in.models[1] = pipelineModel(std::make_shared<const Mesh>(loadSample("elk.off")));
+    auto store = std::make_shared<PipelineStore>();
+    Pipeline p(in, store);
+    const PipelineOutcome o = p.run(StageId::Merge, nullProgress());
+    QCOMPARE(o.status, Status::BadInput);
+    QCOMPARE(o.stage, StageId::Validate);
+    QVERIFY2(QString::fromStdString(o.message).contains("genus"), o.message.c_str());
+    QVERIFY(!store->has(StageId::SphereMap, p.keys().sphere[0]));
+  }
+
+  void cancelStoresNothing() {
+    const PipelineInputs in = handCactus(true);
+    auto store = std::make_shared<PipelineStore>();
+    FlagProgress cancelled;
+    cancelled.cancel();
+    Pipeline p(in, store);
+    const PipelineOutcome o = p.run(StageId::Merge, cancelled);
+    QCOMPARE(o.status, Status::Cancelled);
+    for (int i = 0; i < 2; ++i) QVERIFY(!store->has(StageId::Analysis, p.keys().analysis[i]));
+    QVERIFY(!store->has(StageId::Correspondence, p.keys().correspondence));
+    QVERIFY(!store->has(StageId::SphereMap, p.keys().sphere[0]));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestPipeline)
+#include "test_pipeline.moc"
