@@ -65,7 +65,9 @@ private slots:
     const QString b = QString::fromStdString(spheremorph::test::samplePath("cactus.off"));
     const QString json = QString::fromStdString(dir + "/report.json");
     QString err;
-    QCOMPARE(runCli({"morph", a, b, "--frames", "3", "--out", QString::fromStdString(dir + "/frames"), "--json", json}, &err), 0);
+    // The plain overlay (features off): B ends as loaded, not aligned to A.
+    QCOMPARE(runCli({"morph", a, b, "--frames", "3", "--out", QString::fromStdString(dir + "/frames"), "--features", "none",
+                     "--json", json}, &err), 0);
     QFile f(json);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const Json r = Json::parse(f.readAll().toStdString());
@@ -110,6 +112,24 @@ private slots:
     QCOMPARE(runCli({"morph", a, a + ".missing", "--frames", "2", "--out", out}), 2);
   }
 
+  // Contradictory or repeated flags are usage errors (exit 1) that say what is wrong.
+  void contradictoryFlags() {
+    const QString a = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
+    const QString out = QString::fromStdString(spheremorph::test::makeTempDir("morph-cli-flags"));
+    QString err;
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--features", "none", "--epsilon-deg", "5"}, &err), 1);
+    QVERIFY2(err.contains("--epsilon-deg tunes the feature map, which --features none without --landmarks does not run"),
+             qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--features", "none", "--feature-solver", "ipopt"}, &err), 1);
+    QVERIFY2(err.contains("--feature-solver tunes the feature map"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--features", "auto", "--features", "none"}, &err), 1);
+    QVERIFY2(err.contains("--features given more than once"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--landmarks", "x", "y", "--landmarks", "x", "y"}, &err), 1);
+    QVERIFY2(err.contains("--landmarks given twice"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--landmarks", "x"}, &err), 1);
+    QVERIFY2(err.contains("--landmarks needs two files"), qPrintable(err));
+  }
+
   // Ctrl-C cancels the running stage instead of killing the process: exit code 4 within 0.5 s, a
   // report that says so, and only whole files in the output folder.
   void ctrlCCancels() {
@@ -123,7 +143,7 @@ private slots:
     const QString early = QString::fromStdString(dir + "/early");
     QElapsedTimer started;
     started.start();
-    QCOMPARE(interruptCli({"morph", man, bunny, "--frames", "2", "--out", early, "--json", json},
+    QCOMPARE(interruptCli({"morph", man, bunny, "--frames", "2", "--out", early, "--features", "none", "--json", json},
                           [&] { return started.elapsed() > 1500; }, latency),
              4);
     qInfo("SIGINT during the sphere maps: exit code 4 after %.3f s", latency);
@@ -137,8 +157,8 @@ private slots:
     const QString cactus = QString::fromStdString(spheremorph::test::samplePath("cactus.off"));
     const std::string frames = dir + "/frames";
     const std::string first = frames + "/frame_0000.obj";
-    QCOMPARE(interruptCli({"morph", hand, cactus, "--frames", "2000", "--out", QString::fromStdString(frames), "--json",
-                           json},
+    QCOMPARE(interruptCli({"morph", hand, cactus, "--frames", "2000", "--out", QString::fromStdString(frames), "--features",
+                           "none", "--json", json},
                           [&] { return fs::exists(first); }, latency),
              4);
     qInfo("SIGINT while writing frames: exit code 4 after %.3f s", latency);

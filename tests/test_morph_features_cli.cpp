@@ -72,6 +72,50 @@ private slots:
     QVERIFY(fm["pairs_used"].toInt() > 0);
     QCOMPARE(fm["flipped"].toInt(), 0);
   }
+  void featuresAreOnByDefault() {
+    // No --features: the feature-based pipeline runs (issue 16), so B, moved by a known similarity,
+    // is aligned back onto A, and the report says "auto".
+    const std::string dir = test::makeTempDir("morph-default");
+    const core::Mesh cow = test::loadSample("cow.off");
+    Eigen::Affine3d known = Eigen::Translation3d(-1, 4, 2) * Eigen::AngleAxisd(1.1, Eigen::Vector3d(0, 1, 1).normalized()) *
+                            Eigen::Scaling(0.6);
+    core::saveMesh(core::transformedMesh(cow, known.matrix()), dir + "/cow_moved.off");
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("cow.off")),
+                                         QString::fromStdString(dir + "/cow_moved.off"), "--frames", "2", "--out",
+                                         QString::fromStdString(dir + "/frames"), "--json", json},
+                                        0);
+    QCOMPARE(report["features"].toString(), QString("auto"));
+    QVERIFY(report.contains("features_report"));
+    QVERIFY(report["feature_map"].toObject()["pairs_used"].toInt() > 0);
+    const Eigen::Matrix4d product = matrixOf(report["b_transform"].toArray()) * known.matrix();
+    QVERIFY2((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff() < 1e-3,
+             qPrintable(QString::number((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff())));
+  }
+  void givenLandmarksWithoutFeatures() {
+    // Issue 13 item 5: --features none --landmarks A B runs the feature map for the given pairs
+    // only: no automatic analysis or alignment, B as loaded, both pairs used.
+    const std::string dir = test::makeTempDir("morph-landmarks-none");
+    for (const char* name : {"a.txt", "b.txt"}) {
+      QFile f(QString::fromStdString(dir + "/" + name));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(name[0] == 'a' ? "10\n500\n" : "40\n600\n");
+    }
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("hand.off")),
+                                         QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
+                                         QString::fromStdString(dir + "/frames"), "--features", "none", "--landmarks",
+                                         QString::fromStdString(dir + "/a.txt"), QString::fromStdString(dir + "/b.txt"),
+                                         "--epsilon-deg", "15", "--json", json},
+                                        0);
+    QCOMPARE(report["features"].toString(), QString("none"));
+    QVERIFY(!report.contains("features_report"));
+    QVERIFY(matrixOf(report["b_transform"].toArray()) == Eigen::Matrix4d::Identity());
+    const QJsonObject fm = report["feature_map"].toObject();
+    QCOMPARE(fm["pairs_used"].toInt(), 2);
+    QCOMPARE(fm["flipped"].toInt(), 0);
+    QVERIFY2(fm["max_angle_after_deg"].toDouble() <= 0.5, qPrintable(fm["message"].toString()));
+  }
   void manualPairsFromCsv() {
     // Manual pairs only (hand -> cactus, 36 degrees apart after the free rotation): with room to
     // bend (epsilon 15) each pair ends within 0.5 degrees; with epsilon 5 (measured: both solvers

@@ -1,280 +1,110 @@
-// `spheremorph-cli morph`: morph model A into model B (thesis §2.3): map both onto the sphere,
-// merge the two topologies, and export the frames.
-#include "app/cli/args.h"
+// `spheremorph-cli morph`: a thin driver of core/pipeline (thesis §2.3 and chapter 3): load both
+// models, read the given pairs, run the pipeline through the merge, export, and report.
 #include "app/cli/commands.h"
+#include "app/cli/morph_args.h"
 #include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
-#include "core/common/parallel_for.h"
-#include "core/common/parallel_progress.h"
-#include "core/common/progress.h"
-#include "core/common/status.h"
-#include "core/export/morph_export.h"
-#include "core/features/feature_correspondence.h"
 #include "core/features/feature_pairs.h"
-#include "core/io/load_mesh.h"
 #include "core/io/save_mesh.h"
-#include "core/merge/merge_maps.h"
-#include "core/mesh/validate.h"
-#include "core/sphere/sphere_map.h"
+#include "core/pipeline/pipeline.h"
+#include "core/pipeline/pipeline_report.h"
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <optional>
 
 namespace spheremorph::cli {
 
 namespace {
 
-const char* kHelp =
-    "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
-    "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
-    "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
-    "                             [--json FILE]\n"
-    "\n"
-    "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
-    "mesh that is both A and B, and writes the morph to DIR.\n"
-    "  --frames    number of frames N >= 2; frame 0 is A, frame N-1 is B\n"
-    "  --out       output folder (created if missing)\n"
-    "  --format    obj (default) or ply: DIR/frame_0000.obj ... one file per frame with the same\n"
-    "              connectivity; gltf: one file DIR/morph.gltf with B as a morph target\n"
-    "  --features  none (default): plain overlay of the two sphere maps\n"
-    "              auto: feature regions, automatic alignment of B to A and feature-point pairs,\n"
-    "              then B's map is optimised towards A's (thesis chapter 3)\n"
-    "              PAIRS.csv: like auto, but only the pairs in the file (a_vertex,b_vertex[,name])\n"
-    "  --landmarks landmark files of A and of B (MeshLab .pp picked points, paired by name, or\n"
-    "              vertex-index lists, paired by order); added to the pairs (implies features)\n"
-    "  --epsilon-deg  freedom of every edge's arc in the feature optimisation (default 0.5)\n"
-    "  --feature-solver  optimiser of the feature map: barrier (default, the tailored log-barrier\n"
-    "              Newton method) or ipopt (the reference; much slower on large models)\n"
-    "  --cache     reuse / store sphere maps in DIR\n"
-    "  --json      write the report (merged_vertices, merged_faces, intersections, timings,\n"
-    "              spheremap_a, spheremap_b, b_transform, a_vertex_to_merged, b_vertex_to_merged)\n"
-    "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
-
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-core::Json intArray(const std::vector<int>& v) {
-  core::Json a = core::Json::array();
-  for (int x : v) a.push(x);
-  return a;
+// The pipeline's inputs: both models and the pairs given by file. Throws core::Error (I/O).
+core::PipelineInputs readInputs(const MorphRequest& request) {
+  core::PipelineInputs in;
+  in.options = request.options;
+  in.models[0] = core::loadPipelineModel(request.pathA);
+  in.models[1] = core::loadPipelineModel(request.pathB);
+  const core::Mesh &a = *in.models[0].mesh, &b = *in.models[1].mesh;
+  if (!request.pairsFile.empty()) in.givenPairs = core::readPairsCsv(request.pairsFile, a.vertexCount(), b.vertexCount());
+  if (!request.landmarks.empty()) {
+    const core::FeaturePairs given = core::importLandmarks(request.landmarks[0], a, request.landmarks[1], b);
+    in.givenPairs.pairs.insert(in.givenPairs.pairs.end(), given.pairs.begin(), given.pairs.end());
+  }
+  return in;
+}
+
+// Tells the user which given pairs the feature map could not bring together.
+void warnUnreachable(core::Pipeline& pipeline) {
+  const auto inter = pipeline.store()->find<core::InterSurfaceMapResult>(core::StageId::InterSurfaceMap,
+                                                                          pipeline.keys().interSurface);
+  if (!inter || !inter->featureMapUsed || inter->featureMap.unreachable.empty()) return;
+  std::fprintf(stderr, "%s: %zu manual pair(s) stay farther than %g degrees apart on the sphere; a larger "
+               "--epsilon-deg lets the map bend more\n", pipeline.inputs().models[1].mesh->name.c_str(),
+               inter->featureMap.unreachable.size(), core::featureOptions(pipeline.inputs().options).map.reachDeg);
 }
 
 } // namespace
 
-int runMorph(const std::vector<std::string>& argvIn) {
-  // "--landmarks A_FILE B_FILE" takes two values; take it out before the generic parser.
-  std::vector<std::string> argv;
-  std::vector<std::string> landmarks;
-  for (std::size_t i = 0; i < argvIn.size(); ++i) {
-    if (argvIn[i] != "--landmarks") {
-      argv.push_back(argvIn[i]);
-      continue;
-    }
-    if (i + 2 >= argvIn.size()) {
-      return usageError("morph", "--landmarks needs two files (A's and B's)", kHelp);
-    }
-    landmarks = {argvIn[i + 1], argvIn[i + 2]};
-    i += 2;
-  }
+int runMorph(const std::vector<std::string>& argv) {
   int exitCode = kOk;
-  const std::optional<Args> parsed = parseCommand("morph", kHelp, argv, std::set<std::string>{},
-                   std::set<std::string>{"--frames", "--out", "--format", "--features", "--json", "--cache",
-                                         "--epsilon-deg", "--feature-solver"}, exitCode);
-  if (!parsed) return exitCode;
-  const Args& args = *parsed;
-  auto usage = [&](const std::string& why) { return usageError("morph", why, kHelp); };
-  if (args.positional().size() != 2) return usage("expected two models A and B");
-  if (!args.value("--out")) return usage("--out DIR is required");
-  if (!args.value("--frames")) return usage("--frames N is required");
-  int frames = 0;
-  try {
-    const double n = args.number("--frames", 0);
-    if (n != static_cast<int>(n) || n < 2) return usage("--frames must be a whole number >= 2");
-    frames = static_cast<int>(n);
-  } catch (const UsageError& e) {
-    return usage(e.what());
-  }
-  const std::string format = args.value("--format").value_or("obj");
-  if (format != "obj" && format != "ply" && format != "gltf") return usage("unknown --format '" + format + "' (obj, ply or gltf)");
-  const std::string features = args.value("--features").value_or(landmarks.empty() ? "none" : "pairs");
-  const bool useFeatures = features != "none" || !landmarks.empty();
-  double epsilonDeg = 0.5;
-  try {
-    epsilonDeg = args.number("--epsilon-deg", 0.5);
-  } catch (const UsageError& e) {
-    return usage(e.what());
-  }
-  if (!(epsilonDeg > 0 && epsilonDeg <= 90)) return usage("--epsilon-deg must be in (0, 90]");
-  core::FeatureMapSolver featureSolver = core::FeatureMapSolver::Barrier;
-  if (auto v = args.value("--feature-solver"); v && !core::parseFeatureMapSolver(*v, featureSolver))
-    return usage("unknown --feature-solver '" + *v + "' (barrier or ipopt)");
-  const std::string outDir = *args.value("--out");
-  const std::string pathA = args.positional()[0], pathB = args.positional()[1];
-
+  const std::optional<MorphRequest> request = parseMorphRequest(argv, exitCode);
+  if (!request) return exitCode;
   core::Json report = core::Json::object();
-  report.set("a", pathA).set("b", pathB).set("frames", frames).set("format", format).set("features", features);
+  report.set("a", request->pathA).set("b", request->pathB).set("frames", request->output.frames);
+  report.set("format", request->output.format).set("features", request->features);
   core::Json timings = core::Json::object();
-  auto finish = [&](int code, const std::string& message) {
-    report.set("status", core::statusName(static_cast<core::Status>(code))).set("message", message);
-    report.set("timings", timings);
-    if (code != kOk) std::fprintf(stderr, "%s\n", message.c_str());
-    if (auto j = args.value("--json")) {
-      try {
-        core::writeFileAtomically(*j, report.dump());
-      } catch (const core::Error& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return code == kOk ? static_cast<int>(kFailed) : code;
-      }
+  auto finish = [&](core::Status status, const std::string& message) {
+    report.set("status", core::statusName(status)).set("message", message).set("timings", timings);
+    if (status != core::Status::Ok) std::fprintf(stderr, "%s\n", message.c_str());
+    try {
+      if (request->json) core::writeFileAtomically(*request->json, report.dump());
+    } catch (const core::Error& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return status == core::Status::Ok ? static_cast<int>(kFailed) : static_cast<int>(status);
     }
-    return code;
+    return static_cast<int>(status);
   };
 
   // From here on Ctrl-C cancels: a signal during the (uninterruptible) loading stops the first stage.
   TerminalProgress progress;
-
-  // Load and validate both models.
   auto t = Clock::now();
-  core::Mesh a, b;
+  core::PipelineInputs inputs;
   try {
-    a = core::loadMesh(pathA).mesh;
-    b = core::loadMesh(pathB).mesh;
+    inputs = readInputs(*request);
   } catch (const core::Error& e) {
-    return finish(static_cast<int>(e.status()), e.what());
+    return finish(e.status(), e.what());
   }
   timings.set("load", since(t));
-  for (const core::Mesh* m : {&a, &b}) {
-    const std::string problem = core::morphabilityProblem(core::validateMesh(*m));
-    if (!problem.empty())
-      return finish(kBadInput, m->name + ": " + problem + " (try 'spheremorph-cli info --repair')");
+
+  core::Pipeline pipeline(std::move(inputs), std::make_shared<core::PipelineStore>(request->cacheDir));
+  core::SubProgress computeProgress(progress, 0.0, 0.9);
+  const core::PipelineOutcome outcome = pipeline.run(core::StageId::Merge, computeProgress);
+  for (const auto& [name, seconds] : pipeline.timings()) timings.set(name, seconds);
+  core::addPipelineReport(report, pipeline);
+  warnUnreachable(pipeline);
+  if (outcome.status != core::Status::Ok) {
+    const bool hint = outcome.stage == core::StageId::Validate && outcome.status == core::Status::BadInput;
+    return finish(outcome.status, outcome.message + (hint ? " (try 'spheremorph-cli info --repair')" : ""));
   }
 
-  const double sphereStart = useFeatures ? 0.2 : 0.0, sphereEnd = useFeatures ? 0.6 : 0.8;
-
-  // Features (thesis chapter 3, Algorithm 4): align B to A and pair feature points.
-  core::FeatureCorrespondenceOptions featureOptions;
-  featureOptions.epsilonDeg = epsilonDeg;
-  featureOptions.map.solver = featureSolver;
-  core::FeatureCorrespondenceResult correspondence;
-  if (useFeatures) {
-    try {
-      if (features != "auto" && features != "pairs")
-        featureOptions.manualPairs = core::readPairsCsv(features, a.vertexCount(), b.vertexCount());
-      if (!landmarks.empty()) {
-        const core::FeaturePairs fromLandmarks = core::importLandmarks(landmarks[0], a, landmarks[1], b);
-        featureOptions.manualPairs.pairs.insert(featureOptions.manualPairs.pairs.end(), fromLandmarks.pairs.begin(),
-                                                fromLandmarks.pairs.end());
-      }
-    } catch (const core::Error& e) {
-      return finish(static_cast<int>(e.status()), e.what());
-    }
-    featureOptions.autoPairs = features == "auto";
-    t = Clock::now();
-    core::SubProgress featureProgress(progress, 0.0, sphereStart);
-    correspondence = core::computeFeatureCorrespondence(a, b, featureOptions, featureProgress);
-    timings.set("features", since(t));
-    if (correspondence.status != core::Status::Ok)
-      return finish(static_cast<int>(correspondence.status), "features: " + correspondence.message);
-    report.set("features_report", correspondence.report);
-    b = core::transformedMesh(b, correspondence.bTransform);
-  }
-
-  // Sphere maps (thesis §2.2).
-  core::SphereMapOptions sphereOptions;
-  if (auto c = args.value("--cache")) sphereOptions.cacheDir = *c;
-  core::SphereMapResult maps[2];
-  double mapSeconds[2] = {0, 0};
-  {
-    // The two maps are independent: they are computed at once, on two threads.
-    core::SubProgress sub(progress, sphereStart, sphereEnd);
-    core::ParallelProgress both(sub, 2);
-    // An exception in either map reaches the command's handler after both have stopped.
-    core::parallelFor(2, 2, [&](int i, int) {
-      const auto start = Clock::now();
-      maps[i] = core::computeSphereMap(i ? b : a, sphereOptions, both.child(i));
-      mapSeconds[i] = since(start);
-    });
-  }
-  const char* keys[2] = {"spheremap_a", "spheremap_b"};
-  for (int i = 0; i < 2; ++i) {
-    timings.set(keys[i], mapSeconds[i]);
-    report.set(keys[i], core::sphereMapReportJson(maps[i], i ? b : a));
-  }
-  for (int i = 0; i < 2; ++i)
-    if (maps[i].status != core::Status::Ok)
-      return finish(static_cast<int>(maps[i].status), (i ? b : a).name + ": " + maps[i].message);
-
-  // Feature-constrained map of B (thesis §3.2.4).
-  if (useFeatures) {
-    t = Clock::now();
-    core::SubProgress mapProgress(progress, sphereEnd, 0.8);
-    const core::FeatureMapResult fm = core::computeFeatureCorrespondenceMap(b.F, maps[0].sphere, maps[1].sphere,
-                                                                           correspondence.pairs, featureOptions, mapProgress);
-    timings.set("feature_map", since(t));
-    report.set("feature_map", core::featureMapReportJson(fm, correspondence.pairs, epsilonDeg));
-    if (fm.status != core::Status::Ok) return finish(static_cast<int>(fm.status), "feature optimisation: " + fm.message);
-    maps[1].sphere = fm.sphere;
-    if (!fm.unreachable.empty())
-      std::fprintf(stderr, "%s: %zu manual pair(s) stay farther than 0.5 degrees apart on the sphere; a larger "
-                   "--epsilon-deg lets the map bend more\n", b.name.c_str(), fm.unreachable.size());
-  }
-
-  // Merged topology (thesis §2.3).
+  // MorphPath: the lead's morph-path stage goes here, between the merge and the export.
+  const core::MergedMesh& merged = pipeline.merge(progress)->merged;
   t = Clock::now();
-  core::SubProgress mergeProgress(progress, 0.8, 0.9);
-  const core::MergeResult merged = core::mergeSphereMaps(a, maps[0].sphere, b, maps[1].sphere, {}, mergeProgress);
-  timings.set("merge", since(t));
-  if (merged.status != core::Status::Ok) return finish(static_cast<int>(merged.status), merged.message);
-  const core::MergedMesh& m = merged.merged;
-  const core::MergeStats& s = merged.stats;
-  report.set("merged_vertices", m.vertexCount())
-      .set("merged_faces", m.faceCount())
-      .set("intersections", m.intersections)
-      .set("shared_vertices", s.sharedVertices)
-      .set("a_vertices_on_b_edges", s.aVerticesOnBEdges)
-      .set("b_vertices_on_a_edges", s.bVerticesOnAEdges)
-      .set("shared_edge_pieces", s.sharedEdgePieces)
-      .set("sphere_degenerate_faces", s.sphereDegenerateFaces);
-  core::Json transform = core::Json::array();
-  for (int r = 0; r < 4; ++r) {
-    core::Json rowJ = core::Json::array();
-    for (int c = 0; c < 4; ++c) rowJ.push(correspondence.bTransform(r, c));
-    transform.push(rowJ);
-  }
-  report.set("b_transform", transform);
-
-  // Export.
-  t = Clock::now();
-  core::Json files = core::Json::array();
-  try {
-    if (format == "gltf") {
-      std::filesystem::create_directories(outDir);
-      const std::string path = (std::filesystem::path(outDir) / "morph.gltf").string();
-      core::writeGltfMorph(m, path, progress);
-      files.push(path);
-    } else {
-      core::SubProgress exportProgress(progress, 0.9, 1.0);
-      const core::FrameExportResult written = core::writeMeshFrames(
-          m, frames, outDir, format == "ply" ? core::FrameFormat::Ply : core::FrameFormat::Obj, exportProgress);
-      for (const auto& f : written.files) files.push(f);
-      if (written.status == core::Status::Cancelled) return finish(kCancelled, "cancelled while writing frames");
-    }
-  } catch (const std::filesystem::filesystem_error& e) {
-    return finish(kFailed, std::string("cannot create ") + outDir + ": " + e.what());
-  } catch (const core::Error& e) {
-    return finish(static_cast<int>(e.status()), e.what());
-  }
+  core::SubProgress exportProgress(progress, 0.9, 1.0);
+  const core::ExportResult written = core::exportMorph(merged, request->output, exportProgress);
+  if (written.status != core::Status::Ok) return finish(written.status, written.message);
   timings.set("export", since(t));
+  core::Json files = core::Json::array();
+  for (const auto& f : written.files) files.push(f);
   report.set("files", files);
-  report.set("a_vertex_to_merged", intArray(m.aVertexToMerged));
-  report.set("b_vertex_to_merged", intArray(m.bVertexToMerged));
   progress.clear();
   std::printf("%s + %s: %d merged vertices, %d merged faces, %d intersections; wrote %zu file(s) to %s\n",
-              a.name.c_str(), b.name.c_str(), m.vertexCount(), m.faceCount(), m.intersections,
-              files.asArray().size(), outDir.c_str());
-  return finish(kOk, "ok");
+              pipeline.inputs().models[0].mesh->name.c_str(),
+              pipeline.inputs().models[1].mesh->name.c_str(), merged.vertexCount(), merged.faceCount(),
+              merged.intersections, written.files.size(), request->output.dir.c_str());
+  return finish(core::Status::Ok, "ok");
 }
 
 } // namespace spheremorph::cli

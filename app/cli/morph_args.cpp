@@ -1,0 +1,114 @@
+#include "app/cli/morph_args.h"
+
+#include "app/cli/args.h"
+
+#include <cstdio>
+
+namespace spheremorph::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
+    "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
+    "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
+    "                             [--json FILE]\n"
+    "\n"
+    "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
+    "mesh that is both A and B, and writes the morph to DIR.\n"
+    "  --frames    number of frames N >= 2; frame 0 is A, frame N-1 is B\n"
+    "  --out       output folder (created if missing)\n"
+    "  --format    obj (default) or ply: DIR/frame_0000.obj ... one file per frame with the same\n"
+    "              connectivity; gltf: one file DIR/morph.gltf with B as a morph target\n"
+    "  --features  auto (default): feature regions, automatic alignment of B to A and feature-point\n"
+    "              pairs, then B's map is optimised towards A's (thesis chapter 3)\n"
+    "              none: no automatic features; a plain overlay of the two sphere maps, or, with\n"
+    "              --landmarks, B's map optimised towards A's for the given pairs only\n"
+    "              PAIRS.csv: like auto, but only the pairs in the file (a_vertex,b_vertex[,name])\n"
+    "  --landmarks landmark files of A and of B (MeshLab .pp picked points, paired by name, or\n"
+    "              vertex-index lists, paired by order); added to the pairs\n"
+    "  --epsilon-deg  freedom of every edge's arc in the feature optimisation (default 0.5)\n"
+    "  --feature-solver  optimiser of the feature map: barrier (default, the tailored log-barrier\n"
+    "              Newton method) or ipopt (the reference; much slower on large models)\n"
+    "  --cache     reuse / store sphere maps in DIR\n"
+    "  --json      write the report (features, merged_vertices, merged_faces, intersections,\n"
+    "              timings, spheremap_a, spheremap_b, features_report, feature_map, b_transform,\n"
+    "              a_vertex_to_merged, b_vertex_to_merged)\n"
+    "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
+
+// Takes "--landmarks A_FILE B_FILE" (two values) out of `argv`; the generic parser takes the rest.
+std::string takeLandmarks(std::vector<std::string>& argv, std::vector<std::string>& landmarks) {
+  std::vector<std::string> rest;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    if (argv[i] != "--landmarks") {
+      rest.push_back(argv[i]);
+      continue;
+    }
+    if (i + 2 >= argv.size()) return "--landmarks needs two files (A's and B's)";
+    if (!landmarks.empty()) return "--landmarks given twice; give one file for A and one for B";
+    landmarks = {argv[i + 1], argv[i + 2]};
+    i += 2;
+  }
+  argv = std::move(rest);
+  return "";
+}
+
+// Fills `r` from the parsed flags; returns a usage error's reason, or "".
+std::string readFlags(const Args& args, MorphRequest& r) {
+  if (args.positional().size() != 2) return "expected two models A and B";
+  if (!args.value("--out")) return "--out DIR is required";
+  if (!args.value("--frames")) return "--frames N is required";
+  const double n = args.number("--frames", 0);
+  if (n != static_cast<int>(n) || n < 2) return "--frames must be a whole number >= 2";
+  r.pathA = args.positional()[0];
+  r.pathB = args.positional()[1];
+  r.output = {*args.value("--out"), static_cast<int>(n), args.value("--format").value_or("obj")};
+  const std::string& format = r.output.format;
+  if (format != "obj" && format != "ply" && format != "gltf") return "unknown --format '" + format + "' (obj, ply or gltf)";
+  if (args.all("--features").size() > 1) return "--features given more than once";
+  r.features = args.value("--features").value_or("auto");
+  r.options.features = r.features != "none";
+  r.options.autoPairs = r.features == "auto";
+  if (r.features != "auto" && r.features != "none") r.pairsFile = r.features;
+  r.options.featureEpsilonDeg = args.number("--epsilon-deg", r.options.featureEpsilonDeg);
+  if (!(r.options.featureEpsilonDeg > 0 && r.options.featureEpsilonDeg <= 90)) return "--epsilon-deg must be in (0, 90]";
+  if (auto v = args.value("--feature-solver"); v && !core::parseFeatureMapSolver(*v, r.options.featureSolver))
+    return "unknown --feature-solver '" + *v + "' (barrier or ipopt)";
+  // Without automatic features or given pairs there is no feature map for these flags to tune.
+  for (const char* flag : {"--epsilon-deg", "--feature-solver"})
+    if (r.features == "none" && r.landmarks.empty() && args.value(flag))
+      return std::string(flag) + " tunes the feature map, which --features none without --landmarks does not run; "
+                                 "drop it or give pairs";
+  r.json = args.value("--json");
+  r.cacheDir = args.value("--cache").value_or("");
+  return "";
+}
+
+} // namespace
+
+std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& argvIn, int& exitCode) {
+  std::vector<std::string> argv = argvIn;
+  MorphRequest r;
+  std::string why = takeLandmarks(argv, r.landmarks);
+  if (!why.empty()) {
+    exitCode = usageError("morph", why, kHelp);
+    return std::nullopt;
+  }
+  const std::optional<Args> args =
+      parseCommand("morph", kHelp, argv, {},
+                   {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver"},
+                   exitCode);
+  if (!args) return std::nullopt;
+  try {
+    why = readFlags(*args, r);
+  } catch (const UsageError& e) {
+    why = e.what();
+  }
+  if (!why.empty()) {
+    exitCode = usageError("morph", why, kHelp);
+    return std::nullopt;
+  }
+  return r;
+}
+
+} // namespace spheremorph::cli
