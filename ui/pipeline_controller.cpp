@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QPromise>
 #include <QtConcurrent>
+#include <algorithm>
 #include <atomic>
 
 #ifdef __linux__
@@ -128,7 +129,7 @@ void PipelineController::onFinished() {
   QFutureWatcher<Outcome>* watcher = running_;
   const QString stage = runningStage_;
   const int slot = runningSlot_;
-  const std::vector<Stage> pipelineStages = std::move(runningPipelineStages_);
+  const std::vector<KeyedStage> pipelineStages = std::move(runningPipelineStages_);
   running_ = nullptr;
   runningSlot_ = -1;
   runningPipelineStages_.clear();
@@ -142,7 +143,8 @@ void PipelineController::onFinished() {
   if (cancelled) {
     emit stageCancelled(stage);
   } else if (!out.error.isEmpty()) {
-    for (Stage s : out.failed.empty() ? pipelineStages : out.failed) failed_.insert(s);
+    for (const KeyedStage& s : pipelineStages)
+      if (out.failed.empty() || std::find(out.failed.begin(), out.failed.end(), s.first) != out.failed.end()) failed_.insert(s);
     if (out.commit) out.commit();  // what succeeded beside the failure
     lastError_ = stage + QStringLiteral(": ") + out.error;
     emit stageFailed(stage, out.error);
@@ -170,9 +172,11 @@ void PipelineController::cancel() {
 
 void PipelineController::setModel(int slot, std::shared_ptr<const ModelState> state) {
   models_[slot] = std::move(state);
-  ++generation_[slot];
+  pipelineModels_[slot] = core::pipelineModel(std::shared_ptr<const core::Mesh>(models_[slot], &models_[slot]->mesh));
   // Results computed from the old model no longer describe anything on screen: drop them.
   spheres_[slot].reset();
+  for (Stage s : {slot == 0 ? Stage::SphereA : Stage::SphereB, Stage::Correspondence, Stage::FeatureMap, Stage::Merge, Stage::Morph})
+    heldKey_.erase(s);
   correspondence_.reset();
   featureMap_.reset();
   morph_.reset();
@@ -180,7 +184,7 @@ void PipelineController::setModel(int slot, std::shared_ptr<const ModelState> st
   pairsEdited_ = false;
   paused_ = false;
   lastError_.clear();
-  invalidate({slot == 0 ? Stage::SphereA : Stage::SphereB, Stage::Correspondence, Stage::FeatureMap, Stage::Merge, Stage::Morph});
+  schedule();
   emit modelChanged(slot);
 }
 

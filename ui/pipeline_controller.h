@@ -1,8 +1,11 @@
 #pragma once
-// The one object that runs pipeline stages off the GUI thread (QtConcurrent + QPromise), holds
-// each stage's result as shared_ptr<const T>, and drops downstream results on upstream edits.
-// Widgets never call core algorithms; they ask the controller and listen to its signals.
+// The one object that runs pipeline stages off the GUI thread (QtConcurrent + QPromise): a driver
+// of core/pipeline. Stage results live in one core::PipelineStore under their keys; the results
+// shown are held with the key they were computed for, and a result is current only while that key
+// equals the key the present inputs give (core::stageKeys). Widgets never call core algorithms;
+// they ask the controller and listen to its signals.
 #include "core/common/progress.h"
+#include "core/pipeline/pipeline.h"
 #include "core/mesh/mesh.h"
 #include "core/mesh/repair.h"
 #include "core/mesh/validate.h"
@@ -13,6 +16,7 @@
 #include <QString>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -66,7 +70,7 @@ public:
   [[nodiscard]] std::shared_ptr<const core::FeaturePairs> pairs() const { return pairs_; }
   [[nodiscard]] std::shared_ptr<const core::FeatureMapResult> featureMap() const { return featureMap_; }
   [[nodiscard]] std::shared_ptr<const MorphState> morph() const { return morph_; }
-  [[nodiscard]] bool isCurrent(Stage stage) const { return current_.count(stage) > 0; }
+  [[nodiscard]] bool isCurrent(Stage stage) const;
   // The message of the most recent failure ("" when none since the last model change).
   [[nodiscard]] QString lastError() const { return lastError_; }
 
@@ -129,43 +133,61 @@ signals:
   void resultsChanged(Stage stage);
 
 private:
+  // A stage with the key it is computed for (what a failure is recorded under).
+  using KeyedStage = std::pair<Stage, core::StageKey>;
   struct Job {
     QString stage;
     Work work;
     int modelSlot = -1;
-    std::vector<Stage> pipelineStages;  // marked failed when the job fails
+    std::vector<KeyedStage> pipelineStages;  // marked failed for their keys when the job fails
   };
+  // The inputs the pipeline runs on now, after the degradations the GUI makes: features off until
+  // both models are in or when the correspondence failed (B's own frame), no pairs when the
+  // feature map failed (B's own map).
+  struct Plan {
+    core::PipelineInputs inputs;
+    core::StageKeys keys;
+    bool features = false;  // the correspondence is part of the plan
+  };
+  [[nodiscard]] Plan plan() const;
+  // The key `stage` has in `plan`.
+  [[nodiscard]] static core::StageKey keyOf(const Plan& plan, Stage stage);
+  // True when `stage` has no current result and did not fail for its present key.
+  [[nodiscard]] bool pending(const Plan& plan, Stage stage) const;
+  [[nodiscard]] bool failedFor(Stage stage, core::StageKey key) const;
   void startNext();
   void onFinished();
   void setModel(int slot, std::shared_ptr<const ModelState> state);
-  void enqueueStage(std::vector<Stage> stages, const QString& name, Work work);
-  void invalidate(std::initializer_list<Stage> stages);
+  void enqueueStage(std::vector<KeyedStage> stages, const QString& name, Work work);
   void schedule();
   bool ready(int slot) const;
-  // The transform B is mapped and morphed in: the alignment to A when features are on, else identity.
-  Eigen::Matrix4d alignmentOfB() const;
-  void runSphere(int slot);
+  // Stores `result` of `stage` computed for `key` as the one shown, if it matches the present inputs.
+  bool hold(Stage stage, core::StageKey key);
+  void runSphere(const Plan& plan, int slot);
   // Maps A and B at once on two threads (as the CLI does); progress is the mean of the two.
-  void runSpheres();
-  void runCorrespondence();
-  void runFeatureMap();
-  void runMerge();
+  void runSpheres(const Plan& plan);
+  void runCorrespondence(const Plan& plan);
+  void runFeatureMap(const Plan& plan);
+  void runMerge(const Plan& plan);
 
   std::deque<Job> queue_;
   QFutureWatcher<Outcome>* running_ = nullptr;
   QString runningStage_;
   int runningSlot_ = -1;
-  std::vector<Stage> runningPipelineStages_;
+  std::vector<KeyedStage> runningPipelineStages_;
   std::shared_ptr<const ModelState> models_[2];
-  int generation_[2] = {0, 0};  // bumps on every model change; stale downstream results are dropped
+  core::PipelineModel pipelineModels_[2];  // the models with their content keys
   int requests_[2] = {0, 0};    // load/repair requests per slot; only the latest one commits
+  // Every result computed this session (the sphere cache's role in memory): two generations of
+  // inputs per stage, so undoing an edit or switching an option back reuses the earlier results.
+  std::shared_ptr<core::PipelineStore> store_ = std::make_shared<core::PipelineStore>(std::string(), 6);
   std::shared_ptr<const SphereState> spheres_[2];
   std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence_;
   std::shared_ptr<const core::FeaturePairs> pairs_;
   std::shared_ptr<const core::FeatureMapResult> featureMap_;
   std::shared_ptr<const MorphState> morph_;
-  std::set<Stage> current_;   // stages whose result matches the present inputs
-  std::set<Stage> failed_;    // stages that failed for the present inputs (not retried)
+  std::map<Stage, core::StageKey> heldKey_;    // the key each shown result was computed for
+  std::set<KeyedStage> failed_;                // stages that failed for a key (not retried for it)
   bool pairsEdited_ = false;  // the user's pairs replace the automatic ones
   PipelineOptions options_;
   bool autoRun_ = true;

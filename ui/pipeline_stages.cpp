@@ -1,6 +1,7 @@
-// The pipeline stages after loading, run by PipelineController: sphere maps (A and B at once on
-// two threads when both are due), the feature correspondence, the feature-constrained map of B,
-// the merge and the morph's GPU data.
+// The pipeline stages after loading, run by PipelineController through core::Pipeline on its one
+// store: sphere maps (A and B at once on two threads when both are due), the feature
+// correspondence, the inter-surface (feature-constrained) map of B, the merge and the morph's GPU
+// data. Which stage runs next, and whether a result is current, follows from the stage keys.
 #include "core/common/parallel_for.h"
 #include "core/common/parallel_progress.h"
 #include "core/merge/sphere_predicates.h"
@@ -21,17 +22,15 @@ void check(core::Status status, const std::string& message, const std::string& n
   if (status != core::Status::Ok) throw core::Error(status, name.empty() ? message : name + ": " + message);
 }
 
-bool differs(const Eigen::Matrix4d& x, const Eigen::Matrix4d& y) { return (x.array() != y.array()).any(); }
-
-// Maps `model` (moved by `transform` first) onto the sphere and classifies every face's orientation.
-std::shared_ptr<SphereState> computeSphereState(const ModelState& model, const Eigen::Matrix4d& transform,
-                                                const core::SphereMapOptions& opts, core::Progress& progress) {
+// A sphere map (of `model` moved by `transform`) with the exact orientation of every face.
+std::shared_ptr<SphereState> sphereState(const core::SphereMapResult& map, const core::Mesh& model,
+                                         const Eigen::Matrix4d& transform) {
   auto state = std::make_shared<SphereState>();
   state->transform = transform;
-  state->map = core::computeSphereMap(core::transformedMesh(model.mesh, transform), opts, progress);
-  check(state->map.status, state->map.message, model.mesh.name);
+  state->map = map;
+  check(state->map.status, state->map.message, model.name);
   const auto& X = state->map.sphere;
-  const auto& F = model.mesh.F;
+  const auto& F = model.F;
   state->orientation.resize(static_cast<std::size_t>(F.rows()));
   for (int f = 0; f < F.rows(); ++f) {
     const Eigen::Vector3d a = X.row(F(f, 0)).transpose(), b = X.row(F(f, 1)).transpose(), c = X.row(F(f, 2)).transpose();
@@ -40,6 +39,12 @@ std::shared_ptr<SphereState> computeSphereState(const ModelState& model, const E
     if (o < 0) ++state->flipped;
   }
   return state;
+}
+
+// The transform B is mapped and morphed in: the alignment when the plan has one, else identity.
+Eigen::Matrix4d transformOfB(core::Pipeline& pipeline) {
+  if (!pipeline.featuresOn()) return Eigen::Matrix4d::Identity();
+  return pipeline.correspondence(core::nullProgress())->bTransform;
 }
 
 // True when `e` holds a cancellation (a core::Error with status Cancelled).
@@ -66,21 +71,68 @@ std::string messageOf(const std::exception_ptr& e) {
 
 } // namespace
 
-Eigen::Matrix4d PipelineController::alignmentOfB() const {
-  const bool aligned = options_.features && current_.count(Stage::Correspondence) && correspondence_ &&
-                       correspondence_->status == core::Status::Ok;
-  return aligned ? correspondence_->bTransform : Eigen::Matrix4d::Identity();
-}
-
-void PipelineController::invalidate(std::initializer_list<Stage> stages) {
-  for (Stage s : stages) {
-    current_.erase(s);
-    failed_.erase(s);
+PipelineController::Plan PipelineController::plan() const {
+  Plan p;
+  for (int i = 0; i < 2; ++i) p.inputs.models[i] = pipelineModels_[i];
+  p.inputs.options = options_;
+  p.features = options_.features && ready(0) && ready(1);
+  p.inputs.options.features = p.features;
+  if (p.features && pairsEdited_ && pairs_) p.inputs.editedPairs = *pairs_;
+  p.keys = core::stageKeys(p.inputs);
+  // A failed correspondence leaves B in its own frame, a failed feature map B's own map.
+  if (p.features && failedFor(Stage::Correspondence, p.keys.correspondence)) {
+    p.features = false;
+    p.inputs.options.features = false;
+    p.inputs.editedPairs.reset();
+    p.keys = core::stageKeys(p.inputs);
   }
-  schedule();
+  if (failedFor(Stage::FeatureMap, p.keys.interSurface)) {
+    p.inputs.editedPairs = core::FeaturePairs{};
+    p.keys = core::stageKeys(p.inputs);
+  }
+  return p;
 }
 
-void PipelineController::enqueueStage(std::vector<Stage> stages, const QString& name, Work work) {
+core::StageKey PipelineController::keyOf(const Plan& plan, Stage stage) {
+  switch (stage) {
+  case Stage::SphereA: return plan.keys.sphere[0];
+  case Stage::SphereB: return plan.keys.sphere[1];
+  case Stage::Correspondence: return plan.keys.correspondence;
+  case Stage::FeatureMap: return plan.keys.interSurface;
+  case Stage::Merge:
+  case Stage::Morph: return plan.keys.merge;
+  }
+  return 0;
+}
+
+bool PipelineController::failedFor(Stage stage, core::StageKey key) const { return failed_.count({stage, key}) > 0; }
+
+bool PipelineController::isCurrent(Stage stage) const {
+  auto held = heldKey_.find(stage);
+  if (held == heldKey_.end()) return false;
+  if (stage != Stage::Correspondence) return held->second == keyOf(plan(), stage);
+  // The correspondence as asked for (a failed one is current too: it is not retried).
+  core::PipelineInputs asked;
+  for (int i = 0; i < 2; ++i) asked.models[i] = pipelineModels_[i];
+  asked.options = options_;
+  asked.options.features = options_.features && ready(0) && ready(1);
+  return asked.options.features && held->second == core::stageKeys(asked).correspondence;
+}
+
+bool PipelineController::pending(const Plan& plan, Stage stage) const {
+  const core::StageKey key = keyOf(plan, stage);
+  auto held = heldKey_.find(stage);
+  return !(held != heldKey_.end() && held->second == key) && !failedFor(stage, key);
+}
+
+bool PipelineController::hold(Stage stage, core::StageKey key) {
+  const Plan p = plan();
+  if (keyOf(p, stage) != key) return false;  // the inputs changed while it ran: not shown as current
+  heldKey_[stage] = key;
+  return true;
+}
+
+void PipelineController::enqueueStage(std::vector<KeyedStage> stages, const QString& name, Work work) {
   queue_.push_back(Job{name, std::move(work), -1, std::move(stages)});
   startNext();
 }
@@ -100,96 +152,83 @@ void PipelineController::setPairs(const core::FeaturePairs& pairs) {
   pairsEdited_ = true;
   paused_ = false;
   emit resultsChanged(Stage::Correspondence);
-  invalidate({Stage::FeatureMap, Stage::Merge, Stage::Morph});
+  schedule();
 }
 
 void PipelineController::setOptions(const PipelineOptions& options) {
-  const PipelineOptions old = options_;
+  if (options_.autoPairs != options.autoPairs) pairsEdited_ = false;
   options_ = options;
   paused_ = false;
-  if (old.initialMap != options.initialMap || old.orientationEpsilon != options.orientationEpsilon)
-    invalidate({Stage::SphereA, Stage::SphereB, Stage::FeatureMap, Stage::Merge, Stage::Morph});
-  if (old.features != options.features || old.autoPairs != options.autoPairs) {
-    if (old.autoPairs != options.autoPairs) pairsEdited_ = false;
-    invalidate({Stage::Correspondence, Stage::FeatureMap, Stage::Merge, Stage::Morph});
-  }
-  if (old.featureEpsilonDeg != options.featureEpsilonDeg) invalidate({Stage::FeatureMap, Stage::Merge, Stage::Morph});
+  schedule();
 }
 
 bool PipelineController::ready(int slot) const { return models_[slot] && morphable(models_[slot]->report); }
 
 void PipelineController::schedule() {
   if (!autoRun_ || paused_ || running_ || !queue_.empty()) return;
-  auto pending = [this](Stage s) { return !current_.count(s) && !failed_.count(s); };
-  const bool both = ready(0) && ready(1);
+  const Plan p = plan();
   // With features on, B is mapped after the correspondence has aligned it to A (Algorithm 4). A's
   // map waits for it too, so that both maps run together once B's frame is known.
-  if (options_.features && both && pending(Stage::Correspondence)) return runCorrespondence();
-  if (ready(1) && current_.count(Stage::SphereB) && spheres_[1] && differs(spheres_[1]->transform, alignmentOfB())) {
-    for (Stage s : {Stage::SphereB, Stage::FeatureMap, Stage::Merge, Stage::Morph}) current_.erase(s);
-  }
+  if (p.features && pending(p, Stage::Correspondence)) return runCorrespondence(p);
+  const bool both = ready(0) && ready(1);
   // Both maps at once when both are due; else the one that is (B missing, mapped or failed).
-  if (both && pending(Stage::SphereA) && pending(Stage::SphereB)) return runSpheres();
-  if (ready(0) && pending(Stage::SphereA)) return runSphere(0);
-  if (ready(1) && pending(Stage::SphereB)) return runSphere(1);
-  if (!both) return;
-  const bool correspondenceOk = options_.features && current_.count(Stage::Correspondence) && correspondence_ &&
-                                correspondence_->status == core::Status::Ok;
-  if (!current_.count(Stage::SphereA) || !current_.count(Stage::SphereB)) return;
-  if (correspondenceOk && pairs_ && pairs_->enabledCount() > 0 && pending(Stage::FeatureMap)) return runFeatureMap();
-  // The merge waits for the feature map when one is due (it may also have failed: then B's own map).
-  const bool featureDue = correspondenceOk && pairs_ && pairs_->enabledCount() > 0;
-  if (featureDue && !current_.count(Stage::FeatureMap) && !failed_.count(Stage::FeatureMap)) return;
-  if (options_.features && !current_.count(Stage::Correspondence) && !failed_.count(Stage::Correspondence)) return;
-  if (pending(Stage::Merge)) return runMerge();
+  if (both && pending(p, Stage::SphereA) && pending(p, Stage::SphereB)) return runSpheres(p);
+  if (ready(0) && pending(p, Stage::SphereA)) return runSphere(p, 0);
+  if (ready(1) && pending(p, Stage::SphereB)) return runSphere(p, 1);
+  if (!both || !isCurrent(Stage::SphereA) || !isCurrent(Stage::SphereB)) return;
+  // The pairs the feature map honours: with features, the edited ones or the correspondence's.
+  const bool featureDue = p.features && p.inputs.editedPairs.value_or(pairs_ ? *pairs_ : core::FeaturePairs{}).enabledCount() > 0;
+  if (featureDue && pending(p, Stage::FeatureMap)) return runFeatureMap(p);
+  if (featureDue && !isCurrent(Stage::FeatureMap)) return;
+  if (pending(p, Stage::Merge)) return runMerge(p);
 }
 
-void PipelineController::runSphere(int slot) {
-  const auto model = models_[slot];
+void PipelineController::runSphere(const Plan& plan, int slot) {
   const Stage stage = slot == 0 ? Stage::SphereA : Stage::SphereB;
-  core::SphereMapOptions opts;
-  opts.init = options_.initialMap;
-  opts.epsilon = options_.orientationEpsilon;
-  const Eigen::Matrix4d transform = slot == 0 ? Eigen::Matrix4d::Identity() : alignmentOfB();
-  enqueueStage({stage}, slot == 0 ? tr("Sphere map of A") : tr("Sphere map of B"), [this, slot, model, stage, opts, transform](core::Progress& progress) -> Commit {
-    auto state = computeSphereState(*model, transform, opts, progress);
-    return [this, slot, model, stage, state] {
-      if (models_[slot] != model) return;
+  const core::StageKey key = keyOf(plan, stage);
+  auto inputs = plan.inputs;
+  if (!ready(1 - slot)) inputs.models[1 - slot] = {};
+  const auto store = store_;
+  enqueueStage({{stage, key}}, slot == 0 ? tr("Sphere map of A") : tr("Sphere map of B"), [this, slot, stage, key, inputs, store](core::Progress& progress) -> Commit {
+    core::Pipeline pipeline(inputs, store);
+    const auto map = pipeline.sphereMap(slot, progress);
+    if (progress.cancelled()) throwCancelled();
+    const core::Mesh& mesh = slot == 0 ? *inputs.models[0].mesh : *pipeline.alignedB(progress);
+    auto state = sphereState(*map, mesh, slot == 0 ? Eigen::Matrix4d::Identity() : transformOfB(pipeline));
+    return [this, slot, stage, key, state] {
+      if (!hold(stage, key)) return;
       spheres_[slot] = state;
-      current_.insert(stage);
       emit resultsChanged(stage);
     };
   });
 }
 
-void PipelineController::runSpheres() {
-  const std::shared_ptr<const ModelState> models[2] = {models_[0], models_[1]};
-  core::SphereMapOptions opts;
-  opts.init = options_.initialMap;
-  opts.epsilon = options_.orientationEpsilon;
-  const Eigen::Matrix4d transformB = alignmentOfB();
-  enqueueStage({Stage::SphereA, Stage::SphereB}, tr("Sphere maps of A and B"), [this, models, opts, transformB](core::Progress& progress) -> Commit {
+void PipelineController::runSpheres(const Plan& plan) {
+  const core::PipelineInputs inputs = plan.inputs;
+  const core::StageKey keys[2] = {plan.keys.sphere[0], plan.keys.sphere[1]};
+  const auto store = store_;
+  enqueueStage({{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, tr("Sphere maps of A and B"), [this, inputs, keys, store](core::Progress& progress) -> Commit {
+    core::Pipeline pipeline(inputs, store);
+    const core::Mesh* meshes[2] = {inputs.models[0].mesh.get(), pipeline.alignedB(progress).get()};
+    const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), transformOfB(pipeline)};
     // The two maps run at once, here and on a second thread (which inherits this worker's lower
     // priority); the parent sees the mean of their fractions and cancels both.
     core::ParallelProgress both(progress, 2);
     std::shared_ptr<const SphereState> states[2];
     std::exception_ptr thrown[2];  // looked at here, after the join
-    const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), transformB};
-    auto mapModel = [&](int i) {
+    core::parallelFor(2, 2, [&](int i, int) {
       try {
-        states[i] = computeSphereState(*models[i], transforms[i], opts, both.child(i));
+        states[i] = sphereState(*pipeline.sphereMap(i, both.child(i)), *meshes[i], transforms[i]);
       } catch (...) {
         thrown[i] = std::current_exception();
       }
-    };
-    core::parallelFor(2, 2, [&](int i, int) { mapModel(i); });
+    });
     if (progress.cancelled() || (thrown[0] && isCancel(thrown[0])) || (thrown[1] && isCancel(thrown[1]))) throwCancelled();
     const Stage stages[2] = {Stage::SphereA, Stage::SphereB};
-    Commit commit = [this, models, states, stages] {
+    Commit commit = [this, keys, states, stages] {
       for (int i = 0; i < 2; ++i) {
-        if (!states[i] || models_[i] != models[i]) continue;
+        if (!states[i] || !hold(stages[i], keys[i])) continue;
         spheres_[i] = states[i];
-        current_.insert(stages[i]);
         emit resultsChanged(stages[i]);
       }
     };
@@ -199,7 +238,7 @@ void PipelineController::runSpheres() {
       if (!thrown[i]) continue;
       // check() names the model; other exceptions (out of memory, ...) get its name here.
       std::string what = messageOf(thrown[i]);
-      const std::string& name = models[i]->mesh.name;
+      const std::string& name = meshes[i]->name;
       if (!name.empty() && what.rfind(name, 0) != 0) what = name + ": " + what;
       message += (message.empty() ? "" : "; ") + what;
       failed.push_back(stages[i]);
@@ -209,68 +248,60 @@ void PipelineController::runSpheres() {
   });
 }
 
-void PipelineController::runCorrespondence() {
-  const auto a = models_[0], b = models_[1];
-  core::FeatureCorrespondenceOptions opts;
-  opts.autoPairs = options_.autoPairs;
-  opts.epsilonDeg = options_.featureEpsilonDeg;
-  if (pairsEdited_ && pairs_) {
-    for (const auto& p : pairs_->pairs)
-      if (p.origin == core::PairOrigin::Manual) opts.manualPairs.pairs.push_back(p);
-  }
-  enqueueStage({Stage::Correspondence}, tr("Feature correspondence"), [this, a, b, opts](core::Progress& progress) -> Commit {
-    auto result = std::make_shared<core::FeatureCorrespondenceResult>(core::computeFeatureCorrespondence(a->mesh, b->mesh, opts, progress));
-    if (result->status == core::Status::Cancelled) throwCancelled();
-    return [this, a, b, result] {
-      if (models_[0] != a || models_[1] != b) return;
+void PipelineController::runCorrespondence(const Plan& plan) {
+  const core::PipelineInputs inputs = plan.inputs;
+  const core::StageKey key = plan.keys.correspondence;
+  const auto store = store_;
+  enqueueStage({{Stage::Correspondence, key}}, tr("Feature correspondence"), [this, inputs, key, store](core::Progress& progress) -> Commit {
+    core::Pipeline pipeline(inputs, store);
+    const auto result = pipeline.correspondence(progress);
+    if (result->status == core::Status::Cancelled || progress.cancelled()) throwCancelled();
+    return [this, key, result] {
+      if (!hold(Stage::Correspondence, key)) return;
       correspondence_ = result;
-      current_.insert(Stage::Correspondence);
-      if (result->status != core::Status::Ok) failed_.insert(Stage::Correspondence);
+      if (result->status != core::Status::Ok) failed_.insert({Stage::Correspondence, key});
       if (!pairsEdited_) pairs_ = std::make_shared<const core::FeaturePairs>(result->pairs);
       emit resultsChanged(Stage::Correspondence);
     };
   });
 }
 
-void PipelineController::runFeatureMap() {
-  const auto b = models_[1];
-  const auto sa = spheres_[0], sb = spheres_[1];
-  const auto pairs = pairs_;
-  core::FeatureCorrespondenceOptions opts;
-  opts.epsilonDeg = options_.featureEpsilonDeg;
-  enqueueStage({Stage::FeatureMap}, tr("Feature-constrained map of B"), [this, b, sa, sb, pairs, opts](core::Progress& progress) -> Commit {
-    auto result = std::make_shared<core::FeatureMapResult>(
-        core::computeFeatureCorrespondenceMap(b->mesh.F, sa->map.sphere, sb->map.sphere, *pairs, opts, progress));
-    check(result->status, result->message, std::string());
-    return [this, sa, sb, pairs, result] {
-      if (spheres_[0] != sa || spheres_[1] != sb || pairs_ != pairs) return;
+void PipelineController::runFeatureMap(const Plan& plan) {
+  const core::PipelineInputs inputs = plan.inputs;
+  const core::StageKey key = plan.keys.interSurface;
+  const auto store = store_;
+  enqueueStage({{Stage::FeatureMap, key}}, tr("Feature-constrained map of B"), [this, inputs, key, store](core::Progress& progress) -> Commit {
+    core::Pipeline pipeline(inputs, store);
+    const auto inter = pipeline.interSurfaceMap(progress);
+    check(inter->status, inter->message, std::string());
+    auto result = std::make_shared<const core::FeatureMapResult>(inter->featureMap);
+    return [this, key, result] {
+      if (!hold(Stage::FeatureMap, key)) return;
       featureMap_ = result;
-      current_.insert(Stage::FeatureMap);
       emit resultsChanged(Stage::FeatureMap);
     };
   });
 }
 
-void PipelineController::runMerge() {
-  const auto a = models_[0], b = models_[1];
-  const auto sa = spheres_[0], sb = spheres_[1];
-  const auto fm = current_.count(Stage::FeatureMap) ? featureMap_ : nullptr;
-  enqueueStage({Stage::Merge}, tr("Merging the two maps"), [this, a, b, sa, sb, fm](core::Progress& progress) -> Commit {
+void PipelineController::runMerge(const Plan& plan) {
+  const core::PipelineInputs inputs = plan.inputs;
+  const core::StageKey key = plan.keys.merge;
+  const auto store = store_;
+  enqueueStage({{Stage::Merge, key}}, tr("Merging the two maps"), [this, inputs, key, store](core::Progress& progress) -> Commit {
+    core::Pipeline pipeline(inputs, store);
     auto state = std::make_shared<MorphState>();
-    const core::MatX3d& sphereB = fm ? fm->sphere : sb->map.sphere;
     core::SubProgress mergeProgress(progress, 0.0, 0.9);
     // The morph ends at B as aligned to A: the frame its sphere map was computed in.
-    state->merge = core::mergeSphereMaps(a->mesh, sa->map.sphere, core::transformedMesh(b->mesh, sb->transform), sphereB, {},
-                                         mergeProgress);
-    check(state->merge.status, state->merge.message, std::string());
-    state->featureMapUsed = fm != nullptr;
+    const auto merged = pipeline.merge(mergeProgress);
+    check(merged->status, merged->message, std::string());
+    state->merge = *merged;
+    state->featureMapUsed = pipeline.interSurfaceMap(progress)->featureMapUsed;
     state->gpu = std::make_shared<const MorphData>(morphDataFromMerged(state->merge.merged));
     progress.report(1.0, "morph data");
-    return [this, a, b, sa, sb, state] {
-      if (models_[0] != a || models_[1] != b || spheres_[0] != sa || spheres_[1] != sb) return;
+    return [this, key, state] {
+      if (!hold(Stage::Merge, key)) return;
+      heldKey_[Stage::Morph] = key;
       morph_ = state;
-      current_.insert(Stage::Merge);
-      current_.insert(Stage::Morph);
       emit resultsChanged(Stage::Morph);
     };
   });
