@@ -1,0 +1,136 @@
+// Freshness, proven (issue 16): while the GUI controller's stages run, the test edits a pair,
+// changes the feature ε, toggles features off and on and replaces model B. Every time a morph or
+// a feature map is shown as current, the inputs of that moment are recorded; afterwards each
+// recorded result is compared with a fresh run of core/pipeline (a new store) on those inputs: bit
+// for bit equal, so no out-of-date result was ever shown as current. The final morph is current
+// and equals a fresh run too.
+#include "gui_test_support.h"
+#include "test_support.h"
+
+#include "core/pipeline/pipeline.h"
+#include "ui/pipeline_controller.h"
+
+#include <QtTest>
+
+#include <functional>
+#include <map>
+
+using namespace spheremorph;
+using spheremorph::test::sample;
+
+namespace {
+
+// The controller's inputs at one moment, as a fresh core pipeline takes them.
+core::PipelineInputs inputsNow(const ui::PipelineController& c) {
+  core::PipelineInputs in;
+  for (int i = 0; i < 2; ++i) in.models[i] = core::pipelineModel(std::make_shared<const core::Mesh>(c.model(i)->mesh));
+  in.options = c.options();
+  if (c.options().features && c.pairsEdited() && c.pairs()) in.editedPairs = *c.pairs();
+  return in;
+}
+
+// One edit, made when the stage named `when` starts (while it runs).
+struct Edit {
+  QString when;
+  std::function<void(ui::PipelineController&)> apply;
+  QString what;
+};
+
+} // namespace
+
+class GuiFreshnessTest : public QObject {
+  Q_OBJECT
+private slots:
+  void editsWhileStagesRunNeverShowStaleResults();
+};
+
+void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
+  ui::PipelineController c;
+  const QString featureMap = QStringLiteral("Feature-constrained map of B"), merging = QStringLiteral("Merging the two maps");
+  const QString mapB = QStringLiteral("Sphere map of B"), correspondence = QStringLiteral("Feature correspondence");
+  const std::vector<Edit> edits = {
+      {featureMap, [](ui::PipelineController& pc) {
+         core::FeaturePairs p = *pc.pairs();
+         p.pairs.at(0).b = (p.pairs[0].b + 37) % pc.model(1)->mesh.vertexCount();  // a pair edited
+         pc.setPairs(p);
+       }, "edit a pair while the feature map runs"},
+      {merging, [](ui::PipelineController& pc) {
+         auto o = pc.options();
+         o.featureEpsilonDeg = 2;
+         pc.setOptions(o);
+       }, "change the feature epsilon while the merge runs"},
+      {merging, [](ui::PipelineController& pc) {
+         auto o = pc.options();
+         o.features = false;
+         pc.setOptions(o);
+       }, "features off while the merge runs"},
+      {mapB, [](ui::PipelineController& pc) {
+         auto o = pc.options();
+         o.features = true;
+         pc.setOptions(o);
+       }, "features on while B is mapped"},
+      {QString(), [](ui::PipelineController& pc) { pc.loadModel(1, sample("cow.off")); }, "replace B while any stage runs"},
+      {correspondence, [](ui::PipelineController& pc) {
+         auto o = pc.options();
+         o.featureEpsilonDeg = 1;
+         pc.setOptions(o);
+       }, "change the feature epsilon while the correspondence runs"},
+  };
+  std::size_t next = 0;
+  QStringList log;
+  connect(&c, &ui::PipelineController::stageStarted, this, [&](const QString& stage) {
+    if (next >= edits.size() || stage.startsWith(QStringLiteral("Loading"))) return;
+    if (!edits[next].when.isEmpty() && stage != edits[next].when) return;
+    log << edits[next].what + QStringLiteral(" (during: ") + stage + QStringLiteral(")");
+    edits[next++].apply(c);
+  });
+  // What was shown as current, with the inputs of that moment (one entry per result object).
+  std::map<const void*, core::PipelineInputs> currentMorphs, currentFeatureMaps;
+  auto observe = [&] {
+    if (c.isBusy() && !c.model(0)) return;
+    if (c.morph() && c.isCurrent(ui::Stage::Morph) && !currentMorphs.count(c.morph().get()))
+      currentMorphs.emplace(c.morph().get(), inputsNow(c));
+    if (c.featureMap() && c.isCurrent(ui::Stage::FeatureMap) && !currentFeatureMaps.count(c.featureMap().get()))
+      currentFeatureMaps.emplace(c.featureMap().get(), inputsNow(c));
+  };
+  std::vector<std::shared_ptr<const ui::MorphState>> morphs;  // kept alive so the addresses stay unique
+  std::vector<std::shared_ptr<const core::FeatureMapResult>> maps;
+  connect(&c, &ui::PipelineController::resultsChanged, this, [&](ui::Stage) {
+    observe();
+    if (c.morph()) morphs.push_back(c.morph());
+    if (c.featureMap()) maps.push_back(c.featureMap());
+  });
+  connect(&c, &ui::PipelineController::stageStarted, this, [&](const QString&) { observe(); });
+  connect(&c, &ui::PipelineController::idle, this, observe);
+
+  c.loadModel(0, sample("cactus.off"));
+  c.loadModel(1, sample("hand.off"));
+  QTRY_VERIFY_WITH_TIMEOUT(next == edits.size() && !c.isBusy() && c.morph() && c.isCurrent(ui::Stage::Morph),
+                           300000);
+  for (const QString& line : log) qInfo("%s", qPrintable(line));
+  QVERIFY2(c.lastError().isEmpty(), qPrintable(c.lastError()));
+  QCOMPARE(c.model(1)->mesh.vertexCount(), test::loadSample("cow.off").vertexCount());
+  QVERIFY(c.options().features && c.options().featureEpsilonDeg == 1);
+  qInfo("%zu morphs and %zu feature maps were shown as current", currentMorphs.size(), currentFeatureMaps.size());
+  QVERIFY(currentMorphs.size() >= 2);  // the merge after "features on", then the final one
+  QVERIFY(currentMorphs.count(c.morph().get()));  // the final one is checked below too
+
+  for (const auto& [morph, inputs] : currentMorphs) {
+    const auto* state = static_cast<const ui::MorphState*>(morph);
+    core::Pipeline fresh(inputs, std::make_shared<core::PipelineStore>());
+    QCOMPARE(fresh.run(core::StageId::Merge, core::nullProgress()).status, core::Status::Ok);
+    const core::MergedMesh& expected = fresh.merge(core::nullProgress())->merged;
+    QVERIFY(state->merge.merged.F == expected.F);
+    QVERIFY(state->merge.merged.VA == expected.VA);
+    QVERIFY(state->merge.merged.VB == expected.VB);
+    QCOMPARE(state->featureMapUsed, fresh.interSurfaceMap(core::nullProgress())->featureMapUsed);
+  }
+  for (const auto& [map, inputs] : currentFeatureMaps) {
+    core::Pipeline fresh(inputs, std::make_shared<core::PipelineStore>());
+    QCOMPARE(fresh.run(core::StageId::InterSurfaceMap, core::nullProgress()).status, core::Status::Ok);
+    QVERIFY(static_cast<const core::FeatureMapResult*>(map)->sphere == fresh.interSurfaceMap(core::nullProgress())->sphereB);
+  }
+}
+
+QTEST_MAIN(GuiFreshnessTest)
+#include "gui_test_freshness.moc"
