@@ -35,18 +35,6 @@
 
 namespace spheremorph::ui {
 
-namespace {
-
-constexpr int kMaxRecent = 8;
-
-QString meshFileFilter() {
-  QStringList patterns;
-  for (const auto& ext : core::supportedMeshExtensions()) patterns << QStringLiteral("*.") + QString::fromStdString(ext);
-  return MainWindow::tr("Meshes (%1)").arg(patterns.join(QLatin1Char(' '))) + QStringLiteral(";;") + MainWindow::tr("All files (*)");
-}
-
-} // namespace
-
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Spheremorph"));
   setAcceptDrops(true);
@@ -166,33 +154,9 @@ void MainWindow::createActions() {
   edit->addAction(undoAction);
   edit->addAction(redoAction);
 
-  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
-  viewGroup_ = new QActionGroup(this);
-  int key = 1;
-  for (View v : allViews()) {
-    QAction* a = viewMenu->addAction(viewTitle(v));
-    a->setCheckable(true);
-    a->setObjectName(QStringLiteral("view-") + viewKey(v));
-    if (key <= 9) a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_0 + key)));
-    ++key;
-    viewGroup_->addAction(a);
-    viewActions_[v] = a;
-    connect(a, &QAction::triggered, this, [this, v] { setView(v); });
-  }
-  viewMenu->addSeparator();
-  auto* fit = viewMenu->addAction(tr("&Fit"), viewer_, &MeshViewer::fitView);
-  fit->setShortcut(Qt::Key_F);
-  fit->setObjectName(QStringLiteral("actionFit"));
-  auto* reset = viewMenu->addAction(tr("&Reset camera"), viewer_, &MeshViewer::resetView);
-  reset->setShortcut(Qt::Key_R);
-  reset->setObjectName(QStringLiteral("actionReset"));
-  viewMenu->addSeparator();
-  auto* back = viewMenu->addAction(tr("Morph: previous frame"), this, [this] { morphBar_->step(-1); });
-  back->setShortcut(Qt::Key_Left);
-  back->setObjectName(QStringLiteral("actionPrevFrame"));
-  auto* forward = viewMenu->addAction(tr("Morph: next frame"), this, [this] { morphBar_->step(1); });
-  forward->setShortcut(Qt::Key_Right);
-  forward->setObjectName(QStringLiteral("actionNextFrame"));
+  QAction* fit = nullptr;
+  QAction* reset = nullptr;
+  createViewMenu(fit, reset);
 
   QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
   auto* resume = pipeline->addAction(tr("&Continue computing"), controller_, &PipelineController::resume);
@@ -230,134 +194,6 @@ void MainWindow::createStatusBar() {
   cancelButton_->setVisible(false);
   stageLabel_->setVisible(false);
   statusBar()->showMessage(tr("Open two models (File → Open, or drop files on the window)."));
-}
-
-void MainWindow::chooseFile(int slot) {
-  const QString dir = recentFiles().isEmpty() ? QString() : QFileInfo(recentFiles().front()).absolutePath();
-  const QString path = QFileDialog::getOpenFileName(this, slot == 0 ? tr("Open model A") : tr("Open model B"), dir, meshFileFilter());
-  if (!path.isEmpty()) openModel(slot, path);
-}
-
-void MainWindow::chooseScreenshotFile() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QStringLiteral("spheremorph.png"), tr("PNG images (*.png)"));
-  if (path.isEmpty()) return;
-  if (!saveScreenshot(path)) showError(tr("Save screenshot"), tr("Could not write %1.").arg(path));
-}
-
-void MainWindow::openModel(int slot, const QString& path) {
-  slot &= 1;
-  pendingLoad_[slot] = path;
-  addRecentFile(path);
-  statusBar()->showMessage(tr("Loading %1…").arg(QFileInfo(path).fileName()));
-  controller_->loadModel(slot, path);
-}
-
-void MainWindow::openModels(const QStringList& paths) {
-  for (int i = 0; i < paths.size() && i < 2; ++i) openModel(i, paths[i]);
-}
-
-bool MainWindow::saveScreenshot(const QString& path) {
-  const QImage image = viewer_->grabFramebuffer();
-  return !image.isNull() && image.save(path);
-}
-
-QStringList MainWindow::recentFiles() const { return QSettings().value(QStringLiteral("recentFiles")).toStringList(); }
-
-void MainWindow::addRecentFile(const QString& path) {
-  QStringList files = recentFiles();
-  const QString abs = QFileInfo(path).absoluteFilePath();
-  files.removeAll(abs);
-  files.prepend(abs);
-  while (files.size() > kMaxRecent) files.removeLast();
-  QSettings().setValue(QStringLiteral("recentFiles"), files);
-  rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-  recentMenu_->clear();
-  const QStringList files = recentFiles();
-  for (const QString& f : files) {
-    QMenu* sub = recentMenu_->addMenu(QFileInfo(f).fileName());
-    sub->setToolTip(f);
-    sub->addAction(tr("Open as model A"), this, [this, f] { openModel(0, f); });
-    sub->addAction(tr("Open as model B"), this, [this, f] { openModel(1, f); });
-  }
-  recentMenu_->setEnabled(!files.isEmpty());
-}
-
-void MainWindow::setView(View view) {
-  userChoseView_ = true;
-  applyView(view);
-}
-
-void MainWindow::applyView(View view) {
-  viewChangedSinceBuild_ = viewChangedSinceBuild_ || view != view_;
-  view_ = view;
-  viewer_->setTool(view == View::Features ? pairTool_ : nullptr);
-  if (auto it = viewActions_.find(view); it != viewActions_.end()) it->second->setChecked(true);
-  rebuildScene();
-}
-
-SceneInputs MainWindow::sceneInputs() const {
-  SceneInputs inputs;
-  for (int s = 0; s < 2; ++s) {
-    inputs.models[s] = controller_->model(s);
-    inputs.spheres[s] = controller_->sphere(s);
-  }
-  inputs.correspondence = controller_->correspondence();
-  inputs.pairs = previewPairs_ ? std::make_shared<const core::FeaturePairs>(*previewPairs_) : controller_->pairs();
-  inputs.featureMap = controller_->featureMap();
-  inputs.morph = controller_->morph();
-  inputs.selectedPair = selectedPair_;
-  return inputs;
-}
-
-void MainWindow::rebuildScene() {
-  const bool had = !viewer_->layerNames().isEmpty();
-  buildScene(*viewer_, view_, sceneInputs());
-  // Keep the user's camera when a view is refreshed with new results; frame a new view.
-  if (!had || viewChangedSinceBuild_) viewer_->fitView();
-  viewChangedSinceBuild_ = false;
-  // A reopened project's camera, once its view has something to show.
-  if (pendingCamera_ && !pendingProject_ && !viewer_->layerNames().isEmpty() && viewKey(view_).toStdString() == projectView_) {
-    pendingCamera_ = false;
-    const auto& c = projectCamera_;
-    viewer_->camera().setState(QVector3D(static_cast<float>(c.target[0]), static_cast<float>(c.target[1]), static_cast<float>(c.target[2])),
-                               static_cast<float>(c.distance),
-                               QQuaternion(static_cast<float>(c.rotation[0]), static_cast<float>(c.rotation[1]),
-                                           static_cast<float>(c.rotation[2]), static_cast<float>(c.rotation[3])));
-    viewer_->update();
-  }
-  emit sceneChanged();
-}
-
-void MainWindow::updateViewActions() {
-  const SceneInputs inputs = sceneInputs();
-  for (auto& [v, action] : viewActions_) action->setEnabled(viewAvailable(v, inputs));
-}
-
-void MainWindow::onResultsChanged(Stage stage) {
-  updateViewActions();
-  bool affects = false;
-  switch (stage) {
-  case Stage::SphereA: affects = view_ == View::SphereA || view_ == View::SphereOverlay; break;
-  case Stage::SphereB: affects = view_ == View::SphereB || view_ == View::SphereOverlay; break;
-  case Stage::Correspondence: affects = view_ == View::HullDistance || view_ == View::Regions || view_ == View::Features; break;
-  case Stage::FeatureMap: affects = view_ == View::SphereOverlay; break;
-  case Stage::Merge:
-  case Stage::Morph: affects = view_ == View::Morph || view_ == View::SphereOverlay; break;
-  }
-  if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {
-    applyView(View::Morph);
-    return;
-  }
-  if (affects) rebuildScene();
-}
-
-void MainWindow::setSelectedPair(int index) {
-  selectedPair_ = index;
-  pairPanel_->selectRow(index);
-  if (view_ == View::Features) updatePairLayers(*viewer_, sceneInputs());
 }
 
 void MainWindow::cancelWork() {
@@ -401,25 +237,6 @@ void MainWindow::showError(const QString& title, const QString& message) {
   auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event) {
-  QStringList paths;
-  for (const QUrl& url : event->mimeData()->urls())
-    if (url.isLocalFile()) paths << url.toLocalFile();
-  if (paths.isEmpty()) return;
-  event->acceptProposedAction();
-  if (paths.size() >= 2) {
-    openModels(paths);
-    return;
-  }
-  // One file: the half of the window it was dropped on picks the slot.
-  const bool right = event->position().x() > width() / 2.0;
-  openModel(right ? 1 : 0, paths.front());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -97,6 +97,8 @@ protected:
 
 private:
   void createActions();
+  // The View menu (one action per view, fit, reset, frame steps); returns the fit and reset actions.
+  void createViewMenu(QAction*& fit, QAction*& reset);
   void createDocks();
   void createMorphBar();
   void onResultsChanged(Stage stage);

@@ -1,0 +1,121 @@
+// MainWindow's views: the View menu, switching views and rebuilding the scene from the results.
+#include "ui/main_window.h"
+#include "ui/mesh_viewer.h"
+#include "ui/morph_bar.h"
+#include "ui/pair_drag_tool.h"
+#include "ui/pair_panel.h"
+#include "ui/pipeline_controller.h"
+#include "ui/scene_builder.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QMenuBar>
+
+namespace spheremorph::ui {
+
+void MainWindow::createViewMenu(QAction*& fit, QAction*& reset) {
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  viewGroup_ = new QActionGroup(this);
+  int key = 1;
+  for (View v : allViews()) {
+    QAction* a = viewMenu->addAction(viewTitle(v));
+    a->setCheckable(true);
+    a->setObjectName(QStringLiteral("view-") + viewKey(v));
+    if (key <= 9) a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_0 + key)));
+    ++key;
+    viewGroup_->addAction(a);
+    viewActions_[v] = a;
+    connect(a, &QAction::triggered, this, [this, v] { setView(v); });
+  }
+  viewMenu->addSeparator();
+  fit = viewMenu->addAction(tr("&Fit"), viewer_, &MeshViewer::fitView);
+  fit->setShortcut(Qt::Key_F);
+  fit->setObjectName(QStringLiteral("actionFit"));
+  reset = viewMenu->addAction(tr("&Reset camera"), viewer_, &MeshViewer::resetView);
+  reset->setShortcut(Qt::Key_R);
+  reset->setObjectName(QStringLiteral("actionReset"));
+  viewMenu->addSeparator();
+  auto* back = viewMenu->addAction(tr("Morph: previous frame"), this, [this] { morphBar_->step(-1); });
+  back->setShortcut(Qt::Key_Left);
+  back->setObjectName(QStringLiteral("actionPrevFrame"));
+  auto* forward = viewMenu->addAction(tr("Morph: next frame"), this, [this] { morphBar_->step(1); });
+  forward->setShortcut(Qt::Key_Right);
+  forward->setObjectName(QStringLiteral("actionNextFrame"));
+}
+
+void MainWindow::setView(View view) {
+  userChoseView_ = true;
+  applyView(view);
+}
+
+void MainWindow::applyView(View view) {
+  viewChangedSinceBuild_ = viewChangedSinceBuild_ || view != view_;
+  view_ = view;
+  viewer_->setTool(view == View::Features ? pairTool_ : nullptr);
+  if (auto it = viewActions_.find(view); it != viewActions_.end()) it->second->setChecked(true);
+  rebuildScene();
+}
+
+SceneInputs MainWindow::sceneInputs() const {
+  SceneInputs inputs;
+  for (int s = 0; s < 2; ++s) {
+    inputs.models[s] = controller_->model(s);
+    inputs.spheres[s] = controller_->sphere(s);
+  }
+  inputs.correspondence = controller_->correspondence();
+  inputs.pairs = previewPairs_ ? std::make_shared<const core::FeaturePairs>(*previewPairs_) : controller_->pairs();
+  inputs.featureMap = controller_->featureMap();
+  inputs.morph = controller_->morph();
+  inputs.selectedPair = selectedPair_;
+  return inputs;
+}
+
+void MainWindow::rebuildScene() {
+  const bool had = !viewer_->layerNames().isEmpty();
+  buildScene(*viewer_, view_, sceneInputs());
+  // Keep the user's camera when a view is refreshed with new results; frame a new view.
+  if (!had || viewChangedSinceBuild_) viewer_->fitView();
+  viewChangedSinceBuild_ = false;
+  // A reopened project's camera, once its view has something to show.
+  if (pendingCamera_ && !pendingProject_ && !viewer_->layerNames().isEmpty() && viewKey(view_).toStdString() == projectView_) {
+    pendingCamera_ = false;
+    const auto& c = projectCamera_;
+    viewer_->camera().setState(QVector3D(static_cast<float>(c.target[0]), static_cast<float>(c.target[1]), static_cast<float>(c.target[2])),
+                               static_cast<float>(c.distance),
+                               QQuaternion(static_cast<float>(c.rotation[0]), static_cast<float>(c.rotation[1]),
+                                           static_cast<float>(c.rotation[2]), static_cast<float>(c.rotation[3])));
+    viewer_->update();
+  }
+  emit sceneChanged();
+}
+
+void MainWindow::updateViewActions() {
+  const SceneInputs inputs = sceneInputs();
+  for (auto& [v, action] : viewActions_) action->setEnabled(viewAvailable(v, inputs));
+}
+
+void MainWindow::onResultsChanged(Stage stage) {
+  updateViewActions();
+  bool affects = false;
+  switch (stage) {
+  case Stage::SphereA: affects = view_ == View::SphereA || view_ == View::SphereOverlay; break;
+  case Stage::SphereB: affects = view_ == View::SphereB || view_ == View::SphereOverlay; break;
+  case Stage::Correspondence: affects = view_ == View::HullDistance || view_ == View::Regions || view_ == View::Features; break;
+  case Stage::FeatureMap: affects = view_ == View::SphereOverlay; break;
+  case Stage::Merge:
+  case Stage::Morph: affects = view_ == View::Morph || view_ == View::SphereOverlay; break;
+  }
+  if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {
+    applyView(View::Morph);
+    return;
+  }
+  if (affects) rebuildScene();
+}
+
+void MainWindow::setSelectedPair(int index) {
+  selectedPair_ = index;
+  pairPanel_->selectRow(index);
+  if (view_ == View::Features) updatePairLayers(*viewer_, sceneInputs());
+}
+
+} // namespace spheremorph::ui
