@@ -102,6 +102,10 @@ private slots:
     for (QAction* a : w.menuBar()->actions()) menus << a->text();
     QVERIFY2(menus.contains(QStringLiteral("&Αρχείο")) && menus.contains(QStringLiteral("&Επεξεργασία")), qPrintable(menus.join(QLatin1Char(','))));
     QCOMPARE(w.windowTitle(), QStringLiteral("Spheremorph"));
+    // resources/spheremorph.qrc: the application icon (256 x 256) and the shaders are compiled in.
+    QCOMPARE(w.windowIcon().actualSize(QSize(256, 256)), QSize(256, 256));
+    for (const char* shader : {":/shaders/morph.vert", ":/shaders/surface.frag", ":/shaders/lines.geom"})
+      QVERIFY2(QFile::exists(QString::fromLatin1(shader)), shader);
     // An unknown language falls back to English.
     QCOMPARE(ui::installTranslations(*app, QStringLiteral("xx")), QStringLiteral("en"));
   }

@@ -6,8 +6,9 @@ endif()
 add_library(spheremorph_ui STATIC ${SPHEREMORPH_UI_SOURCES})
 target_include_directories(spheremorph_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spheremorph_ui PUBLIC spheremorph_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
-file(GLOB SPHEREMORPH_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag)
-qt_add_resources(spheremorph_ui spheremorph_shaders PREFIX "/" BASE ${PROJECT_SOURCE_DIR} FILES ${SPHEREMORPH_SHADERS})
+# Shaders and the application icon: resources/spheremorph.qrc (registered by ui::initResources()).
+qt_add_resources(SPHEREMORPH_QRC_SOURCES ${PROJECT_SOURCE_DIR}/resources/spheremorph.qrc)
+target_sources(spheremorph_ui PRIVATE ${SPHEREMORPH_QRC_SOURCES})
 # Translations: translations/spheremorph_<lang>.ts compiled into the library as :/i18n/*.qm.
 # `cmake --build build --target update_translations` refreshes the .ts files from the sources.
 file(GLOB SPHEREMORPH_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)

@@ -9,6 +9,7 @@
 #include "ui/pair_panel.h"
 #include "ui/pair_table_model.h"
 #include "ui/pipeline_controller.h"
+#include "ui/resources.h"
 #include "ui/scene_builder.h"
 
 #include <QAction>
@@ -20,6 +21,7 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -36,6 +38,8 @@
 namespace spheremorph::ui {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  initResources();
+  setWindowIcon(QIcon(QStringLiteral(":/icons/spheremorph.png")));
   setWindowTitle(tr("Spheremorph"));
   setAcceptDrops(true);
   controller_ = new PipelineController(this);

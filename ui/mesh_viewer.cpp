@@ -1,4 +1,5 @@
 #include "ui/mesh_viewer.h"
+#include "ui/resources.h"
 
 #include "ui/gl_layers.h"
 #include "ui/gl_morph.h"
@@ -15,6 +16,7 @@
 namespace spheremorph::ui {
 
 MeshViewer::MeshViewer(QWidget* parent) : QOpenGLWidget(parent) {
+  initResources();
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 150);
 }
