@@ -464,10 +464,6 @@
         <translation>Δεν υπάρχει ακόμη μεταμόρφωση: ανοίξτε δύο μοντέλα και αφήστε τη διοχέτευση να ολοκληρωθεί.</translation>
     </message>
     <message>
-        <source>Exporting mesh frames</source>
-        <translation>Εξαγωγή καρέ πλέγματος</translation>
-    </message>
-    <message>
         <source>Wrote the mesh frames to %1.</source>
         <translation>Τα καρέ πλέγματος γράφτηκαν στο %1.</translation>
     </message>
@@ -744,6 +740,10 @@
 </context>
 <context>
     <name>spheremorph::ui::PipelineController</name>
+    <message>
+        <source>Exporting mesh frames</source>
+        <translation>Εξαγωγή καρέ πλέγματος</translation>
+    </message>
     <message>
         <source>Loading model A</source>
         <translation>Φόρτωση μοντέλου A</translation>

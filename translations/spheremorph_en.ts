@@ -469,10 +469,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Exporting mesh frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Wrote the mesh frames to %1.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -749,6 +745,10 @@
 </context>
 <context>
     <name>spheremorph::ui::PipelineController</name>
+    <message>
+        <source>Exporting mesh frames</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message>
         <source>Loading model A</source>
         <translation type="unfinished"></translation>

@@ -38,7 +38,6 @@ bool MainWindow::exportMorph(const ExportRequest& request) {
   exportMessages_.clear();
   if (request.meshes || request.gltf) {
     ++exportParts_;
-    const QString stage = tr("Exporting mesh frames");
     auto done = std::make_shared<QMetaObject::Connection>();
     auto failed = std::make_shared<QMetaObject::Connection>();
     auto cancelled = std::make_shared<QMetaObject::Connection>();
@@ -47,22 +46,22 @@ bool MainWindow::exportMorph(const ExportRequest& request) {
       QObject::disconnect(*failed);
       QObject::disconnect(*cancelled);
     };
-    *done = connect(controller_, &PipelineController::stageFinished, this, [=, this](const QString& s) {
-      if (s != stage) return;
+    *done = connect(controller_, &PipelineController::stageFinished, this, [=, this](const QString&, Stage s) {
+      if (s != Stage::Export) return;
       disconnectAll();
       finishExportPart(true, tr("Wrote the mesh frames to %1.").arg(request.folder));
     });
-    *failed = connect(controller_, &PipelineController::stageFailed, this, [=, this](const QString& s, const QString& message) {
-      if (s != stage) return;
+    *failed = connect(controller_, &PipelineController::stageFailed, this, [=, this](const QString&, const QString& message, Stage s) {
+      if (s != Stage::Export) return;
       disconnectAll();
       finishExportPart(false, message);
     });
-    *cancelled = connect(controller_, &PipelineController::stageCancelled, this, [=, this](const QString& s) {
-      if (s != stage) return;
+    *cancelled = connect(controller_, &PipelineController::stageCancelled, this, [=, this](const QString&, Stage s) {
+      if (s != Stage::Export) return;
       disconnectAll();
       finishExportPart(false, tr("Mesh export cancelled; the frames written are complete."));
     });
-    controller_->enqueue(stage, [morph, request](core::Progress& progress) -> PipelineController::Commit {
+    controller_->enqueue(Stage::Export, [morph, request](core::Progress& progress) -> PipelineController::Commit {
       const std::string dir = request.folder.toStdString();
       if (request.meshes) {
         core::SubProgress frames(progress, 0.0, request.gltf ? 0.9 : 1.0);

@@ -104,6 +104,7 @@ void MainWindow::onResultsChanged(Stage stage) {
   case Stage::FeatureMap: affects = view_ == View::SphereOverlay; break;
   case Stage::Merge:
   case Stage::Morph: affects = view_ == View::Morph || view_ == View::SphereOverlay; break;
+  default: break;  // jobs without a result of their own
   }
   if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {
     applyView(View::Morph);

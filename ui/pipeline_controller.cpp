@@ -83,8 +83,32 @@ PipelineController::~PipelineController() {
 std::shared_ptr<const ModelState> PipelineController::model(int slot) const { return models_[slot & 1]; }
 
 void PipelineController::enqueue(const QString& stage, Work work, int modelSlot) {
-  queue_.push_back(Job{stage, std::move(work), modelSlot, {}});
+  queue_.push_back(Job{Stage::Other, stage, std::move(work), modelSlot, {}});
   startNext();
+}
+
+void PipelineController::enqueue(Stage stage, Work work, int modelSlot) {
+  queue_.push_back(Job{stage, stageTitle(stage), std::move(work), modelSlot, {}});
+  startNext();
+}
+
+QString PipelineController::stageTitle(Stage stage) {
+  switch (stage) {
+  case Stage::SphereA: return tr("Sphere map of A");
+  case Stage::SphereB: return tr("Sphere map of B");
+  case Stage::SphereMaps: return tr("Sphere maps of A and B");
+  case Stage::Correspondence: return tr("Feature correspondence");
+  case Stage::FeatureMap: return tr("Feature-constrained map of B");
+  case Stage::Merge:
+  case Stage::Morph: return tr("Merging the two maps");
+  case Stage::LoadA: return tr("Loading model A");
+  case Stage::LoadB: return tr("Loading model B");
+  case Stage::RepairA: return tr("Repairing model A");
+  case Stage::RepairB: return tr("Repairing model B");
+  case Stage::Export: return tr("Exporting mesh frames");
+  case Stage::Other: break;
+  }
+  return QString();
 }
 
 void PipelineController::startNext() {
@@ -92,6 +116,7 @@ void PipelineController::startNext() {
   Job job = std::move(queue_.front());
   queue_.pop_front();
   runningStage_ = job.stage;
+  runningId_ = job.id;
   runningSlot_ = job.modelSlot;
   runningPipelineStages_ = std::move(job.pipelineStages);
   running_ = new QFutureWatcher<Outcome>(this);
@@ -122,12 +147,14 @@ void PipelineController::startNext() {
   });
   running_->setFuture(future);
   emit busyChanged(true);
-  emit stageStarted(runningStage_);
+  emit stageStarted(runningStage_, runningId_);
 }
 
 void PipelineController::onFinished() {
   QFutureWatcher<Outcome>* watcher = running_;
   const QString stage = runningStage_;
+  const Stage id = runningId_;
+  runningId_ = Stage::Other;
   const int slot = runningSlot_;
   const std::vector<KeyedStage> pipelineStages = std::move(runningPipelineStages_);
   running_ = nullptr;
@@ -141,17 +168,17 @@ void PipelineController::onFinished() {
   if (!cancelled && future.resultCount() > 0) out = future.result();
   cancelled = cancelled || out.cancelled;
   if (cancelled) {
-    emit stageCancelled(stage);
+    emit stageCancelled(stage, id);
   } else if (!out.error.isEmpty()) {
     for (const KeyedStage& s : pipelineStages)
       if (out.failed.empty() || std::find(out.failed.begin(), out.failed.end(), s.first) != out.failed.end()) failed_.insert(s);
     if (out.commit) out.commit();  // what succeeded beside the failure
     lastError_ = stage + QStringLiteral(": ") + out.error;
-    emit stageFailed(stage, out.error);
+    emit stageFailed(stage, out.error, id);
     if (slot >= 0) emit modelFailed(slot, out.error);
   } else {
     if (out.commit) out.commit();
-    emit stageFinished(stage);
+    emit stageFinished(stage, id);
   }
   if (!queue_.empty()) {
     startNext();
@@ -191,7 +218,7 @@ void PipelineController::setModel(int slot, std::shared_ptr<const ModelState> st
 void PipelineController::loadModel(int slot, const QString& path) {
   slot &= 1;
   const int ticket = ++requests_[slot];
-  enqueue(slot == 0 ? tr("Loading model A") : tr("Loading model B"), [this, slot, path, ticket](core::Progress& progress) -> Commit {
+  enqueue(slot == 0 ? Stage::LoadA : Stage::LoadB, [this, slot, path, ticket](core::Progress& progress) -> Commit {
     progress.report(0.0, "reading");
     auto state = std::make_shared<ModelState>();
     state->path = QFileInfo(path).absoluteFilePath();
@@ -224,7 +251,7 @@ void PipelineController::repairModel(int slot, const core::RepairOptions& option
   const auto source = models_[slot];
   if (!source) return;
   const int ticket = ++requests_[slot];
-  enqueue(slot == 0 ? tr("Repairing model A") : tr("Repairing model B"), [this, slot, source, options, ticket](core::Progress& progress) -> Commit {
+  enqueue(slot == 0 ? Stage::RepairA : Stage::RepairB, [this, slot, source, options, ticket](core::Progress& progress) -> Commit {
     core::SubProgress repairProgress(progress, 0.0, 0.9);
     core::RepairResult repaired = core::repairMesh(source->mesh, options, repairProgress);
     if (progress.cancelled()) throw core::Error(core::Status::Cancelled, "cancelled");

@@ -59,8 +59,12 @@ public:
   void cancel();
 
   [[nodiscard]] bool isBusy() const { return running_ != nullptr; }
-  // Name of the running stage ("" when idle).
+  // Title of the running stage ("" when idle).
   [[nodiscard]] QString currentStage() const { return runningStage_; }
+  // The running stage (Stage::Other when idle).
+  [[nodiscard]] Stage currentStageId() const { return runningId_; }
+  // The translated title shown for `stage` in the status bar ("Sphere maps of A and B", ...).
+  static QString stageTitle(Stage stage);
   // The model in `slot`, or nullptr.
   [[nodiscard]] std::shared_ptr<const ModelState> model(int slot) const;
   // Stage results (nullptr until computed). A result stays available while it is recomputed
@@ -110,23 +114,25 @@ public:
   // Queues a stage; it starts when the stages before it have finished.
   // `modelSlot` (0/1) names the model a failure is about, or -1.
   void enqueue(const QString& stage, Work work, int modelSlot = -1);
+  // Queues a job of a named stage (its title from stageTitle()).
+  void enqueue(Stage stage, Work work, int modelSlot = -1);
 
 signals:
   void busyChanged(bool busy);
   // A stage started running.
-  void stageStarted(const QString& stage);
+  void stageStarted(const QString& stage, Stage id);
   // Progress of the running stage: fraction in 0..1 and the core's sub-stage text.
   void progressChanged(double fraction, const QString& text);
   // The model in `slot` was replaced (loaded or repaired).
   void modelChanged(int slot);
   // A stage finished and stored its result.
-  void stageFinished(const QString& stage);
+  void stageFinished(const QString& stage, Stage id);
   // A stage threw or reported failure; nothing was replaced.
-  void stageFailed(const QString& stage, const QString& message);
+  void stageFailed(const QString& stage, const QString& message, Stage id);
   // Loading or repairing the model in `slot` failed (after stageFailed); the old model stays.
   void modelFailed(int slot, const QString& message);
   // A stage was cancelled; nothing was replaced.
-  void stageCancelled(const QString& stage);
+  void stageCancelled(const QString& stage, Stage id);
   // Every queued and running stage is done and nothing more will start by itself.
   void idle();
   // A stage result (sphere map, correspondence, pairs, feature map, morph) was replaced.
@@ -136,6 +142,7 @@ private:
   // A stage with the key it is computed for (what a failure is recorded under).
   using KeyedStage = std::pair<Stage, core::StageKey>;
   struct Job {
+    Stage id = Stage::Other;
     QString stage;
     Work work;
     int modelSlot = -1;
@@ -158,7 +165,7 @@ private:
   void startNext();
   void onFinished();
   void setModel(int slot, std::shared_ptr<const ModelState> state);
-  void enqueueStage(std::vector<KeyedStage> stages, const QString& name, Work work);
+  void enqueueStage(std::vector<KeyedStage> stages, Stage id, Work work);
   void schedule();
   bool ready(int slot) const;
   // Stores `result` of `stage` computed for `key` as the one shown, if it matches the present inputs.
@@ -173,6 +180,7 @@ private:
   std::deque<Job> queue_;
   QFutureWatcher<Outcome>* running_ = nullptr;
   QString runningStage_;
+  Stage runningId_ = Stage::Other;
   int runningSlot_ = -1;
   std::vector<KeyedStage> runningPipelineStages_;
   std::shared_ptr<const ModelState> models_[2];

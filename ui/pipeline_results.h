@@ -11,8 +11,15 @@
 
 namespace spheremorph::ui {
 
-// The pipeline's stages after loading, in dependency order.
-enum class Stage { SphereA, SphereB, Correspondence, FeatureMap, Merge, Morph };
+// The controller's stages: first the results it holds, in dependency order, then the other jobs
+// it runs (each job and signal names its stage by this enum; the title is only for display).
+enum class Stage {
+  SphereA, SphereB, Correspondence, FeatureMap, Merge, Morph,  // results
+  LoadA, LoadB, RepairA, RepairB,  // model jobs
+  SphereMaps,                      // both sphere maps at once (results SphereA and SphereB)
+  Export,                          // mesh frames / glTF of the morph
+  Other,                           // a job queued with a title only (tests, tools)
+};
 
 // A sphere map with the exact orientation of each face (core::sphereOrientation), for drawing
 // flipped triangles red.

@@ -101,6 +101,7 @@ core::StageKey PipelineController::keyOf(const Plan& plan, Stage stage) {
   case Stage::FeatureMap: return plan.keys.interSurface;
   case Stage::Merge:
   case Stage::Morph: return plan.keys.merge;
+  default: break;  // jobs without a result of their own
   }
   return 0;
 }
@@ -132,8 +133,8 @@ bool PipelineController::hold(Stage stage, core::StageKey key) {
   return true;
 }
 
-void PipelineController::enqueueStage(std::vector<KeyedStage> stages, const QString& name, Work work) {
-  queue_.push_back(Job{name, std::move(work), -1, std::move(stages)});
+void PipelineController::enqueueStage(std::vector<KeyedStage> stages, Stage id, Work work) {
+  queue_.push_back(Job{id, stageTitle(id), std::move(work), -1, std::move(stages)});
   startNext();
 }
 
@@ -189,7 +190,7 @@ void PipelineController::runSphere(const Plan& plan, int slot) {
   auto inputs = plan.inputs;
   if (!ready(1 - slot)) inputs.models[1 - slot] = {};
   const auto store = store_;
-  enqueueStage({{stage, key}}, slot == 0 ? tr("Sphere map of A") : tr("Sphere map of B"), [this, slot, stage, key, inputs, store](core::Progress& progress) -> Commit {
+  enqueueStage({{stage, key}}, stage, [this, slot, stage, key, inputs, store](core::Progress& progress) -> Commit {
     core::Pipeline pipeline(inputs, store);
     const auto map = pipeline.sphereMap(slot, progress);
     if (progress.cancelled()) throwCancelled();
@@ -207,7 +208,7 @@ void PipelineController::runSpheres(const Plan& plan) {
   const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey keys[2] = {plan.keys.sphere[0], plan.keys.sphere[1]};
   const auto store = store_;
-  enqueueStage({{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, tr("Sphere maps of A and B"), [this, inputs, keys, store](core::Progress& progress) -> Commit {
+  enqueueStage({{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, Stage::SphereMaps, [this, inputs, keys, store](core::Progress& progress) -> Commit {
     core::Pipeline pipeline(inputs, store);
     const core::Mesh* meshes[2] = {inputs.models[0].mesh.get(), pipeline.alignedB(progress).get()};
     const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), transformOfB(pipeline)};
@@ -252,7 +253,7 @@ void PipelineController::runCorrespondence(const Plan& plan) {
   const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey key = plan.keys.correspondence;
   const auto store = store_;
-  enqueueStage({{Stage::Correspondence, key}}, tr("Feature correspondence"), [this, inputs, key, store](core::Progress& progress) -> Commit {
+  enqueueStage({{Stage::Correspondence, key}}, Stage::Correspondence, [this, inputs, key, store](core::Progress& progress) -> Commit {
     core::Pipeline pipeline(inputs, store);
     const auto result = pipeline.correspondence(progress);
     if (result->status == core::Status::Cancelled || progress.cancelled()) throwCancelled();
@@ -270,7 +271,7 @@ void PipelineController::runFeatureMap(const Plan& plan) {
   const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey key = plan.keys.interSurface;
   const auto store = store_;
-  enqueueStage({{Stage::FeatureMap, key}}, tr("Feature-constrained map of B"), [this, inputs, key, store](core::Progress& progress) -> Commit {
+  enqueueStage({{Stage::FeatureMap, key}}, Stage::FeatureMap, [this, inputs, key, store](core::Progress& progress) -> Commit {
     core::Pipeline pipeline(inputs, store);
     const auto inter = pipeline.interSurfaceMap(progress);
     check(inter->status, inter->message, std::string());
@@ -287,7 +288,7 @@ void PipelineController::runMerge(const Plan& plan) {
   const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey key = plan.keys.merge;
   const auto store = store_;
-  enqueueStage({{Stage::Merge, key}}, tr("Merging the two maps"), [this, inputs, key, store](core::Progress& progress) -> Commit {
+  enqueueStage({{Stage::Merge, key}}, Stage::Merge, [this, inputs, key, store](core::Progress& progress) -> Commit {
     core::Pipeline pipeline(inputs, store);
     auto state = std::make_shared<MorphState>();
     core::SubProgress mergeProgress(progress, 0.0, 0.9);
