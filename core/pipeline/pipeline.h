@@ -100,8 +100,11 @@ public:
   // `store` is shared by every Pipeline of a driver (and by threads); never null.
   Pipeline(PipelineInputs inputs, std::shared_ptr<PipelineStore> store);
 
+  // The inputs this pipeline computes from.
   [[nodiscard]] const PipelineInputs& inputs() const { return inputs_; }
+  // Their stage keys (what the results are stored and looked up under).
   [[nodiscard]] const StageKeys& keys() const { return keys_; }
+  // The store shared with the driver's other pipelines.
   [[nodiscard]] const std::shared_ptr<PipelineStore>& store() const { return store_; }
   // True when the features stages (analysis, correspondence) run for these inputs.
   [[nodiscard]] bool featuresOn() const { return inputs_.options.features; }
@@ -143,7 +146,7 @@ private:
   std::vector<std::pair<std::string, double>> timings_;
 };
 
-// Output of the export stage.
+// Options of the export stage.
 struct ExportOptions {
   std::string dir;           // output folder (created if missing)
   int frames = 30;           // >= 2 (frame formats)
