@@ -166,6 +166,9 @@ private:
   void onFinished();
   void setModel(int slot, std::shared_ptr<const ModelState> state);
   void enqueueStage(std::vector<KeyedStage> stages, Stage id, Work work);
+  // A stage computed through core::Pipeline: `work` gets a pipeline on the plan's inputs and the store.
+  using PipelineWork = std::function<Commit(core::Pipeline&, core::Progress&)>;
+  void enqueuePipeline(const Plan& plan, std::vector<KeyedStage> stages, Stage id, PipelineWork work);
   void schedule();
   bool ready(int slot) const;
   // Stores `result` of `stage` computed for `key` as the one shown, if it matches the present inputs.

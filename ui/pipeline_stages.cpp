@@ -138,6 +138,13 @@ void PipelineController::enqueueStage(std::vector<KeyedStage> stages, Stage id, 
   startNext();
 }
 
+void PipelineController::enqueuePipeline(const Plan& plan, std::vector<KeyedStage> stages, Stage id, PipelineWork work) {
+  enqueueStage(std::move(stages), id, [inputs = plan.inputs, store = store_, work = std::move(work)](core::Progress& progress) {
+    core::Pipeline pipeline(inputs, store);
+    return work(pipeline, progress);
+  });
+}
+
 void PipelineController::setAutoRun(bool on) {
   autoRun_ = on;
   schedule();
@@ -187,14 +194,12 @@ void PipelineController::schedule() {
 void PipelineController::runSphere(const Plan& plan, int slot) {
   const Stage stage = slot == 0 ? Stage::SphereA : Stage::SphereB;
   const core::StageKey key = keyOf(plan, stage);
-  auto inputs = plan.inputs;
-  if (!ready(1 - slot)) inputs.models[1 - slot] = {};
-  const auto store = store_;
-  enqueueStage({{stage, key}}, stage, [this, slot, stage, key, inputs, store](core::Progress& progress) -> Commit {
-    core::Pipeline pipeline(inputs, store);
+  Plan alone = plan;
+  if (!ready(1 - slot)) alone.inputs.models[1 - slot] = {};
+  enqueuePipeline(alone, {{stage, key}}, stage, [this, slot, stage, key](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     const auto map = pipeline.sphereMap(slot, progress);
     if (progress.cancelled()) throwCancelled();
-    const core::Mesh& mesh = slot == 0 ? *inputs.models[0].mesh : *pipeline.alignedB(progress);
+    const core::Mesh& mesh = slot == 0 ? *pipeline.inputs().models[0].mesh : *pipeline.alignedB(progress);
     auto state = sphereState(*map, mesh, slot == 0 ? Eigen::Matrix4d::Identity() : transformOfB(pipeline));
     return [this, slot, stage, key, state] {
       if (!hold(stage, key)) return;
@@ -205,12 +210,9 @@ void PipelineController::runSphere(const Plan& plan, int slot) {
 }
 
 void PipelineController::runSpheres(const Plan& plan) {
-  const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey keys[2] = {plan.keys.sphere[0], plan.keys.sphere[1]};
-  const auto store = store_;
-  enqueueStage({{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, Stage::SphereMaps, [this, inputs, keys, store](core::Progress& progress) -> Commit {
-    core::Pipeline pipeline(inputs, store);
-    const core::Mesh* meshes[2] = {inputs.models[0].mesh.get(), pipeline.alignedB(progress).get()};
+  enqueuePipeline(plan, {{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, Stage::SphereMaps, [this, keys](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
+    const core::Mesh* meshes[2] = {pipeline.inputs().models[0].mesh.get(), pipeline.alignedB(progress).get()};
     const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), transformOfB(pipeline)};
     // The two maps run at once, here and on a second thread (which inherits this worker's lower
     // priority); the parent sees the mean of their fractions and cancels both.
@@ -250,11 +252,8 @@ void PipelineController::runSpheres(const Plan& plan) {
 }
 
 void PipelineController::runCorrespondence(const Plan& plan) {
-  const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey key = plan.keys.correspondence;
-  const auto store = store_;
-  enqueueStage({{Stage::Correspondence, key}}, Stage::Correspondence, [this, inputs, key, store](core::Progress& progress) -> Commit {
-    core::Pipeline pipeline(inputs, store);
+  enqueuePipeline(plan, {{Stage::Correspondence, key}}, Stage::Correspondence, [this, key](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     const auto result = pipeline.correspondence(progress);
     if (result->status == core::Status::Cancelled || progress.cancelled()) throwCancelled();
     return [this, key, result] {
@@ -268,11 +267,8 @@ void PipelineController::runCorrespondence(const Plan& plan) {
 }
 
 void PipelineController::runFeatureMap(const Plan& plan) {
-  const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey key = plan.keys.interSurface;
-  const auto store = store_;
-  enqueueStage({{Stage::FeatureMap, key}}, Stage::FeatureMap, [this, inputs, key, store](core::Progress& progress) -> Commit {
-    core::Pipeline pipeline(inputs, store);
+  enqueuePipeline(plan, {{Stage::FeatureMap, key}}, Stage::FeatureMap, [this, key](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     const auto inter = pipeline.interSurfaceMap(progress);
     check(inter->status, inter->message, std::string());
     auto result = std::make_shared<const core::FeatureMapResult>(inter->featureMap);
@@ -285,11 +281,8 @@ void PipelineController::runFeatureMap(const Plan& plan) {
 }
 
 void PipelineController::runMerge(const Plan& plan) {
-  const core::PipelineInputs inputs = plan.inputs;
   const core::StageKey key = plan.keys.merge;
-  const auto store = store_;
-  enqueueStage({{Stage::Merge, key}}, Stage::Merge, [this, inputs, key, store](core::Progress& progress) -> Commit {
-    core::Pipeline pipeline(inputs, store);
+  enqueuePipeline(plan, {{Stage::Merge, key}}, Stage::Merge, [this, key](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     auto state = std::make_shared<MorphState>();
     core::SubProgress mergeProgress(progress, 0.0, 0.9);
     // The morph ends at B as aligned to A: the frame its sphere map was computed in.

@@ -23,16 +23,13 @@ Json matrixRows(const Eigen::Matrix4d& M) {
 void addMerge(Json& report, const MergeResult& merged) {
   const MergedMesh& m = merged.merged;
   const MergeStats& s = merged.stats;
-  report.set("merged_vertices", m.vertexCount())
-      .set("merged_faces", m.faceCount())
-      .set("intersections", m.intersections)
-      .set("shared_vertices", s.sharedVertices)
-      .set("a_vertices_on_b_edges", s.aVerticesOnBEdges)
-      .set("b_vertices_on_a_edges", s.bVerticesOnAEdges)
-      .set("shared_edge_pieces", s.sharedEdgePieces)
-      .set("sphere_degenerate_faces", s.sphereDegenerateFaces)
-      .set("a_vertex_to_merged", intArray(m.aVertexToMerged))
-      .set("b_vertex_to_merged", intArray(m.bVertexToMerged));
+  const std::pair<const char*, int> counts[] = {
+      {"merged_vertices", m.vertexCount()},          {"merged_faces", m.faceCount()},
+      {"intersections", m.intersections},            {"shared_vertices", s.sharedVertices},
+      {"a_vertices_on_b_edges", s.aVerticesOnBEdges}, {"b_vertices_on_a_edges", s.bVerticesOnAEdges},
+      {"shared_edge_pieces", s.sharedEdgePieces},    {"sphere_degenerate_faces", s.sphereDegenerateFaces}};
+  for (const auto& [name, value] : counts) report.set(name, value);
+  report.set("a_vertex_to_merged", intArray(m.aVertexToMerged)).set("b_vertex_to_merged", intArray(m.bVertexToMerged));
 }
 
 } // namespace
