@@ -29,6 +29,7 @@ PipelineOptions loadOptions(const QSettings& settings) {
   if (ok && featureEps > 0 && featureEps <= 90) o.featureEpsilonDeg = featureEps;
   o.features = settings.value(QStringLiteral("options/features"), o.features).toBool();
   o.autoPairs = settings.value(QStringLiteral("options/autoPairs"), o.autoPairs).toBool();
+  core::parsePathMethod(settings.value(QStringLiteral("options/path")).toString().toStdString(), o.path);
   const int frames = settings.value(QStringLiteral("options/frameCount")).toInt(&ok);
   if (ok && frames >= 2) o.frameCount = frames;
   return o;
@@ -40,6 +41,7 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
   settings.setValue(QStringLiteral("options/featureEpsilonDeg"), o.featureEpsilonDeg);
   settings.setValue(QStringLiteral("options/features"), o.features);
   settings.setValue(QStringLiteral("options/autoPairs"), o.autoPairs);
+  settings.setValue(QStringLiteral("options/path"), QString::fromLatin1(core::pathMethodName(o.path)));
   settings.setValue(QStringLiteral("options/frameCount"), o.frameCount);
 }
 
@@ -68,6 +70,12 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   features_->setObjectName(QStringLiteral("features"));
   autoPairs_ = new QCheckBox(tr("Pair feature points automatically"), this);
   autoPairs_->setObjectName(QStringLiteral("autoPairs"));
+  path_ = new QComboBox(this);
+  path_->setObjectName(QStringLiteral("path"));
+  path_->addItem(tr("As rigid as possible"));
+  path_->addItem(tr("Linear (thesis)"));
+  path_->setToolTip(tr("How the in-betweens move: parts turn and stretch as rigidly as they can, or every "
+                       "point on a straight line"));
   frames_ = new QSpinBox(this);
   frames_->setObjectName(QStringLiteral("frameCount"));
   frames_->setRange(2, 10000);
@@ -89,6 +97,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Feature ε"), featureEpsilon_);
   form->addRow(features_);
   form->addRow(autoPairs_);
+  form->addRow(tr("In-betweens"), path_);
   form->addRow(tr("Frames"), frames_);
   form->addRow(tr("Language"), language_);
   auto* note = new QLabel(tr("The language applies at the next start."), this);
@@ -107,6 +116,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
     emitChanged();
   });
   connect(autoPairs_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
+  connect(path_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
   connect(frames_, &QSpinBox::valueChanged, this, &OptionsPanel::emitChanged);
   connect(language_, &QComboBox::currentIndexChanged, this, [this](int) {
     if (!updating_) emit languageChanged(language_->currentData().toString());
@@ -125,6 +135,7 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   features_->setChecked(o.features);
   autoPairs_->setChecked(o.autoPairs);
   autoPairs_->setEnabled(o.features);
+  path_->setCurrentIndex(o.path == core::PathMethod::Rigid ? 0 : 1);
   frames_->setValue(o.frameCount);
   updating_ = false;
 }
@@ -136,6 +147,7 @@ PipelineOptions OptionsPanel::options() const {
   o.featureEpsilonDeg = featureEpsilon_->value();
   o.features = features_->isChecked();
   o.autoPairs = autoPairs_->isChecked();
+  o.path = path_->currentIndex() == 1 ? core::PathMethod::Linear : core::PathMethod::Rigid;
   o.frameCount = frames_->value();
   return o;
 }

@@ -42,6 +42,7 @@ private:
   QDoubleSpinBox* featureEpsilon_;
   QCheckBox* features_;
   QCheckBox* autoPairs_;
+  QComboBox* path_;
   QSpinBox* frames_;
   QComboBox* language_;
   bool updating_ = false;

@@ -1,8 +1,11 @@
 #pragma once
-// The one object that runs pipeline stages off the GUI thread (QtConcurrent + QPromise), holds
-// each stage's result as shared_ptr<const T>, and drops downstream results on upstream edits.
-// Widgets never call core algorithms; they ask the controller and listen to its signals.
+// The one object that runs pipeline stages off the GUI thread (QtConcurrent + QPromise): a driver
+// of core/pipeline. Stage results live in one core::PipelineStore under their keys; the results
+// shown are held with the key they were computed for, and a result is current only while that key
+// equals the key the present inputs give (core::stageKeys). Widgets never call core algorithms;
+// they ask the controller and listen to its signals.
 #include "core/common/progress.h"
+#include "core/pipeline/pipeline.h"
 #include "core/mesh/mesh.h"
 #include "core/mesh/repair.h"
 #include "core/mesh/validate.h"
@@ -13,6 +16,7 @@
 #include <QString>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -55,8 +59,12 @@ public:
   void cancel();
 
   [[nodiscard]] bool isBusy() const { return running_ != nullptr; }
-  // Name of the running stage ("" when idle).
+  // Title of the running stage ("" when idle).
   [[nodiscard]] QString currentStage() const { return runningStage_; }
+  // The running stage (Stage::Other when idle).
+  [[nodiscard]] Stage currentStageId() const { return runningId_; }
+  // The translated title shown for `stage` in the status bar ("Sphere maps of A and B", ...).
+  static QString stageTitle(Stage stage);
   // The model in `slot`, or nullptr.
   [[nodiscard]] std::shared_ptr<const ModelState> model(int slot) const;
   // Stage results (nullptr until computed). A result stays available while it is recomputed
@@ -66,7 +74,7 @@ public:
   [[nodiscard]] std::shared_ptr<const core::FeaturePairs> pairs() const { return pairs_; }
   [[nodiscard]] std::shared_ptr<const core::FeatureMapResult> featureMap() const { return featureMap_; }
   [[nodiscard]] std::shared_ptr<const MorphState> morph() const { return morph_; }
-  [[nodiscard]] bool isCurrent(Stage stage) const { return current_.count(stage) > 0; }
+  [[nodiscard]] bool isCurrent(Stage stage) const;
   // The message of the most recent failure ("" when none since the last model change).
   [[nodiscard]] QString lastError() const { return lastError_; }
 
@@ -106,66 +114,91 @@ public:
   // Queues a stage; it starts when the stages before it have finished.
   // `modelSlot` (0/1) names the model a failure is about, or -1.
   void enqueue(const QString& stage, Work work, int modelSlot = -1);
+  // Queues a job of a named stage (its title from stageTitle()).
+  void enqueue(Stage stage, Work work, int modelSlot = -1);
 
 signals:
   void busyChanged(bool busy);
   // A stage started running.
-  void stageStarted(const QString& stage);
+  void stageStarted(const QString& stage, Stage id);
   // Progress of the running stage: fraction in 0..1 and the core's sub-stage text.
   void progressChanged(double fraction, const QString& text);
   // The model in `slot` was replaced (loaded or repaired).
   void modelChanged(int slot);
   // A stage finished and stored its result.
-  void stageFinished(const QString& stage);
+  void stageFinished(const QString& stage, Stage id);
   // A stage threw or reported failure; nothing was replaced.
-  void stageFailed(const QString& stage, const QString& message);
+  void stageFailed(const QString& stage, const QString& message, Stage id);
   // Loading or repairing the model in `slot` failed (after stageFailed); the old model stays.
   void modelFailed(int slot, const QString& message);
   // A stage was cancelled; nothing was replaced.
-  void stageCancelled(const QString& stage);
+  void stageCancelled(const QString& stage, Stage id);
   // Every queued and running stage is done and nothing more will start by itself.
   void idle();
   // A stage result (sphere map, correspondence, pairs, feature map, morph) was replaced.
   void resultsChanged(Stage stage);
 
 private:
+  // A stage with the key it is computed for (what a failure is recorded under).
+  using KeyedStage = std::pair<Stage, core::StageKey>;
   struct Job {
+    Stage id = Stage::Other;
     QString stage;
     Work work;
     int modelSlot = -1;
-    std::vector<Stage> pipelineStages;  // marked failed when the job fails
+    std::vector<KeyedStage> pipelineStages;  // marked failed for their keys when the job fails
   };
+  // The inputs the pipeline runs on now, after the degradations the GUI makes: features off until
+  // both models are in or when the correspondence failed (B's own frame), no pairs when the
+  // feature map failed (B's own map).
+  struct Plan {
+    core::PipelineInputs inputs;
+    core::StageKeys keys;
+    bool features = false;  // the correspondence is part of the plan
+  };
+  [[nodiscard]] Plan plan() const;
+  // The key `stage` has in `plan`.
+  [[nodiscard]] static core::StageKey keyOf(const Plan& plan, Stage stage);
+  // True when `stage` has no current result and did not fail for its present key.
+  [[nodiscard]] bool pending(const Plan& plan, Stage stage) const;
+  [[nodiscard]] bool failedFor(Stage stage, core::StageKey key) const;
   void startNext();
   void onFinished();
   void setModel(int slot, std::shared_ptr<const ModelState> state);
-  void enqueueStage(std::vector<Stage> stages, const QString& name, Work work);
-  void invalidate(std::initializer_list<Stage> stages);
+  void enqueueStage(std::vector<KeyedStage> stages, Stage id, Work work);
+  // A stage computed through core::Pipeline: `work` gets a pipeline on the plan's inputs and the store.
+  using PipelineWork = std::function<Commit(core::Pipeline&, core::Progress&)>;
+  void enqueuePipeline(const Plan& plan, std::vector<KeyedStage> stages, Stage id, PipelineWork work);
   void schedule();
   bool ready(int slot) const;
-  // The transform B is mapped and morphed in: the alignment to A when features are on, else identity.
-  Eigen::Matrix4d alignmentOfB() const;
-  void runSphere(int slot);
+  // Stores `result` of `stage` computed for `key` as the one shown, if it matches the present inputs.
+  bool hold(Stage stage, core::StageKey key);
+  void runSphere(const Plan& plan, int slot);
   // Maps A and B at once on two threads (as the CLI does); progress is the mean of the two.
-  void runSpheres();
-  void runCorrespondence();
-  void runFeatureMap();
-  void runMerge();
+  void runSpheres(const Plan& plan);
+  void runCorrespondence(const Plan& plan);
+  void runFeatureMap(const Plan& plan);
+  void runMerge(const Plan& plan);
 
   std::deque<Job> queue_;
   QFutureWatcher<Outcome>* running_ = nullptr;
   QString runningStage_;
+  Stage runningId_ = Stage::Other;
   int runningSlot_ = -1;
-  std::vector<Stage> runningPipelineStages_;
+  std::vector<KeyedStage> runningPipelineStages_;
   std::shared_ptr<const ModelState> models_[2];
-  int generation_[2] = {0, 0};  // bumps on every model change; stale downstream results are dropped
+  core::PipelineModel pipelineModels_[2];  // the models with their content keys
   int requests_[2] = {0, 0};    // load/repair requests per slot; only the latest one commits
+  // Every result computed this session (the sphere cache's role in memory): two generations of
+  // inputs per stage, so undoing an edit or switching an option back reuses the earlier results.
+  std::shared_ptr<core::PipelineStore> store_ = std::make_shared<core::PipelineStore>(std::string(), 6);
   std::shared_ptr<const SphereState> spheres_[2];
   std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence_;
   std::shared_ptr<const core::FeaturePairs> pairs_;
   std::shared_ptr<const core::FeatureMapResult> featureMap_;
   std::shared_ptr<const MorphState> morph_;
-  std::set<Stage> current_;   // stages whose result matches the present inputs
-  std::set<Stage> failed_;    // stages that failed for the present inputs (not retried)
+  std::map<Stage, core::StageKey> heldKey_;    // the key each shown result was computed for
+  std::set<KeyedStage> failed_;                // stages that failed for a key (not retried for it)
   bool pairsEdited_ = false;  // the user's pairs replace the automatic ones
   PipelineOptions options_;
   bool autoRun_ = true;

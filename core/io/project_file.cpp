@@ -93,6 +93,7 @@ std::string encodeProject(const ProjectFile& p) {
       .set("feature_epsilon_deg", p.options.featureEpsilonDeg)
       .set("features", p.options.features)
       .set("auto_pairs", p.options.autoPairs)
+      .set("path", pathMethodName(p.options.path))
       .set("frame_count", p.options.frameCount);
   Json pairs = Json::array();
   for (const auto& pair : p.pairs.pairs) pairs.push(encodePair(pair));
@@ -139,6 +140,8 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
     if (p.options.featureEpsilonDeg <= 0 || p.options.featureEpsilonDeg > 90) opt.fail("'feature_epsilon_deg' must lie in (0, 90]");
     p.options.features = opt.boolean("features", p.options.features);
     p.options.autoPairs = opt.boolean("auto_pairs", p.options.autoPairs);
+    const std::string path = opt.string("path", pathMethodName(p.options.path));
+    if (!parsePathMethod(path, p.options.path)) opt.fail("unknown 'path' \"" + path + "\" (rigid or linear)");
     p.options.frameCount = opt.integer("frame_count", p.options.frameCount, 2, 100000);
   }
   p.pairsEdited = r.boolean("pairs_edited", false);

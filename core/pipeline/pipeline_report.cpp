@@ -1,0 +1,101 @@
+#include "core/pipeline/pipeline_report.h"
+
+#include "core/morph/map_distortion.h"
+
+namespace spheremorph::core {
+
+namespace {
+
+Json intArray(const std::vector<int>& v) {
+  Json a = Json::array();
+  for (int x : v) a.push(x);
+  return a;
+}
+
+Json matrixRows(const Eigen::Matrix4d& M) {
+  Json rows = Json::array();
+  for (int r = 0; r < 4; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < 4; ++c) row.push(M(r, c));
+    rows.push(row);
+  }
+  return rows;
+}
+
+void addMerge(Json& report, const MergeResult& merged) {
+  const MergedMesh& m = merged.merged;
+  const MergeStats& s = merged.stats;
+  const std::pair<const char*, int> counts[] = {
+      {"merged_vertices", m.vertexCount()},          {"merged_faces", m.faceCount()},
+      {"intersections", m.intersections},            {"shared_vertices", s.sharedVertices},
+      {"a_vertices_on_b_edges", s.aVerticesOnBEdges}, {"b_vertices_on_a_edges", s.bVerticesOnAEdges},
+      {"shared_edge_pieces", s.sharedEdgePieces},    {"sphere_degenerate_faces", s.sphereDegenerateFaces}};
+  for (const auto& [name, value] : counts) report.set(name, value);
+  report.set("a_vertex_to_merged", intArray(m.aVertexToMerged)).set("b_vertex_to_merged", intArray(m.bVertexToMerged));
+}
+
+Json distortionJson(const MergedMesh& m) {
+  const MapDistortion d = measureMapDistortion(m.VA, m.VB, m.F);
+  return Json::object().set("mean", d.mean).set("p50", d.p50).set("p95", d.p95).set("p99", d.p99).set("area_over_10", d.areaOver10);
+}
+
+Json pathStatsJson(const MorphPathStats& s) {
+  return Json::object()
+      .set("rigid_faces", s.rigidFaces)
+      .set("following_faces", s.followingFaces)
+      .set("max_turn_deg", s.maxTurnDeg)
+      .set("condition_estimate", s.conditionEstimate)
+      .set("end_residual", s.endResidual)
+      .set("rotation_seconds", s.rotationSeconds)
+      .set("factor_seconds", s.factorSeconds)
+      .set("check_seconds", s.checkSeconds);
+}
+
+} // namespace
+
+void addExportReport(Json& report, const ExportResult& written) {
+  Json quality = Json::array();
+  for (const FrameQuality& q : written.quality)
+    quality.push(Json::object()
+                     .set("t", q.t)
+                     .set("flipped", q.flipped)
+                     .set("collapsed", q.collapsed)
+                     .set("volume_ratio", q.volumeRatio)
+                     .set("edge_stretch_p99", q.edgeStretchP99));
+  report.set("frames_quality", quality);
+  if (written.keyDeviation > 0)
+    report.set("gltf_key_frames", static_cast<int>(written.quality.size())).set("gltf_key_deviation", written.keyDeviation);
+}
+
+void addPipelineReport(Json& report, Pipeline& pipeline) {
+  const PipelineStore& store = *pipeline.store();
+  const StageKeys& k = pipeline.keys();
+  Eigen::Matrix4d bTransform = Eigen::Matrix4d::Identity();
+  if (pipeline.featuresOn()) {
+    const auto c = store.find<FeatureCorrespondenceResult>(StageId::Correspondence, k.correspondence);
+    if (c && c->status == Status::Ok) {
+      report.set("features_report", c->report);
+      bTransform = c->bTransform;
+    }
+  }
+  const Mesh* mapped[2] = {pipeline.inputs().models[0].mesh.get(), nullptr};
+  const auto aligned = store.find<Mesh>(StageId::Correspondence, k.alignedB);
+  mapped[1] = pipeline.featuresOn() ? aligned.get() : pipeline.inputs().models[1].mesh.get();
+  const char* sphereKeys[2] = {"spheremap_a", "spheremap_b"};
+  for (int i = 0; i < 2; ++i)
+    if (const auto m = store.find<SphereMapResult>(StageId::SphereMap, k.sphere[i]); m && mapped[i])
+      report.set(sphereKeys[i], sphereMapReportJson(*m, *mapped[i]));
+  const auto inter = store.find<InterSurfaceMapResult>(StageId::InterSurfaceMap, k.interSurface);
+  if (inter && inter->featureMapUsed)
+    report.set("feature_map", featureMapReportJson(inter->featureMap, inter->pairs, pipeline.inputs().options.featureEpsilonDeg));
+  if (const auto merged = store.find<MergeResult>(StageId::Merge, k.merge); merged && merged->status == Status::Ok) {
+    addMerge(report, *merged);
+    report.set("b_transform", matrixRows(bTransform));
+    report.set("map_distortion", distortionJson(merged->merged));
+  }
+  report.set("path", pathMethodName(pipeline.inputs().options.path));
+  if (const auto path = store.find<MorphPathResult>(StageId::MorphPath, k.morphPath); path && path->status == Status::Ok)
+    report.set("path_stats", pathStatsJson(path->stats));
+}
+
+} // namespace spheremorph::core
