@@ -2,6 +2,7 @@
 
 #include "core/common/status.h"
 #include "core/io/polygon_soup.h"
+#include "core/mesh/tangents.h"
 
 #include <algorithm>
 #include <array>
@@ -120,6 +121,8 @@ Mesh triangulate(PolygonSoup& soup, const LoadOptions& options, std::vector<std:
       m.UV.row(i) = uv.allFinite() ? uv : Eigen::Vector2d::Zero();
     }
   }
+  // Every loader that gives UVs gets tangents, so that a material's normal map can be applied.
+  if (m.hasUV()) m.T = computeTangents(m.V, m.F, m.N, m.UV);
   if (!triMaterial.empty() && !soup.materials.empty()) {
     m.faceMaterial = Eigen::Map<const Eigen::VectorXi>(triMaterial.data(), static_cast<Eigen::Index>(triMaterial.size()));
     m.materials = soup.materials;
