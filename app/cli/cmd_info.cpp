@@ -21,8 +21,10 @@ const char* kHelp =
     "\n"
     "Validates MESH for morphing: vertices, faces, components, holes, non-manifold edges and\n"
     "vertices, duplicate and degenerate faces, orientation, Euler characteristic and genus.\n"
-    "  --repair         weld coincident vertices, drop degenerate/duplicate faces, orient outward,\n"
-    "                   fill holes (each change is listed); the report is of the repaired mesh\n"
+    "  --repair         drop degenerate/duplicate faces, orient consistently, cut non-manifold\n"
+    "                   edges and vertices apart, weld open edges, fill holes, orient outward\n"
+    "                   (CGAL PMP; each change is listed); the report is of the repaired mesh,\n"
+    "                   and what to try next when it is still not morphable\n"
     "  --keep-largest   with --repair: keep only the largest component\n"
     "  -o FILE          with --repair: write the repaired mesh (.obj, .ply, .off, .gltf, .glb)\n"
     "  --json FILE      also write the report as JSON\n"
@@ -99,9 +101,9 @@ int runInfo(const std::vector<std::string>& argv) {
 
   core::Mesh mesh = loaded.mesh;
   core::Json repairs = core::Json::array();
+  core::RepairOptions options;
   if (args.flag("--repair")) {
     const core::ValidationReport before = core::validateMesh(mesh);
-    core::RepairOptions options;
     options.keepLargestComponent = args.flag("--keep-largest");
     core::RepairResult repaired = core::repairMesh(mesh, options);
     for (const auto& r : repaired.repairs) {
@@ -127,7 +129,14 @@ int runInfo(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "%s: %s\n", name.c_str(), problem.c_str());
     for (const auto& p : report.problems)
       if (p != problem) std::fprintf(stderr, "%s: also: %s\n", name.c_str(), p.c_str());
-    if (!args.flag("--repair")) std::fprintf(stderr, "%s: 'info --repair' fixes what can be fixed\n", name.c_str());
+    if (!args.flag("--repair")) {
+      std::fprintf(stderr, "%s: 'info --repair' fixes what can be fixed\n", name.c_str());
+    } else {
+      const core::RepairAdvice advice = core::repairAdvice(report, options);
+      if (!advice.text.empty())
+        std::fprintf(stderr, "%s: try: %s%s\n", name.c_str(), advice.text.c_str(), advice.keepLargest ? " (--keep-largest)" : "");
+      out.set("advice", advice.text);
+    }
     code = kBadInput;
   }
   try {

@@ -1,364 +1,540 @@
 #include "core/mesh/repair.h"
 
 #include "core/common/status.h"
+#include "core/mesh/tangents.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <Eigen/Sparse>
+
 #include <algorithm>
 #include <array>
-#include <deque>
+#include <climits>
 #include <map>
-#include <numeric>
 #include <set>
-#include <unordered_map>
+#include <tuple>
 
 namespace spheremorph::core {
 
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Point = Kernel::Point_3;
+using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using VertexIndex = SurfaceMesh::Vertex_index;
+using FaceIndex = SurfaceMesh::Face_index;
+using HalfedgeIndex = SurfaceMesh::Halfedge_index;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-std::uint64_t edgeKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
+// A soup point remembers the input vertex it came from, so that attributes follow it through
+// repair_polygon_soup (which moves points) and orient_polygon_soup (which copies them).
+struct SoupPoint {
+  Point p;
+  int origin = -1;
+};
+using Polygon = std::vector<std::size_t>;
 
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[static_cast<std::size_t>(x)] != x)
-    x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-  return x;
-}
-
-// Keeps the faces where keep[f] is true, preserving attributes.
-void filterFaces(Mesh& m, const std::vector<char>& keep) {
-  const Eigen::Index n = std::count(keep.begin(), keep.end(), 1);
-  MatX3i F(n, 3);
-  Eigen::VectorXi mat(m.faceMaterial.size() == m.F.rows() ? n : 0);
-  Eigen::Index j = 0;
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    if (!keep[static_cast<std::size_t>(f)]) continue;
-    F.row(j) = m.F.row(f);
-    if (mat.size()) mat(j) = m.faceMaterial(f);
-    ++j;
-  }
-  m.F = F;
-  m.faceMaterial = mat;
-}
-
-// Renumbers vertices by `remap` (old -> new, -1 dropped) into `count` vertices.
-void remapVertices(Mesh& m, const std::vector<int>& remap, int count) {
-  auto pick = [&](auto& M) {
-    if (M.rows() != m.V.rows()) return;
-    std::decay_t<decltype(M)> out(count, M.cols());
-    for (std::size_t i = 0; i < remap.size(); ++i)
-      if (remap[i] >= 0) out.row(remap[i]) = M.row(static_cast<Eigen::Index>(i));
-    M = out;
-  };
-  pick(m.N);
-  pick(m.UV);
-  pick(m.T);
-  pick(m.V);
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) m.F(f, k) = remap[static_cast<std::size_t>(m.F(f, k))];
-}
-
-// Vertex components (union of face vertices); returns the root of each face.
-std::vector<int> faceComponents(const Mesh& m) {
-  std::vector<int> parent(static_cast<std::size_t>(m.V.rows()));
-  std::iota(parent.begin(), parent.end(), 0);
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    const int a = findRoot(parent, m.F(f, 0));
-    parent[static_cast<std::size_t>(findRoot(parent, m.F(f, 1)))] = a;
-    parent[static_cast<std::size_t>(findRoot(parent, m.F(f, 2)))] = a;
-  }
-  std::vector<int> comp(static_cast<std::size_t>(m.F.rows()));
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) comp[static_cast<std::size_t>(f)] = findRoot(parent, m.F(f, 0));
-  return comp;
-}
-
-std::string counted(int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
-
-void flipFace(Mesh& m, Eigen::Index f) { std::swap(m.F(f, 1), m.F(f, 2)); }
-
-// Orients faces consistently by a breadth-first walk across two-face edges. Returns the number
-// of faces flipped, or -1 when a component cannot be oriented (Möbius-like).
-int orientConsistently(Mesh& m) {
-  std::unordered_map<std::uint64_t, std::vector<int>> byEdge;
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-      byEdge[edgeKey(std::min(a, b), std::max(a, b))].push_back(static_cast<int>(f));
+// Geometric traits for repair_polygon_soup. Points are told apart by their input vertex as well
+// as by position, so that it merges no vertices: welding is stitch_borders' job, along open edges
+// only (two coincident vertices inside a closed surface are distinct points of it; merging them
+// would pinch it). Equality is by position, so a face with two corners at one position still
+// counts as having a repeated corner.
+struct SoupTraits {
+  struct Less_xyz_3 {
+    bool operator()(const SoupPoint& a, const SoupPoint& b) const {
+      const CGAL::Comparison_result c = CGAL::compare_xyz(a.p, b.p);
+      return c == CGAL::SMALLER || (c == CGAL::EQUAL && a.origin < b.origin);
     }
-  std::vector<char> visited(static_cast<std::size_t>(m.F.rows()), 0);
-  int flipped = 0;
-  bool conflict = false;
-  auto usesDirected = [&](int f, int a, int b) {
-    for (int k = 0; k < 3; ++k)
-      if (m.F(f, k) == a && m.F(f, (k + 1) % 3) == b) return true;
-    return false;
   };
-  for (Eigen::Index seed = 0; seed < m.F.rows(); ++seed) {
-    if (visited[static_cast<std::size_t>(seed)]) continue;
-    std::deque<int> queue{static_cast<int>(seed)};
-    visited[static_cast<std::size_t>(seed)] = 1;
-    while (!queue.empty()) {
-      const int f = queue.front();
-      queue.pop_front();
-      for (int k = 0; k < 3; ++k) {
-        const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-        const auto& faces = byEdge[edgeKey(std::min(a, b), std::max(a, b))];
-        if (faces.size() != 2) continue;
-        const int g = faces[0] == f ? faces[1] : faces[0];
-        const bool same = usesDirected(g, a, b);
-        if (!visited[static_cast<std::size_t>(g)]) {
-          visited[static_cast<std::size_t>(g)] = 1;
-          if (same) {
-            flipFace(m, g);
-            ++flipped;
-          }
-          queue.push_back(g);
-        } else if (same) {
-          conflict = true;
-        }
-      }
-    }
-  }
-  return conflict ? -1 : flipped;
-}
-
-struct HoleFill {
-  int holes = 0;
-  int failed = 0;
-  int addedVertices = 0;
-  int addedFaces = 0;
-  bool ran = false;
+  struct Equal_3 {
+    bool operator()(const SoupPoint& a, const SoupPoint& b) const { return a.p == b.p; }
+  };
+  [[nodiscard]] Less_xyz_3 less_xyz_3_object() const { return {}; }
+  [[nodiscard]] Equal_3 equal_3_object() const { return {}; }
 };
 
-// Fills every boundary loop with CGAL's triangulate, refine and fair.
-HoleFill fillHoles(Mesh& m, Progress& progress) {
-  HoleFill result;
-  SurfaceMesh sm;
-  const int nv = static_cast<int>(m.V.rows());
-  std::vector<SurfaceMesh::Vertex_index> vids;
-  vids.reserve(static_cast<std::size_t>(nv));
-  for (int i = 0; i < nv; ++i) vids.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
-  std::vector<int> faceOfSm;
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    const auto fi = sm.add_face(vids[static_cast<std::size_t>(m.F(f, 0))], vids[static_cast<std::size_t>(m.F(f, 1))],
-                                vids[static_cast<std::size_t>(m.F(f, 2))]);
-    if (fi == SurfaceMesh::null_face()) return result;  // not a manifold surface: cannot fill
+// Read-only property map from a soup point to its position, for polygon_soup_to_polygon_mesh.
+struct SoupPointMap {
+  using key_type = SoupPoint;
+  using value_type = Point;
+  using reference = const Point&;
+  using category = boost::readable_property_map_tag;
+  friend reference get(const SoupPointMap& /*map*/, const SoupPoint& s) { return s.p; }
+};
+
+// Counts what orient_polygon_soup did (the visitor is copied, so it writes through a pointer).
+struct OrientationCounts {
+  std::set<std::pair<std::size_t, std::size_t>> nonManifoldEdges;
+  std::vector<char> reversed;  // per polygon: reversed an odd number of times
+  int nonManifoldVertices = 0;
+  int duplicated = 0;
+};
+struct OrientationVisitor : PMP::Default_orientation_visitor {
+  OrientationCounts* counts = nullptr;
+  void non_manifold_edge(std::size_t a, std::size_t b, std::size_t /*faces*/) {
+    counts->nonManifoldEdges.emplace(std::min(a, b), std::max(a, b));
   }
-  result.ran = true;
-  std::vector<SurfaceMesh::Halfedge_index> borders;
-  std::set<SurfaceMesh::Halfedge_index> seen;
-  for (auto h : sm.halfedges()) {
-    if (!sm.is_border(h) || seen.count(h)) continue;
-    borders.push_back(h);
-    for (auto g : CGAL::halfedges_around_face(h, sm)) seen.insert(g);
-  }
-  const int originalFaces = static_cast<int>(sm.number_of_faces());
-  std::vector<int> holeMaterial;
-  for (std::size_t i = 0; i < borders.size(); ++i) {
-    if (progress.cancelled()) throw Error(Status::Cancelled, "repair cancelled");
-    progress.report(static_cast<double>(i) / static_cast<double>(borders.size()), "filling holes");
-    const auto adjacent = sm.face(sm.opposite(borders[i]));
-    const int material = m.faceMaterial.size() == m.F.rows() && adjacent != SurfaceMesh::null_face()
-                             ? m.faceMaterial(static_cast<Eigen::Index>(adjacent.idx()))
-                             : -1;
-    std::vector<SurfaceMesh::Face_index> newFaces;
-    std::vector<SurfaceMesh::Vertex_index> newVerts;
-    const auto before = sm.number_of_faces();
-    PMP::triangulate_refine_and_fair_hole(sm, borders[i], std::back_inserter(newFaces), std::back_inserter(newVerts));
-    if (sm.number_of_faces() == before) {
-      ++result.failed;
-      continue;
-    }
-    ++result.holes;
-    result.addedVertices += static_cast<int>(newVerts.size());
-    for (std::size_t k = 0; k < newFaces.size(); ++k) holeMaterial.push_back(material);
-  }
-  // Back to matrices: Surface_mesh appends new vertices and faces after the old ones.
-  const int total = static_cast<int>(sm.number_of_vertices());
-  MatX3d V(total, 3);
-  for (auto v : sm.vertices()) {
-    const auto& p = sm.point(v);
-    V.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
-  }
-  MatX3i F(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
-  for (auto f : sm.faces()) {
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) F(static_cast<Eigen::Index>(f.idx()), k++) = static_cast<int>(v.idx());
-  }
-  result.addedFaces = static_cast<int>(F.rows()) - originalFaces;
-  if (m.faceMaterial.size() == m.F.rows()) {
-    Eigen::VectorXi mat(F.rows());
-    mat.head(m.faceMaterial.size()) = m.faceMaterial;
-    for (Eigen::Index f = m.faceMaterial.size(); f < F.rows(); ++f) {
-      const std::size_t idx = static_cast<std::size_t>(f - m.faceMaterial.size());
-      mat(f) = idx < holeMaterial.size() && holeMaterial[idx] >= 0 ? holeMaterial[idx] : 0;
-    }
-    m.faceMaterial = mat;
-  }
-  const Eigen::Index oldCount = m.V.rows();
-  auto extend = [&](auto& M) {
-    if (M.rows() != oldCount || total == oldCount) return;
-    std::decay_t<decltype(M)> out(total, M.cols());
-    out.topRows(oldCount) = M;
-    // New vertices take the attributes of the nearest old vertex (UVs of a filled hole have no
-    // true value; this keeps them in the texture's range).
-    for (int i = static_cast<int>(oldCount); i < total; ++i) {
-      Eigen::Index best = 0;
-      (m.V.topRows(oldCount).rowwise() - V.row(i)).rowwise().squaredNorm().minCoeff(&best);
-      out.row(i) = M.row(best);
-    }
-    M = out;
-  };
-  extend(m.UV);
-  const bool hadNormals = m.hasNormals();
-  m.T.resize(0, 4);
-  m.V = V;
-  m.F = F;
-  if (hadNormals) m.N = vertexNormals(m.V, m.F);
-  return result;
+  void non_manifold_vertex(std::size_t /*v*/, std::size_t /*fans*/) { ++counts->nonManifoldVertices; }
+  void duplicated_vertex(std::size_t /*from*/, std::size_t /*to*/) { ++counts->duplicated; }
+  void polygon_orientation_reversed(std::size_t p) { counts->reversed[p] = static_cast<char>(!counts->reversed[p]); }
+};
+
+std::string counted(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
+
+Point pointOf(const Mesh& m, int v) { return {m.V(v, 0), m.V(v, 1), m.V(v, 2)}; }
+
+// A face with a repeated corner, two corners at one position, or three collinear corners (exact).
+bool degenerateFace(const Mesh& m, Eigen::Index f) {
+  const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
+  return a == b || b == c || a == c || CGAL::collinear(pointOf(m, a), pointOf(m, b), pointOf(m, c));
+}
+
+std::array<int, 3> sortedCorners(int a, int b, int c) {
+  std::array<int, 3> s{a, b, c};
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// The repair in progress: first a polygon soup, from step 3 on a Surface_mesh whose vertices and
+// faces carry the input vertex / face they came from (-1: added by hole filling).
+class Repairer {
+public:
+  Repairer(const Mesh& input, const RepairOptions& options, Progress& progress, std::vector<std::string>& log)
+      : in_(input), options_(options), progress_(progress), log_(log) {}
+
+  Mesh run() {
+    makeSoup();
+    cleanSoup();
+    orientSoup();
+    soupToMesh();
+    if (options_.weldVertices && report_.boundaryEdges > 0) stitch();
+    if (report_.nonManifoldVertices > 0) duplicateNonManifoldVertices();
+    if (options_.keepLargestComponent && report_.components > 1) keepLargest();
+    if (options_.fillHoles && report_.boundaryLoops > 0) fillHoles();
+    if (options_.orientOutward && CGAL::is_closed(sm_) && sm_.number_of_faces() > 0) orientOutward();
+    return toOutputMesh();
+  }
+
+private:
+  // --- re-validation after each step ---
+  void revalidateSoup() { report_ = validateMesh(soupAsMesh()); }
+  void revalidateMesh() {
+    if (sm_.has_garbage()) sm_.collect_garbage();
+    report_ = validateMesh(surfaceAsMesh());
+  }
+  void checkCancel(double fraction, const char* stage) {
+    if (progress_.cancelled()) throw Error(Status::Cancelled, "repair cancelled");
+    progress_.report(fraction, stage);
+  }
+
+  Mesh soupAsMesh() const {
+    Mesh m;
+    m.V.resize(static_cast<Eigen::Index>(points_.size()), 3);
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      m.V.row(static_cast<Eigen::Index>(i)) << points_[i].p.x(), points_[i].p.y(), points_[i].p.z();
+    m.F.resize(static_cast<Eigen::Index>(polygons_.size()), 3);
+    for (std::size_t f = 0; f < polygons_.size(); ++f)
+      for (int k = 0; k < 3; ++k) m.F(static_cast<Eigen::Index>(f), k) = static_cast<int>(polygons_[f][static_cast<std::size_t>(k)]);
+    return m;
+  }
+  // Positions and faces of sm_ (garbage collected, so indices are 0..n-1).
+  Mesh surfaceAsMesh() const {
+    Mesh m;
+    m.V.resize(static_cast<Eigen::Index>(sm_.number_of_vertices()), 3);
+    for (VertexIndex v : sm_.vertices()) {
+      const Point& p = sm_.point(v);
+      m.V.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
+    }
+    m.F.resize(static_cast<Eigen::Index>(sm_.number_of_faces()), 3);
+    for (FaceIndex f : sm_.faces()) {
+      int k = 0;
+      for (VertexIndex v : CGAL::vertices_around_face(sm_.halfedge(f), sm_))
+        if (k < 3) m.F(static_cast<Eigen::Index>(f.idx()), k++) = static_cast<int>(v.idx());
+    }
+    return m;
+  }
+
+  // --- the steps ---
+  void makeSoup() {
+    points_.resize(static_cast<std::size_t>(in_.V.rows()));
+    for (Eigen::Index i = 0; i < in_.V.rows(); ++i) points_[static_cast<std::size_t>(i)] = {pointOf(in_, static_cast<int>(i)), static_cast<int>(i)};
+    polygons_.resize(static_cast<std::size_t>(in_.F.rows()));
+    faceOrigin_.resize(polygons_.size());
+    for (Eigen::Index f = 0; f < in_.F.rows(); ++f) {
+      polygons_[static_cast<std::size_t>(f)] = {static_cast<std::size_t>(in_.F(f, 0)), static_cast<std::size_t>(in_.F(f, 1)),
+                                                static_cast<std::size_t>(in_.F(f, 2))};
+      faceOrigin_[static_cast<std::size_t>(f)] = static_cast<int>(f);
+    }
+  }
+
+  // Step 1: repair_polygon_soup, then our own removal of faces with three collinear corners:
+  // repair_polygon_soup removes only repeated corners, and PMP's remove_degenerate_faces is not
+  // documented API in CGAL 5.5 (and collapses edges of a mesh rather than dropping soup faces).
+  void cleanSoup() {
+    checkCancel(0.0, "repairing: cleaning faces");
+    if (!options_.cleanSoup) {
+      revalidateSoup();
+      return;
+    }
+    PMP::repair_polygon_soup(points_, polygons_, CGAL::parameters::geom_traits(SoupTraits()));
+    const auto collinear = [&](const Polygon& p) {
+      return CGAL::collinear(points_[p[0]].p, points_[p[1]].p, points_[p[2]].p);
+    };
+    polygons_.erase(std::remove_if(polygons_.begin(), polygons_.end(), collinear), polygons_.end());
+    PMP::remove_isolated_points_in_polygon_soup(points_, polygons_);
+
+    // Which input face each remaining polygon is: no vertex was merged, so its corners' origins
+    // are an input face's vertices (the first input face with that vertex set, as duplicates go).
+    std::map<std::array<int, 3>, int> faceBySet;
+    for (Eigen::Index f = 0; f < in_.F.rows(); ++f)
+      faceBySet.emplace(sortedCorners(in_.F(f, 0), in_.F(f, 1), in_.F(f, 2)), static_cast<int>(f));
+    faceOrigin_.assign(polygons_.size(), -1);
+    std::vector<char> kept(static_cast<std::size_t>(in_.F.rows()), 0);
+    for (std::size_t p = 0; p < polygons_.size(); ++p) {
+      const auto& poly = polygons_[p];
+      const int o = faceBySet.at(sortedCorners(points_[poly[0]].origin, points_[poly[1]].origin, points_[poly[2]].origin));
+      faceOrigin_[p] = o;
+      kept[static_cast<std::size_t>(o)] = 1;
+    }
+    std::size_t degenerate = 0, duplicate = 0;
+    for (Eigen::Index f = 0; f < in_.F.rows(); ++f)
+      if (!kept[static_cast<std::size_t>(f)]) ++(degenerateFace(in_, f) ? degenerate : duplicate);
+    const std::size_t unused = static_cast<std::size_t>(in_.V.rows()) - points_.size();
+    if (degenerate) log_.push_back("dropped " + counted(degenerate, "degenerate face", "degenerate faces"));
+    if (duplicate) log_.push_back("dropped " + counted(duplicate, "duplicate face", "duplicate faces"));
+    if (unused) log_.push_back("dropped " + counted(unused, "unused vertex", "unused vertices"));
+    revalidateSoup();
+  }
+
+  // Step 2: orient_polygon_soup orients every component consistently and duplicates the vertices
+  // of non-manifold edges and vertices, so that the soup describes a manifold surface.
+  void orientSoup() {
+    checkCancel(0.15, "repairing: orienting faces");
+    OrientationCounts counts;
+    counts.reversed.assign(polygons_.size(), 0);
+    OrientationVisitor visitor;
+    visitor.counts = &counts;
+    PMP::orient_polygon_soup(points_, polygons_, CGAL::parameters::visitor(visitor));
+    const auto flipped = static_cast<std::size_t>(std::count(counts.reversed.begin(), counts.reversed.end(), 1));
+    if (flipped) log_.push_back("flipped " + counted(flipped, "face", "faces") + " to orient the surface consistently");
+    if (counts.duplicated)
+      log_.push_back("duplicated " + counted(static_cast<std::size_t>(counts.duplicated), "vertex", "vertices") +
+                     " so that the faces form a manifold (" +
+                     counted(counts.nonManifoldEdges.size(), "non-manifold edge", "non-manifold edges") + ", " +
+                     counted(static_cast<std::size_t>(counts.nonManifoldVertices), "non-manifold vertex", "non-manifold vertices") +
+                     ")");
+    revalidateSoup();
+  }
+
+  // Step 3: polygon_soup_to_polygon_mesh. Vertex i is soup point i and face i soup polygon i
+  // (it adds them in order), which is how the origins are attached.
+  void soupToMesh() {
+    checkCancel(0.25, "repairing: building the surface");
+    if (!PMP::is_polygon_soup_a_polygon_mesh(polygons_))
+      throw Error(Status::Failed, "repair: the oriented faces do not form a manifold surface (orient_polygon_soup left a "
+                                  "non-manifold configuration)");
+    PMP::polygon_soup_to_polygon_mesh(points_, polygons_, sm_, CGAL::parameters::point_map(SoupPointMap()));
+    vertexOrigin_ = sm_.add_property_map<VertexIndex, int>("v:origin", -1).first;
+    faceOriginMap_ = sm_.add_property_map<FaceIndex, int>("f:origin", -1).first;
+    holeMaterial_ = sm_.add_property_map<FaceIndex, int>("f:hole_material", -1).first;
+    for (VertexIndex v : sm_.vertices()) vertexOrigin_[v] = points_[v.idx()].origin;
+    for (FaceIndex f : sm_.faces()) faceOriginMap_[f] = faceOrigin_[f.idx()];
+    points_.clear();
+    polygons_.clear();
+    faceOrigin_.clear();
+    revalidateMesh();
+  }
+
+  // Step 4: stitch_borders welds open edges whose end points coincide (open edges only).
+  void stitch() {
+    checkCancel(0.3, "repairing: welding open edges");
+    const std::size_t before = sm_.number_of_vertices();
+    const std::size_t pairs = PMP::stitch_borders(sm_);
+    if (sm_.has_garbage()) sm_.collect_garbage();
+    const std::size_t welded = before - sm_.number_of_vertices();
+    if (welded)
+      log_.push_back("welded " + counted(welded, "coincident vertex", "coincident vertices") + " (stitched " +
+                     counted(pairs, "open edge", "open edges") + ")");
+    else if (pairs)
+      log_.push_back("stitched " + counted(pairs, "open edge", "open edges"));
+    revalidateMesh();
+  }
+
+  // Step 5: duplicate_non_manifold_vertices gives each fan of faces around a pinched vertex its
+  // own copy (stitching can pinch two sheets together at a vertex).
+  void duplicateNonManifoldVertices() {
+    checkCancel(0.35, "repairing: separating non-manifold vertices");
+    std::vector<std::vector<VertexIndex>> groups;
+    const std::size_t created =
+        PMP::duplicate_non_manifold_vertices(sm_, CGAL::parameters::output_iterator(std::back_inserter(groups)));
+    for (const auto& g : groups)
+      for (std::size_t k = 1; k < g.size(); ++k) vertexOrigin_[g[k]] = vertexOrigin_[g[0]];
+    if (created)
+      log_.push_back("separated " + counted(groups.size(), "non-manifold vertex", "non-manifold vertices") + " into " +
+                     counted(groups.size() + created, "vertex", "vertices"));
+    revalidateMesh();
+  }
+
+  // Step 6: keep_largest_connected_components (by number of faces).
+  void keepLargest() {
+    checkCancel(0.4, "repairing: keeping the largest component");
+    const std::size_t removed = PMP::keep_largest_connected_components(sm_, 1);
+    if (sm_.has_garbage()) sm_.collect_garbage();
+    if (removed)
+      log_.push_back("kept the largest of " + std::to_string(removed + 1) + " components (" +
+                     counted(sm_.number_of_faces(), "face", "faces") + "), dropped the others");
+    revalidateMesh();
+  }
+
+  // Step 7: every hole with triangulate_refine_and_fair_hole; where fairing fails, the refined
+  // patch is taken out again and the hole gets a plain triangulate_hole.
+  void fillHoles() {
+    std::vector<HalfedgeIndex> borders;
+    PMP::extract_boundary_cycles(sm_, std::back_inserter(borders));
+    std::size_t filled = 0, plain = 0, failed = 0, addedFaces = 0, addedVertices = 0;
+    for (std::size_t i = 0; i < borders.size(); ++i) {
+      checkCancel(0.45 + 0.5 * static_cast<double>(i) / static_cast<double>(borders.size()), "repairing: filling holes");
+      const HalfedgeIndex h = borders[i];
+      const FaceIndex across = sm_.face(sm_.opposite(h));
+      const int material = across == SurfaceMesh::null_face() ? -1 : materialOf(across);
+      const VertexIndex anchor = sm_.target(h);
+      std::vector<FaceIndex> faces;
+      std::vector<VertexIndex> vertices;
+      const bool faired =
+          std::get<0>(PMP::triangulate_refine_and_fair_hole(sm_, h, std::back_inserter(faces), std::back_inserter(vertices)));
+      if (faces.empty()) {
+        ++failed;
+        continue;
+      }
+      if (!faired) {
+        for (FaceIndex f : faces) CGAL::Euler::remove_face(sm_.halfedge(f), sm_);
+        faces.clear();
+        vertices.clear();
+        HalfedgeIndex again;
+        for (HalfedgeIndex g : CGAL::halfedges_around_target(anchor, sm_))
+          if (sm_.is_border(g)) again = g;
+        if (again != SurfaceMesh::null_halfedge()) PMP::triangulate_hole(sm_, again, std::back_inserter(faces));
+        if (faces.empty()) {
+          ++failed;
+          continue;
+        }
+        ++plain;
+      }
+      ++filled;
+      addedFaces += faces.size();
+      addedVertices += vertices.size();
+      // Surface_mesh may recycle removed elements: state the origins of the new ones.
+      for (FaceIndex f : faces) {
+        holeMaterial_[f] = material;
+        faceOriginMap_[f] = -1;
+      }
+      for (VertexIndex v : vertices) vertexOrigin_[v] = -1;
+    }
+    if (filled) {
+      std::string how = plain == 0         ? " (refined and faired)"
+                        : plain == filled ? " (fairing failed: triangulated only)"
+                                          : " (refined and faired; " + std::to_string(plain) + " triangulated only, where fairing failed)";
+      log_.push_back("filled " + counted(filled, "hole", "holes") + " with " + counted(addedFaces, "face", "faces") + " and " +
+                     counted(addedVertices, "new vertex", "new vertices") + how);
+    }
+    if (failed) log_.push_back("could not fill " + counted(failed, "hole", "holes"));
+    revalidateMesh();
+  }
+
+  // Step 8: orient_to_bound_a_volume (outward), once the surface is closed. (CGAL 5.5 names it
+  // so; later versions call the outward case orient_to_bound_a_positive_volume.)
+  void orientOutward() {
+    checkCancel(0.95, "repairing: orienting outward");
+    // A face was turned when its first directed edge no longer belongs to it.
+    std::vector<std::pair<VertexIndex, VertexIndex>> firstEdge(sm_.number_of_faces());
+    for (FaceIndex f : sm_.faces()) {
+      const HalfedgeIndex h = sm_.halfedge(f);
+      firstEdge[f.idx()] = {sm_.source(h), sm_.target(h)};
+    }
+    PMP::orient_to_bound_a_volume(sm_, CGAL::parameters::outward_orientation(true));
+    auto componentOf = sm_.add_property_map<FaceIndex, std::size_t>("f:component", 0).first;
+    const std::size_t components = PMP::connected_components(sm_, componentOf);
+    std::set<std::size_t> turned;
+    for (FaceIndex f : sm_.faces()) {
+      const auto [h, exists] = CGAL::halfedge(firstEdge[f.idx()].first, firstEdge[f.idx()].second, sm_);
+      if (!exists || sm_.face(h) != f) turned.insert(componentOf[f]);
+    }
+    sm_.remove_property_map(componentOf);
+    if (!turned.empty())
+      log_.push_back(components == 1 ? std::string("turned the surface outside in (its faces pointed inward)")
+                                     : "turned " + counted(turned.size(), "component", "components") + " of " +
+                                           std::to_string(components) + " outside in (their faces pointed inward)");
+    revalidateMesh();
+  }
+
+  int materialOf(FaceIndex f) const {
+    if (in_.faceMaterial.size() != in_.F.rows()) return -1;
+    const int o = faceOriginMap_[f];
+    return o >= 0 ? in_.faceMaterial(o) : holeMaterial_[f];
+  }
+
+  // --- back to a Mesh, in input order, with attributes ---
+  Mesh toOutputMesh() const {
+    Mesh out;
+    out.name = in_.name;
+    out.materials = in_.materials;
+    const auto key = [](int origin) { return origin < 0 ? INT_MAX : origin; };
+    std::vector<VertexIndex> vertices(sm_.vertices().begin(), sm_.vertices().end());
+    std::stable_sort(vertices.begin(), vertices.end(),
+                     [&](VertexIndex a, VertexIndex b) { return key(vertexOrigin_[a]) < key(vertexOrigin_[b]); });
+    std::vector<int> index(sm_.number_of_vertices(), -1);
+    out.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      index[vertices[i].idx()] = static_cast<int>(i);
+      const Point& p = sm_.point(vertices[i]);
+      out.V.row(static_cast<Eigen::Index>(i)) << p.x(), p.y(), p.z();
+    }
+    std::vector<FaceIndex> faces(sm_.faces().begin(), sm_.faces().end());
+    std::stable_sort(faces.begin(), faces.end(),
+                     [&](FaceIndex a, FaceIndex b) { return key(faceOriginMap_[a]) < key(faceOriginMap_[b]); });
+    out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    std::vector<int> turn(faces.size(), 0);  // per face: +1 turned, -1 kept as in the input, 0 new
+    const bool hasMaterials = in_.faceMaterial.size() == in_.F.rows();
+    if (hasMaterials) out.faceMaterial.resize(static_cast<Eigen::Index>(faces.size()));
+    for (std::size_t j = 0; j < faces.size(); ++j) {
+      std::array<int, 3> c{};
+      int k = 0;
+      for (VertexIndex v : CGAL::vertices_around_face(sm_.halfedge(faces[j]), sm_))
+        if (k < 3) c[static_cast<std::size_t>(k++)] = index[v.idx()];
+      const int o = faceOriginMap_[faces[j]];
+      if (o >= 0) {
+        // Start at the input face's first corner (by position: a welded corner is another vertex),
+        // and note whether the face was turned.
+        for (int r = 0; r < 3; ++r)
+          if (out.V.row(c[0]) == in_.V.row(in_.F(o, 0))) break;
+          else std::rotate(c.begin(), c.begin() + 1, c.end());
+        turn[j] = out.V.row(c[1]) != in_.V.row(in_.F(o, 1)) ? 1 : -1;
+      }
+      out.F.row(static_cast<Eigen::Index>(j)) << c[0], c[1], c[2];
+      if (hasMaterials) out.faceMaterial(static_cast<Eigen::Index>(j)) = std::max(0, materialOf(faces[j]));
+    }
+    std::vector<int> origin(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) origin[i] = vertexOrigin_[vertices[i]];
+    if (in_.hasUV()) out.UV = carryUV(out, origin);
+    if (in_.hasNormals()) out.N = carryNormals(out, origin, turn);
+    if (in_.hasTangents()) out.T = computeTangents(out.V, out.F, out.N, out.UV);
+    return out;
+  }
+
+  // Input UVs on input vertices; each added vertex gets the harmonic (uniform-weight) interpolation
+  // of its neighbours' UVs, the old vertices fixed. PMP fills holes with geometry only.
+  MatX2d carryUV(const Mesh& out, const std::vector<int>& origin) const {
+    const Eigen::Index n = out.V.rows();
+    MatX2d UV = MatX2d::Zero(n, 2);
+    std::vector<int> unknown(static_cast<std::size_t>(n), -1);
+    int count = 0;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (origin[static_cast<std::size_t>(i)] >= 0) UV.row(i) = in_.UV.row(origin[static_cast<std::size_t>(i)]);
+      else unknown[static_cast<std::size_t>(i)] = count++;
+    if (count == 0) return UV;
+    std::set<std::pair<int, int>> edges;
+    for (Eigen::Index f = 0; f < out.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = out.F(f, k), b = out.F(f, (k + 1) % 3);
+        edges.emplace(std::min(a, b), std::max(a, b));
+      }
+    std::vector<Eigen::Triplet<double>> L;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 2);
+    const auto add = [&](int i, int j) {
+      const int ui = unknown[static_cast<std::size_t>(i)];
+      if (ui < 0) return;
+      L.emplace_back(ui, ui, 1.0);
+      const int uj = unknown[static_cast<std::size_t>(j)];
+      if (uj >= 0) L.emplace_back(ui, uj, -1.0);
+      else rhs.row(ui) += UV.row(j);
+    };
+    for (const auto& [a, b] : edges) {
+      add(a, b);
+      add(b, a);
+    }
+    Eigen::SparseMatrix<double> A(count, count);
+    A.setFromTriplets(L.begin(), L.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    if (solver.info() != Eigen::Success) return UV;
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (unknown[static_cast<std::size_t>(i)] >= 0) UV.row(i) = x.row(unknown[static_cast<std::size_t>(i)]);
+    return UV;
+  }
+
+  // Input normals on input vertices. Where most of a vertex's faces were turned, its normal is
+  // negated if it now points against the surface: a model written inside out has normals that
+  // follow its faces, a mirrored one has normals that were right all along. Added vertices get
+  // the area-weighted normal of the repaired surface.
+  MatX3d carryNormals(const Mesh& out, const std::vector<int>& origin, const std::vector<int>& turn) const {
+    const MatX3d geometric = vertexNormals(out.V, out.F);
+    std::vector<int> vote(static_cast<std::size_t>(out.V.rows()), 0);
+    for (Eigen::Index f = 0; f < out.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) vote[static_cast<std::size_t>(out.F(f, k))] += turn[static_cast<std::size_t>(f)];
+    MatX3d N(out.V.rows(), 3);
+    for (Eigen::Index i = 0; i < out.V.rows(); ++i) {
+      const int o = origin[static_cast<std::size_t>(i)];
+      if (o < 0) N.row(i) = geometric.row(i);
+      else if (vote[static_cast<std::size_t>(i)] > 0 && in_.N.row(o).dot(geometric.row(i)) < 0) N.row(i) = -in_.N.row(o);
+      else N.row(i) = in_.N.row(o);
+    }
+    return N;
+  }
+
+  const Mesh& in_;
+  const RepairOptions& options_;
+  Progress& progress_;
+  std::vector<std::string>& log_;
+  ValidationReport report_;
+  // Steps 1-2: the soup, with the input face of each polygon.
+  std::vector<SoupPoint> points_;
+  std::vector<Polygon> polygons_;
+  std::vector<int> faceOrigin_;
+  // Steps 3-8: the surface and what its elements came from.
+  SurfaceMesh sm_;
+  SurfaceMesh::Property_map<VertexIndex, int> vertexOrigin_;
+  SurfaceMesh::Property_map<FaceIndex, int> faceOriginMap_;
+  SurfaceMesh::Property_map<FaceIndex, int> holeMaterial_;
+};
 
 } // namespace
 
 RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progress& progress) {
   RepairResult out;
-  Mesh m = input;
-  auto& log = out.repairs;
-
-  if (options.weldVertices && m.V.rows() > 0) {
-    // Only vertices on open edges are welded: two coincident vertices inside a closed surface
-    // are distinct points of it (welding them would pinch the surface into a non-manifold vertex).
-    std::unordered_map<std::uint64_t, int> edgeUse;
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-        ++edgeUse[edgeKey(std::min(a, b), std::max(a, b))];
-      }
-    std::vector<char> onBoundary(static_cast<std::size_t>(m.V.rows()), 0);
-    for (const auto& [k, n] : edgeUse)
-      if (n == 1) onBoundary[k >> 32] = onBoundary[k & 0xffffffffu] = 1;
-    std::map<std::array<double, 3>, int> unique;
-    std::vector<int> remap(static_cast<std::size_t>(m.V.rows()));
-    int count = 0;
-    for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-      if (!onBoundary[static_cast<std::size_t>(i)]) {
-        remap[static_cast<std::size_t>(i)] = count++;
-        continue;
-      }
-      const std::array<double, 3> key{m.V(i, 0), m.V(i, 1), m.V(i, 2)};
-      auto [it, inserted] = unique.emplace(key, count);
-      if (inserted) ++count;
-      remap[static_cast<std::size_t>(i)] = it->second;
-    }
-    const int merged = static_cast<int>(m.V.rows()) - count;
-    if (merged > 0) {
-      remapVertices(m, remap, count);
-      log.push_back("welded " + counted(merged, "coincident vertex", "coincident vertices"));
-    }
+  const ValidationReport before = validateMesh(input);
+  bool indicesValid = input.F.size() == 0 || (input.F.minCoeff() >= 0 && input.F.maxCoeff() < input.V.rows());
+  if (input.V.rows() == 0 || input.F.rows() == 0 || !indicesValid || before.invalidCoordinates > 0) {
+    out.mesh = input;
+    out.report = before;
+    return out;
   }
-  if (options.dropDegenerate) {
-    std::vector<char> keep(static_cast<std::size_t>(m.F.rows()), 1);
-    int dropped = 0;
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-      const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
-      bool bad = a == b || b == c || a == c;
-      if (!bad) {
-        const auto P = [&](int i) { return Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2)); };
-        bad = m.V.row(a).allFinite() && m.V.row(b).allFinite() && m.V.row(c).allFinite() && CGAL::collinear(P(a), P(b), P(c));
-      }
-      if (bad) {
-        keep[static_cast<std::size_t>(f)] = 0;
-        ++dropped;
-      }
-    }
-    if (dropped) {
-      filterFaces(m, keep);
-      log.push_back("dropped " + counted(dropped, "degenerate face", "degenerate faces"));
-    }
-  }
-  if (options.dropDuplicates) {
-    std::set<std::array<int, 3>> seen;
-    std::vector<char> keep(static_cast<std::size_t>(m.F.rows()), 1);
-    int dropped = 0;
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-      std::array<int, 3> s{m.F(f, 0), m.F(f, 1), m.F(f, 2)};
-      std::sort(s.begin(), s.end());
-      if (!seen.insert(s).second) {
-        keep[static_cast<std::size_t>(f)] = 0;
-        ++dropped;
-      }
-    }
-    if (dropped) {
-      filterFaces(m, keep);
-      log.push_back("dropped " + counted(dropped, "duplicate face", "duplicate faces"));
-    }
-  }
-  if (options.keepLargestComponent && m.F.rows() > 0) {
-    const auto comp = faceComponents(m);
-    std::unordered_map<int, int> size;
-    for (int c : comp) ++size[c];
-    if (size.size() > 1) {
-      const int best = std::max_element(size.begin(), size.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
-      std::vector<char> keep(comp.size());
-      for (std::size_t f = 0; f < comp.size(); ++f) keep[f] = comp[f] == best;
-      filterFaces(m, keep);
-      log.push_back("kept the largest of " + std::to_string(size.size()) + " components (" +
-                    std::to_string(size[best]) + " faces), dropped the others");
-    }
-  }
-  if (options.dropUnreferenced && m.V.rows() > 0) {
-    std::vector<int> remap(static_cast<std::size_t>(m.V.rows()), -1);
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) remap[static_cast<std::size_t>(m.F(f, k))] = 0;
-    int count = 0;
-    for (int& r : remap)
-      if (r == 0) r = count++;
-    const int dropped = static_cast<int>(m.V.rows()) - count;
-    if (dropped) {
-      remapVertices(m, remap, count);
-      log.push_back("dropped " + counted(dropped, "unused vertex", "unused vertices"));
-    }
-  }
-  if (options.orientOutward) {
-    const int flipped = orientConsistently(m);
-    if (flipped > 0) log.push_back("flipped " + counted(flipped, "face", "faces") + " to orient the surface consistently");
-    if (flipped < 0) log.push_back("could not orient the faces consistently (the surface is not orientable)");
-  }
-  if (options.fillHoles && m.F.rows() > 0) {
-    const HoleFill fill = fillHoles(m, progress);
-    if (fill.holes)
-      log.push_back("filled " + counted(fill.holes, "hole", "holes") + " with " + counted(fill.addedFaces, "face", "faces") + " and " +
-                    counted(fill.addedVertices, "new vertex", "new vertices") + " (refined and faired)");
-    if (fill.failed) log.push_back("could not fill " + counted(fill.failed, "hole", "holes"));
-  }
-  if (options.orientOutward && m.F.rows() > 0) {
-    const auto comp = faceComponents(m);
-    std::unordered_map<int, double> volume;
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-      const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-      volume[comp[static_cast<std::size_t>(f)]] += a.dot(b.cross(c));
-    }
-    int flippedComponents = 0;
-    for (const auto& [c, vol] : volume)
-      if (vol < 0) {
-        ++flippedComponents;
-        for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-          if (comp[static_cast<std::size_t>(f)] == c) flipFace(m, f);
-      }
-    if (flippedComponents)
-      log.push_back("turned " + std::string(flippedComponents == 1 ? "the surface" : std::to_string(flippedComponents) + " components") +
-                    " outside in (its faces pointed inward)");
-    if (flippedComponents && m.hasNormals()) m.N = -m.N;
-  }
-  out.mesh = std::move(m);
+  Repairer repairer(input, options, progress, out.repairs);
+  out.mesh = repairer.run();
+  out.report = validateMesh(out.mesh);
   return out;
+}
+
+RepairAdvice repairAdvice(const ValidationReport& r, const RepairOptions& used) {
+  if (r.genus0 && r.outward) return {};
+  if (r.invalidCoordinates) return {"fix the coordinates in the program that wrote the file"};
+  if (r.components > 1 && !used.keepLargestComponent) return {"repair again keeping only the largest component", true};
+  if (r.genus > 0) return {"repair cannot remove handles: use a model without them, or close them in a modelling program"};
+  if (!r.closed) return {"close the remaining holes in a modelling program"};
+  if (!r.manifold) return {"separate the non-manifold parts in a modelling program"};
+  if (r.degenerateFaces) return {"remove the zero-area faces in a modelling program"};
+  return {};
 }
 
 } // namespace spheremorph::core
