@@ -1,8 +1,10 @@
 // Repair on CGAL PMP (issue 15): broken models generated here, each repaired to a morphable mesh
 // with the exact log, or refused with the exact remaining problem; attributes survive.
+#include "bad_input_corpus.h"
 #include "test_support.h"
 
 #include "core/common/status.h"
+#include "core/io/load_mesh.h"
 #include "core/mesh/primitives.h"
 #include "core/mesh/repair.h"
 #include "core/mesh/tangents.h"
@@ -11,6 +13,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace spheremorph;
 using Log = std::vector<std::string>;
@@ -295,6 +298,46 @@ private slots:
     QVERIFY2(morphable(r), core::morphabilityProblem(r.report).c_str());
     QVERIFY(r.mesh.V.topRows(mesh.vertexCount()) == mesh.V);
     QVERIFY(r.mesh.F.topRows(mesh.faceCount()) == mesh.F);
+  }
+
+  void corpusThroughRepair() {
+    // The fuzz targets' inputs (the hostile-input corpus, the fuzz seeds, CGAL's open and
+    // non-manifold samples) on the repair path: nothing throws but a named Error, the report is
+    // the repaired mesh's, and repairing a morphable result again changes nothing.
+    std::vector<std::string> paths;
+    for (const auto& c : test::writeBadInputCorpus(test::makeTempDir("repair-corpus"))) paths.push_back(c.path);
+    for (const auto& e : std::filesystem::directory_iterator(std::string(SPHEREMORPH_SOURCE_DIR) + "/tests/fuzz/seeds"))
+      paths.push_back(e.path().string());
+    for (const char* n : {"hedra_open.off", "elephant-with-holes.off", "head.off", "pig.off", "blob.off", "cylinder.off",
+                          "corner_with_hole.off", "double-torus-3-holes.off", "holes.off", "mech-holes-shark.off", "open_cube.off",
+                          "triangular_hole.off", "tetrahedron.off", "mesh_with_colors.off", "cube_quad.off"})
+      if (std::filesystem::exists(test::samplePath(n))) paths.push_back(test::samplePath(n));
+    int repaired = 0, morphableAfter = 0;
+    for (const auto& path : paths) {
+      core::Mesh mesh;
+      try {
+        mesh = core::loadMesh(path).mesh;
+      } catch (const core::Error&) {
+        continue;  // refused by the loader: not repair's business
+      }
+      for (const bool largest : {false, true}) {
+        core::RepairOptions options;
+        options.keepLargestComponent = largest;
+        const auto r = core::repairMesh(mesh, options);
+        const auto again = core::validateMesh(r.mesh);
+        QVERIFY2(again.problems == r.report.problems, path.c_str());
+        QVERIFY2(r.mesh.hasUV() == mesh.hasUV() && r.mesh.hasNormals() == mesh.hasNormals(), path.c_str());
+        if (!morphable(r)) continue;
+        ++morphableAfter;
+        const auto twice = core::repairMesh(r.mesh, options);
+        QVERIFY2(twice.repairs.empty(), qPrintable(QString::fromStdString(path) + ": " + joinedLog(twice.repairs)));
+        QVERIFY2(twice.mesh.V == r.mesh.V && twice.mesh.F == r.mesh.F, path.c_str());
+      }
+      ++repaired;
+    }
+    qInfo("%d of %d inputs loaded and went through repair; %d repairs gave a morphable mesh", repaired,
+          static_cast<int>(paths.size()), morphableAfter);
+    QVERIFY(repaired >= 30);
   }
 
   void cancelStopsRepair() {
