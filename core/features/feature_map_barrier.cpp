@@ -2,6 +2,7 @@
 
 #include "core/common/parallel_for.h"
 #include "core/common/supernodal_cholesky.h"
+#include "core/mesh/edge_key.h"
 
 #include <Eigen/SparseCore>
 
@@ -46,10 +47,10 @@ public:
   BarrierNewton(const FeatureMapProblem& p, int nv, int threads) : p_(p), nv_(nv), threads_(threads) {
     const auto& edges = *p.edges;
     for (std::size_t e = 0; e < edges.size(); ++e)
-      edgeOf_[key(edges[e].first, edges[e].second)] = static_cast<int>(e);
+      edgeOf_[undirectedEdgeKey(edges[e].first, edges[e].second)] = static_cast<int>(e);
     faceEdges_.resize(p.F->rows());
     for (Eigen::Index f = 0; f < p.F->rows(); ++f)
-      for (int k = 0; k < 3; ++k) faceEdges_[f][k] = edgeOf_.at(key((*p.F)(f, k), (*p.F)(f, (k + 1) % 3)));
+      for (int k = 0; k < 3; ++k) faceEdges_[f][k] = edgeOf_.at(undirectedEdgeKey((*p.F)(f, k), (*p.F)(f, (k + 1) % 3)));
     // Lower-triangle pattern and where each block entry lives in the value array.
     std::vector<Eigen::Triplet<double>> trip;
     trip.reserve(3 * nv + 4 * edges.size());
@@ -251,9 +252,6 @@ public:
 
 
 private:
-  static long long key(int a, int b) {
-    return static_cast<long long>(std::min(a, b)) << 32 | static_cast<unsigned>(std::max(a, b));
-  }
   // Adds block M (rows: u's tangent coordinates, columns: w's) of edge e = {u, w}.
   void addOff(int e, int u, int w, const Mat2& M) {
     if (u > w) E_[e] += M;
@@ -263,7 +261,7 @@ private:
   const FeatureMapProblem& p_;
   int nv_;
   int threads_;
-  std::unordered_map<long long, int> edgeOf_;
+  std::unordered_map<std::uint64_t, int> edgeOf_;
   std::vector<std::array<int, 3>> faceEdges_;
   SpMat H_;
   std::vector<std::array<int, 3>> diagAt_;

@@ -1,6 +1,7 @@
 #include "core/mesh/connectivity.h"
 
 #include "core/common/status.h"
+#include "core/mesh/edge_key.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -8,12 +9,6 @@
 
 namespace spheremorph::core {
 
-namespace {
-std::uint64_t edgeKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-} // namespace
 
 Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
   Connectivity c;
@@ -29,12 +24,12 @@ Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
     const int a = c.from(h), b = c.to(h);
     if (a < 0 || b < 0 || a >= vertexCount || b >= vertexCount)
       throw Error(Status::BadInput, "a face refers to a vertex that does not exist");
-    if (!directed.emplace(edgeKey(a, b), h).second)
+    if (!directed.emplace(directedEdgeKey(a, b), h).second)
       throw Error(Status::BadInput,
                   "an edge is used twice in the same direction (non-manifold edge or inconsistent orientation)");
   }
   for (int h = 0; h < nh; ++h) {
-    auto it = directed.find(edgeKey(c.to(h), c.from(h)));
+    auto it = directed.find(directedEdgeKey(c.to(h), c.from(h)));
     if (it != directed.end()) c.twin[h] = it->second;
   }
   for (int h = 0; h < nh; ++h) {

@@ -1,6 +1,9 @@
 #include "core/mesh/validate.h"
 
+#include "core/mesh/edge_key.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <array>
@@ -14,20 +17,6 @@ namespace spheremorph::core {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-struct UnionFind {
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  std::size_t find(std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-  std::vector<std::size_t> parent;
-};
-
-std::uint64_t key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 std::string plural(int n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -71,7 +60,7 @@ ValidationReport validateMesh(const Mesh& mesh) {
          CGAL::collinear(Kernel::Point_3(V(a, 0), V(a, 1), V(a, 2)), Kernel::Point_3(V(b, 0), V(b, 1), V(b, 2)),
                          Kernel::Point_3(V(c, 0), V(c, 1), V(c, 2)))))
       ++r.degenerateFaces;
-    for (int k = 0; k < 3; ++k) ++directed[key(F(f, k), F(f, (k + 1) % 3))];
+    for (int k = 0; k < 3; ++k) ++directed[directedEdgeKey(F(f, k), F(f, (k + 1) % 3))];
   }
   // Duplicate faces: exact vertex-set comparison.
   {
@@ -91,20 +80,20 @@ ValidationReport validateMesh(const Mesh& mesh) {
   std::unordered_map<std::uint64_t, std::pair<int, int>> undirected;  // (a<b) -> (count a->b, count b->a)
   undirected.reserve(directed.size());
   for (const auto& [k, count] : directed) {
-    const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+    const int a = edgeKeyFirst(k), b = edgeKeySecond(k);
     if (a == b) continue;
-    auto& e = undirected[key(std::min(a, b), std::max(a, b))];
+    auto& e = undirected[undirectedEdgeKey(a, b)];
     (a < b ? e.first : e.second) += count;
   }
   r.edges = static_cast<int>(undirected.size());
-  UnionFind boundary(static_cast<std::size_t>(r.vertices));
+  boost::disjoint_sets_with_storage<> boundary(static_cast<std::size_t>(r.vertices));
   std::vector<char> onBoundary(static_cast<std::size_t>(r.vertices), 0);
   for (const auto& [k, e] : undirected) {
     const int total = e.first + e.second;
-    const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+    const int a = edgeKeyFirst(k), b = edgeKeySecond(k);
     if (total == 1) {
       ++r.boundaryEdges;
-      boundary.unite(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+      boundary.union_set(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
       onBoundary[static_cast<std::size_t>(a)] = onBoundary[static_cast<std::size_t>(b)] = 1;
     } else if (total > 2) {
       ++r.nonManifoldEdges;
@@ -115,20 +104,20 @@ ValidationReport validateMesh(const Mesh& mesh) {
   {
     std::unordered_set<std::size_t> loops;
     for (int v = 0; v < r.vertices; ++v)
-      if (onBoundary[static_cast<std::size_t>(v)]) loops.insert(boundary.find(static_cast<std::size_t>(v)));
+      if (onBoundary[static_cast<std::size_t>(v)]) loops.insert(boundary.find_set(static_cast<std::size_t>(v)));
     r.boundaryLoops = static_cast<int>(loops.size());
   }
 
   // Components (faces joined through shared vertices) and non-manifold vertices (several fans).
-  UnionFind comp(static_cast<std::size_t>(r.vertices));
+  boost::disjoint_sets_with_storage<> comp(static_cast<std::size_t>(r.vertices));
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    comp.unite(static_cast<std::size_t>(F(f, 0)), static_cast<std::size_t>(F(f, 1)));
-    comp.unite(static_cast<std::size_t>(F(f, 0)), static_cast<std::size_t>(F(f, 2)));
+    comp.union_set(static_cast<std::size_t>(F(f, 0)), static_cast<std::size_t>(F(f, 1)));
+    comp.union_set(static_cast<std::size_t>(F(f, 0)), static_cast<std::size_t>(F(f, 2)));
   }
   {
     std::unordered_set<std::size_t> roots;
     for (int v = 0; v < r.vertices; ++v)
-      if (referenced[static_cast<std::size_t>(v)]) roots.insert(comp.find(static_cast<std::size_t>(v)));
+      if (referenced[static_cast<std::size_t>(v)]) roots.insert(comp.find_set(static_cast<std::size_t>(v)));
     r.components = static_cast<int>(roots.size());
   }
   {
@@ -151,12 +140,12 @@ ValidationReport validateMesh(const Mesh& mesh) {
         for (int k = 0; k < 3; ++k)
           if (F(f, k) != v) byNeighbour[F(f, k)].push_back(i - b);
       }
-      UnionFind fans(static_cast<std::size_t>(e - b));
+      boost::disjoint_sets_with_storage<> fans(static_cast<std::size_t>(e - b));
       for (const auto& [nb, list] : byNeighbour)
         for (std::size_t j = 1; j < list.size(); ++j)
-          fans.unite(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[j]));
+          fans.union_set(static_cast<std::size_t>(list[0]), static_cast<std::size_t>(list[j]));
       std::unordered_set<std::size_t> roots;
-      for (int i = 0; i < e - b; ++i) roots.insert(fans.find(static_cast<std::size_t>(i)));
+      for (int i = 0; i < e - b; ++i) roots.insert(fans.find_set(static_cast<std::size_t>(i)));
       if (roots.size() > 1) ++r.nonManifoldVertices;
     }
   }

@@ -2,6 +2,7 @@
 #include "core/sphere/ipopt_sphere.h"
 
 #include "core/common/ipopt_solve.h"
+#include "core/mesh/edge_key.h"
 #include "core/sphere/sphere_geometry.h"
 
 #include <Eigen/Dense>
@@ -64,7 +65,7 @@ public:
     for (int f = 0; f < nF_; ++f)
       for (int j = 0; j < 3; ++j) {
         const int a = F_(f, j), b = F_(f, (j + 1) % 3);
-        if (edgeBase_.emplace(key(std::max(a, b), std::min(a, b)), next).second) next += 9;
+        if (edgeBase_.emplace(directedEdgeKey(std::max(a, b), std::min(a, b)), next).second) next += 9;
       }
     nnzH_ = next;
   }
@@ -178,7 +179,7 @@ public:
           }
       }
       for (const auto& [k, base] : edgeBase_) {
-        const int hi = static_cast<int>(k >> 32), lo = static_cast<int>(k & 0xffffffffu);
+        const int hi = edgeKeyFirst(k), lo = edgeKeySecond(k);
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) {
             iRow[base + 3 * i + j] = 3 * hi + i;
@@ -222,7 +223,7 @@ public:
         const int k = (j + 1) % 3, vk = F_(f, k);
         // The edge block (hi, lo) appears twice in the face's 9x9 matrix; take it once.
         const int hiL = vj > vk ? j : k, loL = vj > vk ? k : j;
-        const int base = edgeBase_.at(key(std::max(vj, vk), std::min(vj, vk)));
+        const int base = edgeBase_.at(directedEdgeKey(std::max(vj, vk), std::min(vj, vk)));
         for (int i = 0; i < 3; ++i)
           for (int l = 0; l < 3; ++l) values[base + 3 * i + l] += H(3 * hiL + i, 3 * loL + l);
       }
@@ -230,7 +231,6 @@ public:
   }
 
 private:
-  static std::uint64_t key(int hi, int lo) { return (static_cast<std::uint64_t>(hi) << 32) | static_cast<std::uint32_t>(lo); }
   static Eigen::Vector3d point(const double* x, int v) { return {x[3 * v], x[3 * v + 1], x[3 * v + 2]}; }
   static double dotAt(const double* x, int a, int b) {
     return x[3 * a] * x[3 * b] + x[3 * a + 1] * x[3 * b + 1] + x[3 * a + 2] * x[3 * b + 2];

@@ -1,6 +1,7 @@
 #include "core/sphere/ipopt_sphere.h"
 
 #include "core/common/ipopt_solve.h"
+#include "core/mesh/edge_key.h"
 #include "core/sphere/sphere_geometry.h"
 
 #include <algorithm>
@@ -110,7 +111,7 @@ public:
     if (!values) {
       for (int i = 0; i < nDiag; ++i) iRow[i] = jCol[i] = i;
       for (const auto& [key, base] : edgeBase_) {
-        const int hi = static_cast<int>(key >> 32), lo = static_cast<int>(key & 0xffffffffu);
+        const int hi = edgeKeyFirst(key), lo = edgeKeySecond(key);
         int at = base;
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j)
@@ -135,7 +136,7 @@ public:
         double M[3][3];
         epsilonBlock(x + 3 * c, M);
         const int hi = std::max(a, b), lo = std::min(a, b);
-        const int base = edgeBase_.at(key(hi, lo));
+        const int base = edgeBase_.at(directedEdgeKey(hi, lo));
         // Entries are stored for (hi comp i, lo comp j), i != j, in row-major order skipping i == j.
         for (int i = 0; i < 3; ++i)
           for (int k = 0; k < 3; ++k) {
@@ -148,7 +149,6 @@ public:
   }
 
 private:
-  static std::uint64_t key(int hi, int lo) { return (static_cast<std::uint64_t>(hi) << 32) | static_cast<std::uint32_t>(lo); }
   static int slot(int i, int k) { return i * 2 + (k > i ? k - 1 : k); }
 
   void buildHessianStructure() {
@@ -156,7 +156,7 @@ private:
     for (int f = 0; f < nF_; ++f)
       for (int j = 0; j < 3; ++j) {
         const int a = F_(f, j), b = F_(f, (j + 1) % 3);
-        const auto k = key(std::max(a, b), std::min(a, b));
+        const auto k = directedEdgeKey(std::max(a, b), std::min(a, b));
         if (edgeBase_.emplace(k, next).second) next += 6;
       }
   }

@@ -1,6 +1,7 @@
 #include "core/sphere/sphere_map.h"
 
 #include "core/mesh/connectivity.h"
+#include "core/mesh/edge_key.h"
 #include "core/sphere/certify.h"
 #include "core/sphere/initial_maps.h"
 #include "core/sphere/ipopt_sphere.h"
@@ -33,12 +34,11 @@ std::string meshProblem(const Mesh& mesh) {
     // Boundary edges first: a directed edge whose reverse is missing.
     std::unordered_set<std::uint64_t> directed;
     directed.reserve(3 * static_cast<std::size_t>(nF));
-    auto key = [](int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
     for (int f = 0; f < nF; ++f)
-      for (int k = 0; k < 3; ++k) directed.insert(key(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
+      for (int k = 0; k < 3; ++k) directed.insert(directedEdgeKey(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
     for (int f = 0; f < nF; ++f)
       for (int k = 0; k < 3; ++k)
-        if (!directed.count(key(mesh.F(f, (k + 1) % 3), mesh.F(f, k))))
+        if (!directed.count(directedEdgeKey(mesh.F(f, (k + 1) % 3), mesh.F(f, k))))
           return name + ": the surface has a boundary (it is not closed) or inconsistent orientation; repair it first";
   }
   Connectivity c;
