@@ -2,23 +2,13 @@
 
 #include "core/features/vertex_graph.h"
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <map>
 #include <numeric>
 
 namespace spheremorph::core {
-
-namespace {
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
-} // namespace
 
 FeatureRegions regionsFromLabels(const Mesh& mesh, const std::vector<int>& label) {
   FeatureRegions out;
@@ -93,7 +83,12 @@ FeatureRegions computeFeatureRegions(const Mesh& mesh, const ConcavityResult& co
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return height(a) != height(b) ? height(a) < height(b) : a < b;
   });
-  std::vector<int> parent(n, -1);
+  // Regions grow as disjoint sets of the vertices visited so far, each named by its seed (the
+  // set's oldest vertex, whose height is the region's birth).
+  boost::disjoint_sets_with_storage<> sets(static_cast<std::size_t>(n));
+  std::vector<char> grown(n, 0);
+  std::vector<int> seedOfSet(n);
+  const auto seedOf = [&](int u) { return seedOfSet[sets.find_set(u)]; };
   std::vector<double> birth(n, 0.0);
   std::vector<int> roots;
   for (int step = 0; step < n; ++step) {
@@ -109,12 +104,13 @@ FeatureRegions computeFeatureRegions(const Mesh& mesh, const ConcavityResult& co
     roots.clear();
     for (int i = g.offset[v]; i < g.offset[v + 1]; ++i) {
       const int u = g.nbr[i];
-      if (parent[u] < 0) continue;
-      const int r = findRoot(parent, u);
+      if (!grown[u]) continue;
+      const int r = seedOf(u);
       if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
     }
     if (roots.empty()) {
-      parent[v] = v;
+      grown[v] = 1;
+      seedOfSet[v] = v;  // v is still a set of its own
       birth[v] = height(v);
       continue;
     }
@@ -123,13 +119,18 @@ FeatureRegions computeFeatureRegions(const Mesh& mesh, const ConcavityResult& co
     });
     const int oldest = roots[0];
     for (std::size_t i = 1; i < roots.size(); ++i)
-      if (height(v) - birth[roots[i]] < options.persistence) parent[roots[i]] = oldest;
-    parent[v] = oldest;
+      if (height(v) - birth[roots[i]] < options.persistence) {
+        sets.union_set(oldest, roots[i]);
+        seedOfSet[sets.find_set(oldest)] = oldest;
+      }
+    sets.union_set(oldest, v);
+    seedOfSet[sets.find_set(v)] = oldest;
+    grown[v] = 1;
   }
   std::vector<int> label(n);
   std::map<int, int> rootLabel;
   for (int v = 0; v < n; ++v) {
-    const int r = findRoot(parent, v);
+    const int r = seedOf(v);
     auto it = rootLabel.try_emplace(r, static_cast<int>(rootLabel.size())).first;
     label[v] = it->second;
   }
@@ -150,8 +151,7 @@ FeatureRegions computeFeatureRegions(const Mesh& mesh, const ConcavityResult& co
     boundary[la][lb] += len;
     boundary[lb][la] += len;
   }
-  std::vector<int> regParent(k);
-  std::iota(regParent.begin(), regParent.end(), 0);
+  boost::disjoint_sets_with_storage<> mergedInto(static_cast<std::size_t>(k));
   std::vector<char> alive(k, 1), isolated(k, 0);
   for (;;) {
     int smallest = -1;
@@ -170,7 +170,7 @@ FeatureRegions computeFeatureRegions(const Mesh& mesh, const ConcavityResult& co
       continue;
     }
     alive[smallest] = 0;
-    regParent[smallest] = into;
+    mergedInto.union_set(smallest, into);
     regArea[into] += regArea[smallest];
     for (const auto& [nb, len] : boundary[smallest]) {
       boundary[nb].erase(smallest);
@@ -180,7 +180,7 @@ FeatureRegions computeFeatureRegions(const Mesh& mesh, const ConcavityResult& co
     }
     boundary[smallest].clear();
   }
-  for (int v = 0; v < n; ++v) label[v] = findRoot(regParent, label[v]);
+  for (int v = 0; v < n; ++v) label[v] = mergedInto.find_set(label[v]);
   std::map<int, int> compact;
   for (int v = 0; v < n; ++v) label[v] = compact.try_emplace(label[v], static_cast<int>(compact.size())).first->second;
 

@@ -4,11 +4,11 @@
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <set>
 
 namespace spheremorph::core {
@@ -72,11 +72,6 @@ RegionGraph buildGraph(const FeatureRegions& regions, const MatX3d& V, const Ver
   return graph;
 }
 
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 } // namespace
 
 RegionGraphResult computeRegionGraph(const Mesh& mesh, const FeatureRegions& regions,
@@ -99,8 +94,7 @@ RegionGraphResult computeRegionGraph(const Mesh& mesh, const FeatureRegions& reg
 
   // Merge insignificant regions, smallest first, into the neighbour with the nearest centroid.
   progress.report(0.4, "region graph: merging insignificant regions");
-  std::vector<int> parent(k);
-  std::iota(parent.begin(), parent.end(), 0);
+  boost::disjoint_sets_with_storage<> mergedInto(static_cast<std::size_t>(k));
   std::vector<double> area(k);
   std::vector<std::map<int, double>> adj(k);
   for (int i = 0; i < k; ++i) area[i] = r.full.nodes[i].areaFraction;
@@ -124,7 +118,7 @@ RegionGraphResult computeRegionGraph(const Mesh& mesh, const FeatureRegions& reg
         nearest = d;
       }
     alive[smallest] = 0;
-    parent[smallest] = into;
+    mergedInto.union_set(smallest, into);
     // cppcheck-suppress negativeContainerIndex ; a region always has a neighbour here, so into >= 0
     area[into] += area[smallest];
     for (const auto& [nb, d] : adj[smallest]) {
@@ -140,7 +134,7 @@ RegionGraphResult computeRegionGraph(const Mesh& mesh, const FeatureRegions& reg
   std::vector<int> label(mesh.vertexCount());
   std::map<int, int> compact;
   for (int v = 0; v < mesh.vertexCount(); ++v)
-    label[v] = compact.try_emplace(findRoot(parent, regions.label[v]), static_cast<int>(compact.size())).first->second;
+    label[v] = compact.try_emplace(mergedInto.find_set(regions.label[v]), static_cast<int>(compact.size())).first->second;
   r.reducedRegions = regionsFromLabels(mesh, label);
   r.reducedRegions.height = regions.height;
   r.reducedOf.assign(k, -1);
