@@ -5,11 +5,13 @@
 
 #include "core/common/status.h"
 #include "core/io/load_mesh.h"
+#include "core/io/save_mesh.h"
 #include "core/mesh/primitives.h"
 #include "core/mesh/repair.h"
 #include "core/mesh/tangents.h"
 #include "core/mesh/validate.h"
 
+#include <QProcess>
 #include <QtTest>
 
 #include <cmath>
@@ -298,6 +300,38 @@ private slots:
     QVERIFY2(morphable(r), core::morphabilityProblem(r.report).c_str());
     QVERIFY(r.mesh.V.topRows(mesh.vertexCount()) == mesh.V);
     QVERIFY(r.mesh.F.topRows(mesh.faceCount()) == mesh.F);
+  }
+
+  void cliKeepsItsExitCodes() {
+    // `info M --repair` exits 2 with the remaining problem and what to try; with --keep-largest
+    // it exits 0 and writes a mesh that `info` then accepts as it is.
+    const core::Mesh head = core::makeIcosphere(2), eye = core::makeIcosphere(1);
+    const core::Mesh broken =
+        joined(joined(withoutFaces(head, {0}), withoutFaces(eye, {5}), 0.2, {2, 0, 0}), eye, 0.2, {-2, 0, 0});
+    const std::string dir = test::makeTempDir("repair-cli");
+    core::saveMesh(broken, dir + "/head.off");
+    const auto run = [](const QStringList& args, QString& out, QString& err) {
+      QProcess p;
+      p.start(SPHEREMORPH_CLI, args);
+      if (!p.waitForFinished(60000)) return -1;
+      out = QString::fromUtf8(p.readAllStandardOutput());
+      err = QString::fromUtf8(p.readAllStandardError());
+      return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    };
+    const QString mesh = QString::fromStdString(dir + "/head.off"), fixed = QString::fromStdString(dir + "/fixed.obj");
+    QString out, err;
+    QCOMPARE(run({"info", mesh, "--repair"}, out, err), 2);
+    QVERIFY2(out.contains("head.off: repaired: filled 2 holes with 2 faces and 0 new vertices (refined and faired)"), qPrintable(out));
+    QVERIFY2(err.contains("head.off: the mesh has 3 separate components; only one connected surface can be morphed\n"
+                          "head.off: try: repair again keeping only the largest component (--keep-largest)"),
+             qPrintable(err));
+    QCOMPARE(run({"info", mesh, "--repair", "--keep-largest", "-o", fixed}, out, err), 0);
+    QVERIFY2(out.contains("head.off: repaired: kept the largest of 3 components (319 faces), dropped the others\n"
+                          "head.off: repaired: filled 1 hole with 1 face and 0 new vertices (refined and faired)\n"),
+             qPrintable(out));
+    QVERIFY(out.contains("ready to morph"));
+    QCOMPARE(run({"info", fixed}, out, err), 0);
+    QVERIFY2(out.contains("fixed.obj: closed genus-0 surface, ready to morph"), qPrintable(out + err));
   }
 
   void corpusThroughRepair() {
