@@ -374,6 +374,23 @@ private slots:
     QVERIFY(repaired >= 30);
   }
 
+  void selfIntersectingSurfaceIsOrientedByVolume() {
+    // Found by fuzz_load_off on the repair path: six faces on an octahedron's vertices, one edge
+    // shared by three of them; once cut apart, stitched and filled, the surface intersects itself.
+    // orient_to_bound_a_volume requires a surface free of self-intersections (CGAL's assertion
+    // fired in the fuzz build); the signed volume decides instead.
+    core::Mesh m;
+    m.V.resize(6, 3);
+    m.V << 0, 1.686, 0, 1.192, 0, -1.192, -1.192, 0, -1.192, -1.192, 0, 1.192, 1.192, 0, 1.192, 0, -1.686, 0;
+    m.F.resize(6, 3);
+    m.F << 0, 4, 1, 1, 5, 2, 2, 3, 0, 1, 2, 0, 3, 4, 0, 3, 0, 5;
+    const auto r = core::repairMesh(m, {});
+    QVERIFY(r.report.closed);
+    QVERIFY(core::signedVolume(r.mesh.V, r.mesh.F) >= 0);
+    QCOMPARE(r.report.outward, core::signedVolume(r.mesh.V, r.mesh.F) > 0);
+    qInfo("log: %s; remaining: %s", qPrintable(joinedLog(r.repairs)), core::morphabilityProblem(r.report).c_str());
+  }
+
   void cancelStopsRepair() {
     core::FlagProgress progress;
     progress.cancel();

@@ -11,9 +11,11 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <Eigen/Sparse>
 
@@ -354,7 +356,10 @@ private:
   }
 
   // Step 8: orient_to_bound_a_volume (outward), once the surface is closed. (CGAL 5.5 names it
-  // so; later versions call the outward case orient_to_bound_a_positive_volume.)
+  // so; later versions call the outward case orient_to_bound_a_positive_volume.) It needs a
+  // surface free of self-intersections (its extreme-vertex test asserts otherwise); for one that
+  // intersects itself, our own code turns each component whose signed volume is negative, the
+  // test validateMesh() makes.
   void orientOutward() {
     checkCancel(0.95, "repairing: orienting outward");
     // A face was turned when its first directed edge no longer belongs to it.
@@ -363,9 +368,24 @@ private:
       const HalfedgeIndex h = sm_.halfedge(f);
       firstEdge[f.idx()] = {sm_.source(h), sm_.target(h)};
     }
-    PMP::orient_to_bound_a_volume(sm_, CGAL::parameters::outward_orientation(true));
     auto componentOf = sm_.add_property_map<FaceIndex, std::size_t>("f:component", 0).first;
     const std::size_t components = PMP::connected_components(sm_, componentOf);
+    if (!PMP::does_self_intersect(sm_)) {
+      PMP::orient_to_bound_a_volume(sm_, CGAL::parameters::outward_orientation(true));
+    } else {
+      std::vector<double> volume(components, 0.0);
+      for (FaceIndex f : sm_.faces()) {
+        std::array<Point, 3> p;
+        int k = 0;
+        for (VertexIndex v : CGAL::vertices_around_face(sm_.halfedge(f), sm_))
+          if (k < 3) p[static_cast<std::size_t>(k++)] = sm_.point(v);
+        volume[componentOf[f]] += CGAL::scalar_product(p[0] - CGAL::ORIGIN, CGAL::cross_product(p[1] - CGAL::ORIGIN, p[2] - CGAL::ORIGIN));
+      }
+      std::vector<FaceIndex> inward;
+      for (FaceIndex f : sm_.faces())
+        if (volume[componentOf[f]] < 0) inward.push_back(f);
+      PMP::reverse_face_orientations(inward, sm_);
+    }
     std::set<std::size_t> turned;
     for (FaceIndex f : sm_.faces()) {
       const auto [h, exists] = CGAL::halfedge(firstEdge[f.idx()].first, firstEdge[f.idx()].second, sm_);

@@ -9,7 +9,8 @@
 //   5. duplicate_non_manifold_vertices;
 //   6. keep_largest_connected_components, when asked;
 //   7. triangulate_refine_and_fair_hole for every hole, triangulate_hole where fairing fails;
-//   8. orient_to_bound_a_volume (outward), last, once the surface is closed.
+//   8. orient_to_bound_a_volume (outward), last, once the surface is closed (for a surface that
+//      intersects itself, which it does not accept, the sign of each component's volume decides).
 // Each step is followed by validateMesh() and logged only when it changed something.
 //
 // Attributes:
