@@ -1,5 +1,5 @@
 # libFuzzer targets (clang, -DSPHEREMORPH_FUZZ=ON; run by scripts/fuzz): every mesh loader entry
-# point through loadMesh(), and the pair / landmark / JSON / project readers.
+# point through loadMesh() and, for what loads, repairMesh(); and the pair / landmark / JSON / project readers.
 # They link a small library of just the reader sources instead of spheremorph_core: building all of
 # core (the CGAL-heavy sphere, feature and merge stages) with clang + ASan costs far more than
 # fuzzing on two cores, and none of it is reachable from a reader.
@@ -7,7 +7,7 @@ set(SPHEREMORPH_FUZZ_SOURCES
   common/common.cpp common/json.cpp
   io/load_mesh.cpp io/read_off.cpp io/read_ply.cpp io/read_obj.cpp io/read_vrml.cpp
   io/read_assimp.cpp io/save_mesh.cpp io/gltf_writer.cpp
-  mesh/mesh.cpp mesh/tangents.cpp mesh/validate.cpp
+  mesh/mesh.cpp mesh/repair.cpp mesh/tangents.cpp mesh/validate.cpp
   features/feature_pairs.cpp io/project_file.cpp sphere/sphere_map.cpp)
 list(TRANSFORM SPHEREMORPH_FUZZ_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # The project reader needs only the option names in sphere_map.cpp (initialMapName,
