@@ -14,8 +14,10 @@
 // Each step is followed by validateMesh() and logged only when it changed something.
 //
 // Attributes:
-// - vertex order: the vertices that survive keep their relative order and come first; vertices
-//   added by hole filling follow. Faces likewise keep their order, new ones last.
+// - vertex order: the input vertices that survive keep their relative order and come first (a
+//   vertex duplicated at a non-manifold edge or vertex is followed by its copies); vertices added
+//   by hole filling come last. Faces likewise keep their order and first corner, new ones last;
+//   so a mesh that needs no repair comes back identical.
 // - UVs survive on every vertex that came from the input (a welded vertex keeps the UV of the
 //   copy that survived); vertices added in a hole get a harmonic interpolation of the UVs around it.
 // - normals survive; where a vertex's faces were turned and its normal then points against the
