@@ -110,7 +110,9 @@ std::array<int, 3> sortedCorners(int a, int b, int c) {
 }
 
 // The repair in progress: first a polygon soup, from step 3 on a Surface_mesh whose vertices and
-// faces carry the input vertex / face they came from (-1: added by hole filling).
+// faces carry the input vertex / face they came from (-1: added by hole filling). That bookkeeping,
+// and carrying UVs, normals and materials by it, is our own code: PMP's functions move positions
+// only.
 class Repairer {
 public:
   Repairer(const Mesh& input, const RepairOptions& options, Progress& progress, std::vector<std::string>& log)
