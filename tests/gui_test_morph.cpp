@@ -62,6 +62,7 @@ private slots:
   }
 
 private:
+  void rigidGpuMatchesCpu();
   std::unique_ptr<ui::MainWindow> window_;
 };
 
@@ -153,8 +154,61 @@ void GuiMorphTest::sliderChangesImageWithoutUpload() {
   w.morphBar()->checker()->setChecked(false);
 }
 
+// The rigid path (the default): the GPU blends the two key frames around t; at the key times it
+// is the CPU path exactly, in between within the key frames' measured deviation.
+void GuiMorphTest::rigidGpuMatchesCpu() {
+  ui::MainWindow& w = *window_;
+  w.setView(ui::View::Morph);
+  const auto morph = w.controller()->morph();
+  QVERIFY(morph->path != nullptr);
+  const core::MergedMesh& merged = morph->merge.merged;
+  const double diag = std::max(core::boundingBoxDiagonal(merged.VA), core::boundingBoxDiagonal(merged.VB));
+  const int K = morph->gpu->keyIntervals();
+  QVERIFY(K >= 4);
+  auto worstAgainst = [&](const std::vector<float>& gpu, const core::MatX3d& cpu) {
+    double worst = 0;
+    for (Eigen::Index v = 0; v < cpu.rows(); ++v)
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(double(gpu[3 * std::size_t(v) + std::size_t(k)]) - cpu(v, k)));
+    return worst;
+  };
+  for (double t : {0.0, 1.0 / K, 3.0 / K, 1.0}) {
+    const std::vector<float> gpu = w.viewer()->captureMorphPositions(QStringLiteral("morph"), static_cast<float>(t));
+    QCOMPARE(static_cast<Eigen::Index>(gpu.size()), 3 * merged.VA.rows());
+    const double worst = worstAgainst(gpu, morph->path->positions(t));
+    QVERIFY2(worst < 1e-5 * diag, qPrintable(QStringLiteral("key t=%1: %2").arg(t).arg(worst)));
+  }
+  const core::MatX3d exact = morph->path->positions(0.37);
+  const double between = worstAgainst(w.viewer()->captureMorphPositions(QStringLiteral("morph"), 0.37f), exact);
+  qInfo("rigid path, %d key intervals: GPU blend at t = 0.37 is %.2e of the diagonal from the path", K, between / diag);
+  QVERIFY(between < 1e-3 * diag + 1e-5 * diag);
+  // Pixels: the GPU morph at t against the CPU path frame drawn as an ordinary surface.
+  const double t = 0.6;
+  w.morphBar()->setT(t);
+  const QImage gpuImage = w.viewer()->grabFramebuffer();
+  const core::Mesh frame = core::morphFrame(merged, morph->path.get(), t);
+  const QColor ca = ui::modelColor(0), cb = ui::modelColor(1);
+  const QColor mixed = QColor::fromRgbF(float(ca.redF() + t * (cb.redF() - ca.redF())), float(ca.greenF() + t * (cb.greenF() - ca.greenF())),
+                                        float(ca.blueF() + t * (cb.blueF() - ca.blueF())));
+  w.viewer()->setLayerVisible(QStringLiteral("morph"), false);
+  w.viewer()->setSurface(QStringLiteral("cpu frame"), ui::surfaceFromMesh(frame, mixed));
+  const QImage cpuImage = w.viewer()->grabFramebuffer();
+  test::keepImage(gpuImage, QStringLiteral("morph-test-rigid-gpu-0.6.png"));
+  const double differ = test::differingFraction(gpuImage, cpuImage, 12);
+  qInfo("rigid path: GPU vs CPU frame at t=%.1f: %.4f of the pixels differ", t, differ);
+  QVERIFY(differ < 0.005);
+  w.viewer()->removeLayer(QStringLiteral("cpu frame"));
+  w.viewer()->setLayerVisible(QStringLiteral("morph"), true);
+}
+
 void GuiMorphTest::gpuMorphMatchesCpuReference() {
   ui::MainWindow& w = *window_;
+  rigidGpuMatchesCpu();
+  // The linear path (thesis), chosen in Parameters: the same checks against interpolateMorph.
+  ui::PipelineOptions linear = w.controller()->options();
+  linear.path = core::PathMethod::Linear;
+  w.controller()->setOptions(linear);
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w) && w.controller()->morph() && !w.controller()->morph()->path, 600000);
+  QCOMPARE(w.controller()->morph()->gpu->keyIntervals(), 0);
   w.setView(ui::View::Morph);
   const auto morph = w.controller()->morph();
   const core::MergedMesh& merged = morph->merge.merged;

@@ -632,6 +632,22 @@
         <translation>Αυτόματη σύζευξη σημείων χαρακτηριστικών</translation>
     </message>
     <message>
+        <source>As rigid as possible</source>
+        <translation>Όσο το δυνατόν πιο άκαμπτα</translation>
+    </message>
+    <message>
+        <source>How the in-betweens move: parts turn and stretch as rigidly as they can, or every point on a straight line</source>
+        <translation>Πώς κινούνται τα ενδιάμεσα: τα μέρη στρέφονται και τεντώνονται όσο πιο άκαμπτα μπορούν, ή κάθε σημείο σε ευθεία γραμμή</translation>
+    </message>
+    <message>
+        <source>In-betweens</source>
+        <translation>Ενδιάμεσα</translation>
+    </message>
+    <message>
+        <source>Linear (thesis)</source>
+        <translation>Γραμμικά (διατριβή)</translation>
+    </message>
+    <message>
         <source>System language</source>
         <translation>Γλώσσα συστήματος</translation>
     </message>

@@ -637,6 +637,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>As rigid as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How the in-betweens move: parts turn and stretch as rigidly as they can, or every point on a straight line</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In-betweens</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Linear (thesis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>System language</source>
         <translation type="unfinished"></translation>
     </message>
