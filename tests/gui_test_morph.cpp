@@ -12,6 +12,7 @@
 #include "ui/pipeline_controller.h"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QCheckBox>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -54,6 +55,7 @@ private slots:
   void initTestCase();
   void everyViewDrawsItsLayers();
   void sliderChangesImageWithoutUpload();
+  void scrubbingTheRigidPathStaysLive();
   void gpuMorphMatchesCpuReference();
   void texturedModelsBlendTheirTextures();
   void cleanupTestCase() {
@@ -152,6 +154,35 @@ void GuiMorphTest::sliderChangesImageWithoutUpload() {
   test::keepImage(checker, QStringLiteral("morph-test-checker.png"));
   QVERIFY(test::differingFraction(a, checker) > 0.02);
   w.morphBar()->checker()->setChecked(false);
+}
+
+// Scrubbing the rigid path through every key interval: each slider move shows its frame (a new
+// pair of key frames uploaded when the interval changes) well within 100 ms, and no move blocks
+// the event loop for more than 50 ms.
+void GuiMorphTest::scrubbingTheRigidPathStaysLive() {
+  ui::MainWindow& w = *window_;
+  w.setView(ui::View::Morph);
+  QVERIFY(w.controller()->morph()->gpu->keyIntervals() >= 4);
+  QElapsedTimer clock;
+  qint64 worstMove = 0, worstFrame = 0;
+  QImage previous = w.viewer()->grabFramebuffer();
+  int changed = 0;
+  for (int i = 0; i <= 1000; i += 25) {
+    clock.start();
+    w.morphBar()->slider()->setValue(i);
+    worstMove = std::max(worstMove, clock.elapsed());
+    const QImage frame = w.viewer()->grabFramebuffer();
+    worstFrame = std::max(worstFrame, clock.elapsed());
+    if (test::differingFraction(previous, frame) > 0.001) ++changed;
+    previous = frame;
+  }
+  qInfo("scrubbing 41 positions: worst slider move %lld ms, worst move + frame %lld ms; %d frames changed",
+        static_cast<long long>(worstMove), static_cast<long long>(worstFrame), changed);
+  // Timing bounds hold in the release build; under ASan they measure the instrumentation (as the
+  // cancel bounds, test_support.h).
+  QVERIFY(!test::kCancelLatencyAsserted || worstMove < 50);
+  QVERIFY(!test::kCancelLatencyAsserted || worstFrame < 100);
+  QVERIFY(changed >= 35);
 }
 
 // The rigid path (the default): the GPU blends the two key frames around t; at the key times it
