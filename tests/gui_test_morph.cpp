@@ -47,6 +47,24 @@ QString writeTexturedObj(const QString& dir, const QString& name, const QColor& 
   return path;
 }
 
+// The share of pixels that differ between the window's GPU morph at t and the CPU `frame` drawn
+// as an ordinary surface with the same camera (both images kept as morph-test-PREFIX{gpu,cpu}-0.6.png).
+double gpuAgainstCpuFrame(ui::MainWindow& w, const core::Mesh& frame, double t, const QString& prefix) {
+  w.morphBar()->setT(t);
+  const QImage gpuImage = w.viewer()->grabFramebuffer();
+  const QColor ca = ui::modelColor(0), cb = ui::modelColor(1);
+  const QColor mixed = QColor::fromRgbF(float(ca.redF() + t * (cb.redF() - ca.redF())), float(ca.greenF() + t * (cb.greenF() - ca.greenF())),
+                                        float(ca.blueF() + t * (cb.blueF() - ca.blueF())));
+  w.viewer()->setLayerVisible(QStringLiteral("morph"), false);
+  w.viewer()->setSurface(QStringLiteral("cpu frame"), ui::surfaceFromMesh(frame, mixed));
+  const QImage cpuImage = w.viewer()->grabFramebuffer();
+  test::keepImage(gpuImage, QStringLiteral("morph-test-%1gpu-0.6.png").arg(prefix));
+  test::keepImage(cpuImage, QStringLiteral("morph-test-%1cpu-0.6.png").arg(prefix));
+  w.viewer()->removeLayer(QStringLiteral("cpu frame"));
+  w.viewer()->setLayerVisible(QStringLiteral("morph"), true);
+  return test::differingFraction(gpuImage, cpuImage, 12);
+}
+
 } // namespace
 
 class GuiMorphTest : public QObject {
@@ -213,22 +231,9 @@ void GuiMorphTest::rigidGpuMatchesCpu() {
   qInfo("rigid path, %d key intervals: GPU blend at t = 0.37 is %.2e of the diagonal from the path", K, between / diag);
   QVERIFY(between < 1e-3 * diag + 1e-5 * diag);
   // Pixels: the GPU morph at t against the CPU path frame drawn as an ordinary surface.
-  const double t = 0.6;
-  w.morphBar()->setT(t);
-  const QImage gpuImage = w.viewer()->grabFramebuffer();
-  const core::Mesh frame = core::morphFrame(merged, morph->path.get(), t);
-  const QColor ca = ui::modelColor(0), cb = ui::modelColor(1);
-  const QColor mixed = QColor::fromRgbF(float(ca.redF() + t * (cb.redF() - ca.redF())), float(ca.greenF() + t * (cb.greenF() - ca.greenF())),
-                                        float(ca.blueF() + t * (cb.blueF() - ca.blueF())));
-  w.viewer()->setLayerVisible(QStringLiteral("morph"), false);
-  w.viewer()->setSurface(QStringLiteral("cpu frame"), ui::surfaceFromMesh(frame, mixed));
-  const QImage cpuImage = w.viewer()->grabFramebuffer();
-  test::keepImage(gpuImage, QStringLiteral("morph-test-rigid-gpu-0.6.png"));
-  const double differ = test::differingFraction(gpuImage, cpuImage, 12);
-  qInfo("rigid path: GPU vs CPU frame at t=%.1f: %.4f of the pixels differ", t, differ);
+  const double differ = gpuAgainstCpuFrame(w, core::morphFrame(merged, morph->path.get(), 0.6), 0.6, QStringLiteral("rigid-"));
+  qInfo("rigid path: GPU vs CPU frame at t=0.6: %.4f of the pixels differ", differ);
   QVERIFY(differ < 0.005);
-  w.viewer()->removeLayer(QStringLiteral("cpu frame"));
-  w.viewer()->setLayerVisible(QStringLiteral("morph"), true);
 }
 
 void GuiMorphTest::gpuMorphMatchesCpuReference() {
@@ -254,23 +259,9 @@ void GuiMorphTest::gpuMorphMatchesCpuReference() {
     QVERIFY2(worst < 1e-5 * diag, qPrintable(QStringLiteral("t=%1: %2").arg(t).arg(worst)));
   }
   // Pixels: the GPU morph at t against the CPU frame drawn as an ordinary surface, same camera.
-  const double t = 0.6;
-  w.morphBar()->setT(t);
-  const QImage gpuImage = w.viewer()->grabFramebuffer();
-  const core::Mesh frame = core::interpolateMorph(merged, t);
-  const QColor ca = ui::modelColor(0), cb = ui::modelColor(1);
-  const QColor mixed = QColor::fromRgbF(float(ca.redF() + t * (cb.redF() - ca.redF())), float(ca.greenF() + t * (cb.greenF() - ca.greenF())),
-                                        float(ca.blueF() + t * (cb.blueF() - ca.blueF())));
-  w.viewer()->setLayerVisible(QStringLiteral("morph"), false);
-  w.viewer()->setSurface(QStringLiteral("cpu frame"), ui::surfaceFromMesh(frame, mixed));
-  const QImage cpuImage = w.viewer()->grabFramebuffer();
-  test::keepImage(gpuImage, QStringLiteral("morph-test-gpu-0.6.png"));
-  test::keepImage(cpuImage, QStringLiteral("morph-test-cpu-0.6.png"));
-  const double differ = test::differingFraction(gpuImage, cpuImage, 12);
-  qInfo("GPU vs CPU frame at t=%.1f: %.4f of the pixels differ", t, differ);
+  const double differ = gpuAgainstCpuFrame(w, core::interpolateMorph(merged, 0.6), 0.6, QString());
+  qInfo("GPU vs CPU frame at t=0.6: %.4f of the pixels differ", differ);
   QVERIFY(differ < 0.005);
-  w.viewer()->removeLayer(QStringLiteral("cpu frame"));
-  w.viewer()->setLayerVisible(QStringLiteral("morph"), true);
 }
 
 void GuiMorphTest::texturedModelsBlendTheirTextures() {
