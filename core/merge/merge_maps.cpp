@@ -1,5 +1,6 @@
 #include "core/merge/merge_maps.h"
 
+#include "core/common/parallel_for.h"
 #include "core/merge/merged_check.h"
 #include "core/merge/overlay_graph.h"
 #include "core/merge/overlay_walk.h"
@@ -11,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 namespace spheremorph::core {
 
@@ -138,20 +138,13 @@ MergeResult mergeSphereMaps(const Mesh& a, const MatX3d& sphereA, const Mesh& b,
   // located in B) and B's edges over A.
   auto tw = Clock::now();
   EdgeWalks WA, WB;
-  if (options.parallel) {
-    std::thread other([&] {
-      try {
-        WB = walkEdges(CB, sphereB, CA, sphereA, progress);
-      } catch (const std::exception& e) {
-        WB.error = e.what();
-      }
-    });
-    WA = walkEdges(CA, sphereA, CB, sphereB, progress);
-    other.join();
-  } else {
-    WA = walkEdges(CA, sphereA, CB, sphereB, progress);
-    WB = walkEdges(CB, sphereB, CA, sphereA, progress);
-  }
+  parallelFor(2, options.parallel ? 2 : 1, [&](int i, int) {
+    try {
+      (i == 0 ? WA : WB) = i == 0 ? walkEdges(CA, sphereA, CB, sphereB, progress) : walkEdges(CB, sphereB, CA, sphereA, progress);
+    } catch (const std::exception& e) {
+      (i == 0 ? WA : WB).error = e.what();
+    }
+  });
   r.stats.walkSeconds = since(tw);
   r.stats.walkSteps = WA.steps + WB.steps;
   if (WA.cancelled || WB.cancelled || progress.cancelled()) return stop(Status::Cancelled, "cancelled");

@@ -24,8 +24,7 @@ bool parsePathMethod(const std::string& text, PathMethod& method) {
 
 // The factorised normal equations of the edge least-squares problem, with vertex 0 pinned.
 struct MorphPath::Solver {
-  SupernodalCholesky chol;
-  int n = 0;  // merged vertices (the system has n - 1 unknowns)
+  SupernodalCholesky chol;  // of the n - 1 unknowns (vertex i + 1 is unknown i)
 };
 
 namespace {
@@ -323,7 +322,6 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   result.stats.rotationSeconds = seconds();
   progress.report(0.3, "morph path: factorisation");
   auto solver = std::make_shared<MorphPath::Solver>();
-  solver->n = n;
   const SupernodalCholesky::SpMat L = pinnedLaplacian(merged.F, n);
   solver->chol.analyzePattern(L);
   if (cancelled()) return result;

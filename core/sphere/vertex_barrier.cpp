@@ -1,5 +1,6 @@
 #include "core/sphere/vertex_barrier.h"
 
+#include "core/common/parallel_for.h"
 #include "core/sphere/certify.h"
 #include "core/sphere/global_newton.h"
 
@@ -8,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <vector>
 
 namespace spheremorph::core {
@@ -113,11 +113,8 @@ double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::
     }
     const int nt = std::min<int>(threads, 8);
     std::vector<double> gains(nt, 0.0);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < nt; ++t)
-      pool.emplace_back([&, t] { work(group, m * t / nt, m * (t + 1) / nt, gains[t]); });
-    work(group, 0, m / nt, gains[0]);
-    for (auto& th : pool) th.join();
+    // The vertices of one colour are independent: each chunk moves its own, whichever thread runs it.
+    parallelFor(nt, nt, [&](int t, int) { work(group, m * t / nt, m * (t + 1) / nt, gains[t]); });
     for (double gv : gains) total += gv;
   }
   return total;
