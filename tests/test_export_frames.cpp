@@ -5,6 +5,7 @@
 #include "core/merge/merge_maps.h"
 #include "core/merge/sphere_samples.h"
 #include "core/mesh/primitives.h"
+#include "core/morph/morph_path.h"
 #include "support/test_support.h"
 
 #include <QtTest>
@@ -86,6 +87,46 @@ class TestExportFrames : public QObject {
 private slots:
   void objFramesRoundTrip() { frames(FrameFormat::Obj); }
   void plyFramesRoundTrip() { frames(FrameFormat::Ply); }
+
+  // Along a rigid path the glTF holds K key frames as K targets and an animation that plays them
+  // in turn: target k is the path at t = k/K (to float precision), the weights are one-hot at the
+  // key times, and the blend between keys stays within the reported deviation (at most 0.1 %).
+  void gltfPlaysTheRigidPath() {
+    const MergedMesh m = sampleMerged();
+    const MorphPathResult built = buildMorphPath(m);
+    QCOMPARE(built.status, Status::Ok);
+    const std::string dir = spheremorph::test::makeTempDir("export-gltf-path");
+    const std::string path = dir + "/morph.glb";
+    const FrameExportResult written = writeGltfMorph(m, path, nullProgress(), built.path.get());
+    QVERIFY(written.keyDeviation <= 1e-3);
+    const int K = static_cast<int>(written.quality.size()) - 1;
+    QVERIFY(K == 4 || K == 8 || K == 16 || K == 32);
+    const std::string glb = readFile(path);
+    std::uint32_t jsonLength = 0;
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    const Json doc = Json::parse(glb.substr(20, jsonLength));
+    const std::string buffer = glb.substr(20 + jsonLength + 8);
+    const Json& prim = doc.at("meshes").asArray()[0].at("primitives").asArray()[0];
+    QCOMPARE(static_cast<int>(prim.at("targets").asArray().size()), K);
+    const Eigen::MatrixXd base = floatAccessor(doc, buffer, static_cast<int>(prim.at("attributes").at("POSITION").asNumber()), 3);
+    const double tol = 1e-6 * boundingBoxDiagonal(m.VB);
+    for (int k : {1, K / 2, K}) {
+      const int index = static_cast<int>(prim.at("targets").asArray()[k - 1].at("POSITION").asNumber());
+      const Eigen::MatrixXd key = base + floatAccessor(doc, buffer, index, 3);
+      QVERIFY((key - Eigen::MatrixXd(built.path->positions(static_cast<double>(k) / K))).cwiseAbs().maxCoeff() < tol);
+    }
+    const Json& sampler = doc.at("animations").asArray()[0].at("samplers").asArray()[0];
+    QCOMPARE(sampler.at("interpolation").asString(), std::string("LINEAR"));
+    const Eigen::MatrixXd times = floatAccessor(doc, buffer, static_cast<int>(sampler.at("input").asNumber()), 1);
+    const Eigen::MatrixXd weights = floatAccessor(doc, buffer, static_cast<int>(sampler.at("output").asNumber()), 1);
+    QCOMPARE(times.rows(), Eigen::Index(K + 1));
+    QCOMPARE(weights.rows(), Eigen::Index((K + 1) * K));
+    for (int key = 0; key <= K; ++key)
+      for (int target = 0; target < K; ++target)
+        QCOMPARE(weights(key * K + target, 0), key == target + 1 ? 1.0 : 0.0);
+    // The path's frames are measured: no face of this smooth morph turns over.
+    for (const FrameQuality& q : written.quality) QCOMPARE(q.flipped, 0.0);
+  }
 
   void gltfHoldsBAsMorphTarget() {
     const MergedMesh m = sampleMerged();
