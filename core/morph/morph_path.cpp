@@ -153,9 +153,14 @@ MatX3d unwrapRotations(const FaceRotations& r, const Connectivity& conn, const E
     if (done[static_cast<std::size_t>(it.face)]) continue;
     done[static_cast<std::size_t>(it.face)] = 1;
     const Eigen::Vector3d own = r.log.row(it.face).transpose();
-    if (!r.own[static_cast<std::size_t>(it.face)]) out.row(it.face) = it.from < 0 ? Eigen::RowVector3d(omega0.transpose()) : Eigen::RowVector3d(out.row(it.from));
-    else if (it.from >= 0 && std::fmod(it.cost, laterCost) <= coherence) out.row(it.face) = closestBranch(own, out.row(it.from).transpose()).transpose();
-    else out.row(it.face) = closestBranch(own, omega0).transpose();
+    // The cost past the reliable/own offsets is the rotation difference to the face it came from.
+    const bool coherent = it.from >= 0 && std::fmod(it.cost, laterCost) <= coherence;
+    if (!r.own[static_cast<std::size_t>(it.face)])
+      out.row(it.face) = it.from < 0 ? Eigen::RowVector3d(omega0.transpose()) : Eigen::RowVector3d(out.row(it.from));
+    else if (coherent)
+      out.row(it.face) = closestBranch(own, out.row(it.from).transpose()).transpose();
+    else
+      out.row(it.face) = closestBranch(own, omega0).transpose();
     const Eigen::Vector3d here = out.row(it.face).transpose();
     for (int k = 0; k < 3; ++k) {
       const int twin = conn.twin[static_cast<std::size_t>(3 * it.face + k)];
