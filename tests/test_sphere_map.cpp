@@ -213,7 +213,8 @@ private slots:
       qInfo("%s: returned %.3f s after cancel", sphereSolverName(solver), lag);
       // Ipopt: every evaluation callback polls and throws on cancel, which Ipopt's catch-all turns
       // into an immediate return, so the wait is at most one linear solve.
-      QVERIFY2(lag < 0.5, std::to_string(lag).c_str());
+      // (Asserted in the release build; under ASan the lag measures the instrumentation, test_support.h.)
+      QVERIFY2(spheremorph::test::withinCancelBound(lag), std::to_string(lag).c_str());
     }
   }
 
