@@ -292,7 +292,8 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
         static_cast<long long>(worst), ticks, 1000.0 * (test::cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuStart));
   QVERIFY(ticks > 100);
   QVERIFY(running.load() && w.controller()->isBusy());  // the measurement saw the stage running
-  QVERIFY2(worst < 100, qPrintable(QString::number(worst)));
+  // Asserted in the release build; under ASan the gap measures the instrumentation (test_support.h).
+  QVERIFY2(!test::kCancelLatencyAsserted || worst < 100, qPrintable(QString::number(worst)));
   // Cancel from the status bar: it stops within 0.5 s and nothing is replaced.
   QVERIFY(cancel->isVisible());
   clock.restart();
