@@ -1,4 +1,4 @@
-// Formats read through Assimp: OBJ (+MTL and textures), 3DS, STL, glTF/GLB and the rest.
+// Formats read through Assimp: STL, 3DS, glTF/GLB (OBJ, OFF, PLY and VRML have readers of their own).
 #include "core/common/status.h"
 #include "core/io/polygon_soup.h"
 
