@@ -293,7 +293,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   QVERIFY(ticks > 100);
   QVERIFY(running.load() && w.controller()->isBusy());  // the measurement saw the stage running
   // Asserted in the release build; under ASan the gap measures the instrumentation (test_support.h).
-  QVERIFY2(!test::kCancelLatencyAsserted || worst < 100, qPrintable(QString::number(worst)));
+  QVERIFY2(!test::kTimingBoundsAsserted || worst < 100, qPrintable(QString::number(worst)));
   // Cancel from the status bar: it stops within 0.5 s and nothing is replaced.
   QVERIFY(cancel->isVisible());
   clock.restart();

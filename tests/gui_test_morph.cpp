@@ -196,10 +196,9 @@ void GuiMorphTest::scrubbingTheRigidPathStaysLive() {
   }
   qInfo("scrubbing 41 positions: worst slider move %lld ms, worst move + frame %lld ms; %d frames changed",
         static_cast<long long>(worstMove), static_cast<long long>(worstFrame), changed);
-  // Timing bounds hold in the release build; under ASan they measure the instrumentation (as the
-  // cancel bounds, test_support.h).
-  QVERIFY(!test::kCancelLatencyAsserted || worstMove < 50);
-  QVERIFY(!test::kCancelLatencyAsserted || worstFrame < 100);
+  // Timing bounds hold in the release build; under ASan they measure the instrumentation (test_support.h).
+  QVERIFY(!test::kTimingBoundsAsserted || worstMove < 50);
+  QVERIFY(!test::kTimingBoundsAsserted || worstFrame < 100);
   QVERIFY(changed >= 35);
 }
 

@@ -29,6 +29,9 @@ constexpr bool kCancelLatencyAsserted = false;
 constexpr bool kCancelLatencyAsserted = true;
 #endif
 
+// The same policy for every other timing bound a test asserts (event-loop gaps, frame times).
+constexpr bool kTimingBoundsAsserted = kCancelLatencyAsserted;
+
 // False when `seconds` misses the 0.5 s cancel bound in a build where it is asserted.
 inline bool withinCancelBound(double seconds) { return !kCancelLatencyAsserted || seconds < 0.5; }
 
