@@ -111,13 +111,15 @@ void GuiEditingTest::tableShowsPairsWithErrors() {
   QCOMPARE(model.rowCount(), static_cast<int>(w.controller()->pairs()->pairs.size()));
   QVERIFY(model.rowCount() > 0);
   QCOMPARE(model.columnCount(), static_cast<int>(ui::PairTableModel::ColumnCount));
-  // The error column is the angle between the pair's points on A's map and on B's feature map.
+  // The error column is the angle between the pair's points on the two maps the merge used; the
+  // low-distortion map makes every pair exact.
   const auto pairs = *w.controller()->pairs();
-  const auto errors = ui::pairErrorsDeg(pairs, w.controller()->sphere(0)->map.sphere, w.controller()->featureMap()->sphere);
+  const auto errors = ui::pairErrorsDeg(pairs, w.controller()->featureMap()->sphereA, w.controller()->featureMap()->sphereB);
   double mean = 0;
   for (int row = 0; row < model.rowCount(); ++row) mean += model.errorDeg(row) / model.rowCount();
-  qInfo("table mean %.3f, feature map mean after %.3f before %.3f", mean, w.controller()->featureMap()->meanAfterDeg,
-        w.controller()->featureMap()->meanBeforeDeg);
+  qInfo("table mean %.3g degrees", mean);
+  QVERIFY(w.controller()->featureMap()->lowDistortionUsed);
+  QVERIFY(mean <= 1e-7);
   for (int row = 0; row < model.rowCount(); ++row) {
     QVERIFY(std::isfinite(model.errorDeg(row)));
     QCOMPARE(model.errorDeg(row), errors[static_cast<std::size_t>(row)]);
@@ -137,7 +139,7 @@ void GuiEditingTest::editingAPairRerunsAndLowersItsError() {
   const auto oldMap = w.controller()->featureMap();
   // Move pair 1's B end to a vertex 25° away on B's optimised map: a pair the optimisation has
   // not seen, far apart on the spheres.
-  const int newB = vertexAtAngle(oldMap->sphere, before.pairs[0].b, 25.0);
+  const int newB = vertexAtAngle(oldMap->sphereB, before.pairs[0].b, 25.0);
   QVERIFY(newB >= 0 && newB != before.pairs[0].b);
   QSignalSpy started(w.controller(), &ui::PipelineController::stageStarted);
   QVERIFY(model.setData(model.index(0, ui::PairTableModel::ColumnB), newB, Qt::EditRole));
@@ -149,17 +151,19 @@ void GuiEditingTest::editingAPairRerunsAndLowersItsError() {
   QVERIFY(!model.setData(model.index(0, ui::PairTableModel::ColumnB), w.controller()->model(1)->mesh.vertexCount(), Qt::EditRole));
   QCOMPARE(w.undoStack()->count(), 1);
   // The error before the rerun: the new pair on the maps the merge used so far.
-  const double errorBefore = core::angleDeg(w.controller()->sphere(0)->map.sphere.row(before.pairs[0].a).transpose(),
-                                            oldMap->sphere.row(newB).transpose());
+  const double errorBefore = core::angleDeg(oldMap->sphereA.row(before.pairs[0].a).transpose(),
+                                            oldMap->sphereB.row(newB).transpose());
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);
   QVERIFY(w.controller()->featureMap() != oldMap);  // the optimisation reran
   bool featureStageRan = false;
-  for (const auto& args : started) featureStageRan = featureStageRan || args[0].toString().contains(QStringLiteral("Feature-constrained"));
+  for (const auto& args : started) featureStageRan = featureStageRan || args[0].toString().contains(QStringLiteral("Inter-surface"));
   QVERIFY(featureStageRan);
   const double errorAfter = model.errorDeg(0);
   qInfo("edited pair: %.2f° before the rerun, %.2f° after", errorBefore, errorAfter);
-  QVERIFY2(errorAfter < errorBefore - 1.0, qPrintable(QStringLiteral("%1 -> %2").arg(errorBefore).arg(errorAfter)));
-  QCOMPARE(w.controller()->featureMap()->flipped, 0);
+  // The edited pair lands exactly (1e-9 rad), on maps still certified fold-free.
+  QVERIFY2(errorBefore > 1.0 && errorAfter <= 1e-9 * 180 / M_PI, qPrintable(QStringLiteral("%1 -> %2").arg(errorBefore).arg(errorAfter)));
+  QCOMPARE(w.controller()->featureMap()->lowDistortion.flipped, 0);
+  QCOMPARE(w.controller()->featureMap()->lowDistortion.degenerate, 0);
 }
 
 void GuiEditingTest::undoAndRedoThePairEdit() {
@@ -314,7 +318,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   bool clicked = false;
   const QMetaObject::Connection onStart =
       connect(w.controller(), &ui::PipelineController::stageStarted, this, [&](const QString& stage) {
-        if (clicked || !stage.contains(QStringLiteral("Feature-constrained"))) return;
+        if (clicked || !stage.contains(QStringLiteral("Inter-surface"))) return;
         clicked = true;
         QTimer::singleShot(20, this, [&] {
           clock.restart();
@@ -329,7 +333,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   if (!cancelled.isEmpty()) {
     QVERIFY(clock.elapsed() < 500);
     const QString stage = cancelled.first().at(0).toString();
-    if (stage.contains(QStringLiteral("Feature-constrained"))) {
+    if (stage.contains(QStringLiteral("Inter-surface"))) {
       QCOMPARE(w.controller()->featureMap(), featureMap);  // the previous results stay
       QCOMPARE(w.controller()->morph(), morph);
     } else {
@@ -417,7 +421,7 @@ void GuiEditingTest::savedProjectReopensToTheSameMorph() {
   qInfo("sphereA diff %.3g sphereB diff %.3g featureMap diff %.3g transform diff %.3g",
         (w.controller()->sphere(0)->map.sphere - reopened.controller()->sphere(0)->map.sphere).cwiseAbs().maxCoeff(),
         (w.controller()->sphere(1)->map.sphere - reopened.controller()->sphere(1)->map.sphere).cwiseAbs().maxCoeff(),
-        (w.controller()->featureMap()->sphere - reopened.controller()->featureMap()->sphere).cwiseAbs().maxCoeff(),
+        (w.controller()->featureMap()->sphereB - reopened.controller()->featureMap()->sphereB).cwiseAbs().maxCoeff(),
         (w.controller()->sphere(1)->transform - reopened.controller()->sphere(1)->transform).cwiseAbs().maxCoeff());
   const auto& m0 = w.controller()->morph()->merge.merged;
   const auto& m1 = reopened.controller()->morph()->merge.merged;

@@ -46,7 +46,7 @@ private slots:
 
 void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
   ui::PipelineController c;
-  const QString featureMap = QStringLiteral("Feature-constrained map of B"), merging = QStringLiteral("Merging the two maps");
+  const QString featureMap = QStringLiteral("Inter-surface map"), merging = QStringLiteral("Merging the two maps");
   const QString mapB = QStringLiteral("Sphere map of B"), correspondence = QStringLiteral("Feature correspondence");
   const std::vector<Edit> edits = {
       {featureMap, [](ui::PipelineController& pc) {
@@ -56,9 +56,10 @@ void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
        }, "edit a pair while the feature map runs"},
       {merging, [](ui::PipelineController& pc) {
          auto o = pc.options();
+         o.map = core::InterSurfaceMethod::Thesis;  // the thesis's map, whose ε the last edit changes
          o.featureEpsilonDeg = 2;
          pc.setOptions(o);
-       }, "change the feature epsilon while the merge runs"},
+       }, "switch to the thesis's map while the merge runs"},
       {merging, [](ui::PipelineController& pc) {
          auto o = pc.options();
          o.features = false;
@@ -94,7 +95,7 @@ void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
       currentFeatureMaps.emplace(c.featureMap().get(), inputsNow(c));
   };
   std::vector<std::shared_ptr<const ui::MorphState>> morphs;  // kept alive so the addresses stay unique
-  std::vector<std::shared_ptr<const core::FeatureMapResult>> maps;
+  std::vector<std::shared_ptr<const core::InterSurfaceMapResult>> maps;
   connect(&c, &ui::PipelineController::resultsChanged, this, [&](ui::Stage) {
     observe();
     if (c.morph()) morphs.push_back(c.morph());
@@ -123,12 +124,15 @@ void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
     QVERIFY(state->merge.merged.F == expected.F);
     QVERIFY(state->merge.merged.VA == expected.VA);
     QVERIFY(state->merge.merged.VB == expected.VB);
-    QCOMPARE(state->featureMapUsed, fresh.interSurfaceMap(core::nullProgress())->featureMapUsed);
+    const auto inter = fresh.interSurfaceMap(core::nullProgress());
+    QCOMPARE(state->featureMapUsed, inter->featureMapUsed || inter->lowDistortionUsed);
   }
   for (const auto& [map, inputs] : currentFeatureMaps) {
     core::Pipeline fresh(inputs, std::make_shared<core::PipelineStore>());
     QCOMPARE(fresh.run(core::StageId::InterSurfaceMap, core::nullProgress()).status, core::Status::Ok);
-    QVERIFY(static_cast<const core::FeatureMapResult*>(map)->sphere == fresh.interSurfaceMap(core::nullProgress())->sphereB);
+    const auto* shown = static_cast<const core::InterSurfaceMapResult*>(map);
+    QVERIFY(shown->sphereB == fresh.interSurfaceMap(core::nullProgress())->sphereB);
+    QVERIFY(shown->sphereA == fresh.interSurfaceMap(core::nullProgress())->sphereA);
   }
 }
 

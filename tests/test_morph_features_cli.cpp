@@ -68,9 +68,10 @@ private slots:
     for (int v = 0; v < cow.vertexCount(); ++v)
       worst = std::max(worst, (last.V.row(bToMerged[v].toInt()) - cow.V.row(v)).norm());
     QVERIFY2(worst < 1e-3 * core::boundingBoxDiagonal(cow.V), qPrintable(QString::number(worst)));
-    const QJsonObject fm = report["feature_map"].toObject();
+    const QJsonObject fm = report["low_distortion_map"].toObject();
     QVERIFY(fm["pairs_used"].toInt() > 0);
     QCOMPARE(fm["flipped"].toInt(), 0);
+    QVERIFY(fm["unmet_pairs"].toArray().isEmpty());
   }
   void featuresAreOnByDefault() {
     // No --features: the feature-based pipeline runs (issue 16), so B, moved by a known similarity,
@@ -87,14 +88,15 @@ private slots:
                                         0);
     QCOMPARE(report["features"].toString(), QString("auto"));
     QVERIFY(report.contains("features_report"));
-    QVERIFY(report["feature_map"].toObject()["pairs_used"].toInt() > 0);
+    QCOMPARE(report["map"].toString(), QString("low-distortion"));
+    QVERIFY(report["low_distortion_map"].toObject()["pairs_used"].toInt() > 0);
     const Eigen::Matrix4d product = matrixOf(report["b_transform"].toArray()) * known.matrix();
     QVERIFY2((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff() < 1e-3,
              qPrintable(QString::number((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff())));
   }
   void givenLandmarksWithoutFeatures() {
-    // Issue 13 item 5: --features none --landmarks A B runs the feature map for the given pairs
-    // only: no automatic analysis or alignment, B as loaded, both pairs used.
+    // Issue 13 item 5: --features none --landmarks A B runs the inter-surface map for the given
+    // pairs only: no automatic analysis or alignment, B as loaded, both pairs used and exact.
     const std::string dir = test::makeTempDir("morph-landmarks-none");
     for (const char* name : {"a.txt", "b.txt"}) {
       QFile f(QString::fromStdString(dir + "/" + name));
@@ -106,15 +108,16 @@ private slots:
                                          QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
                                          QString::fromStdString(dir + "/frames"), "--features", "none", "--landmarks",
                                          QString::fromStdString(dir + "/a.txt"), QString::fromStdString(dir + "/b.txt"),
-                                         "--epsilon-deg", "15", "--json", json},
+                                         "--json", json},
                                         0);
     QCOMPARE(report["features"].toString(), QString("none"));
     QVERIFY(!report.contains("features_report"));
     QVERIFY(matrixOf(report["b_transform"].toArray()) == Eigen::Matrix4d::Identity());
-    const QJsonObject fm = report["feature_map"].toObject();
+    const QJsonObject fm = report["low_distortion_map"].toObject();
     QCOMPARE(fm["pairs_used"].toInt(), 2);
     QCOMPARE(fm["flipped"].toInt(), 0);
-    QVERIFY2(fm["max_angle_after_deg"].toDouble() <= 0.5, qPrintable(fm["message"].toString()));
+    QVERIFY(fm["unmet_pairs"].toArray().isEmpty());
+    for (const auto& p : fm["pairs"].toArray()) QVERIFY(p.toObject()["angle_rad"].toDouble() <= 1e-9);
   }
   void manualPairsFromCsv() {
     // Manual pairs only (hand -> cactus, 36 degrees apart after the free rotation): with room to
@@ -131,7 +134,7 @@ private slots:
       const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("hand.off")),
                                            QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
                                            QString::fromStdString(dir + "/frames"), "--features",
-                                           QString::fromStdString(dir + "/pairs.csv"), "--epsilon-deg", eps, "--json", json},
+                                           QString::fromStdString(dir + "/pairs.csv"), "--map", "thesis", "--epsilon-deg", eps, "--json", json},
                                           0);
       const QJsonObject fm = report["feature_map"].toObject();
       QCOMPARE(fm["pairs_used"].toInt(), 2);
@@ -166,7 +169,7 @@ private slots:
     const QStringList common{QString::fromStdString(test::samplePath("hand.off")),
                              QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
                              QString::fromStdString(dir + "/frames"), "--features",
-                             QString::fromStdString(dir + "/pairs.csv"), "--epsilon-deg", "15"};
+                             QString::fromStdString(dir + "/pairs.csv"), "--map", "thesis", "--epsilon-deg", "15"};
     const QString json = QString::fromStdString(dir + "/report.json");
     const QJsonObject report = runMorph(common + QStringList{"--feature-solver", "ipopt", "--json", json}, 0);
     const QJsonObject fm = report["feature_map"].toObject();

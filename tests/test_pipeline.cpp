@@ -47,9 +47,12 @@ private slots:
     const StageKeys k = stageKeys(base);
     QCOMPARE(stageKeys(base), k);  // deterministic
 
-    PipelineInputs eps = base;  // feature ε: the inter-surface map and what follows
+    PipelineInputs eps = base;  // the thesis map's ε: the inter-surface map and what follows
+    eps.options.map = InterSurfaceMethod::Thesis;
+    const StageKeys kt = stageKeys(eps);
     eps.options.featureEpsilonDeg = 5;
     const StageKeys ke = stageKeys(eps);
+    QVERIFY(kt.interSurface != k.interSurface && kt.interSurface != ke.interSurface);
     QCOMPARE(ke.correspondence, k.correspondence);
     QCOMPARE(ke.sphere[0], k.sphere[0]);
     QCOMPARE(ke.sphere[1], k.sphere[1]);
@@ -108,10 +111,13 @@ private slots:
     const auto sa = first.sphereMap(0, nullProgress()), sb = first.sphereMap(1, nullProgress());
     const auto inter = first.interSurfaceMap(nullProgress());
     const auto merged = first.merge(nullProgress());
-    QVERIFY(inter->featureMapUsed);
-    QCOMPARE(inter->featureMap.pairsUsed, 2);
+    QVERIFY(inter->lowDistortionUsed);
+    QCOMPARE(inter->lowDistortion.pairsUsed, 2);
 
+    // ε tunes only the thesis's map: the low-distortion one is not recomputed for it.
     in.options.featureEpsilonDeg = 5;
+    QCOMPARE(stageKeys(in).interSurface, first.keys().interSurface);
+    in.options.map = InterSurfaceMethod::Thesis;
     Pipeline second = runThroughMerge(in, store);
     QCOMPARE(second.sphereMap(0, nullProgress()).get(), sa.get());  // not recomputed
     QCOMPARE(second.sphereMap(1, nullProgress()).get(), sb.get());
@@ -128,7 +134,7 @@ private slots:
     QVERIFY(x.VA == fresh->merged.VA);
     QVERIFY(x.VB == fresh->merged.VB);
 
-    in.options.featureEpsilonDeg = 15;  // back: the first results are still stored
+    in.options.map = InterSurfaceMethod::LowDistortion;  // back: the first results are still stored
     Pipeline third = runThroughMerge(in, store);
     QCOMPARE(third.merge(nullProgress()).get(), merged.get());
 

@@ -207,6 +207,10 @@
         <translation>Όλα τα αρχεία (*)</translation>
     </message>
     <message>
+        <source>Morph ready: map distortion %1 mean, %2 at the 95th percentile.</source>
+        <translation>Η μεταμόρφωση είναι έτοιμη: παραμόρφωση απεικόνισης %1 κατά μέσο όρο, %2 στο 95ο εκατοστημόριο.</translation>
+    </message>
+    <message>
         <source>Spheremorph</source>
         <translation>Spheremorph</translation>
     </message>
@@ -793,8 +797,8 @@
         <translation>Αντιστοίχιση χαρακτηριστικών</translation>
     </message>
     <message>
-        <source>Feature-constrained map of B</source>
-        <translation>Απεικόνιση του B με περιορισμούς χαρακτηριστικών</translation>
+        <source>Inter-surface map</source>
+        <translation>Απεικόνιση μεταξύ των επιφανειών</translation>
     </message>
     <message>
         <source>Merging the two maps</source>

@@ -210,6 +210,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Morph ready: map distortion %1 mean, %2 at the 95th percentile.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Spheremorph</source>
         <translation type="unfinished"></translation>
     </message>
@@ -798,7 +802,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Feature-constrained map of B</source>
+        <source>Inter-surface map</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -74,9 +74,11 @@ void MainWindow::refreshPairs() {
   const auto sa = controller_->sphere(0), sb = controller_->sphere(1);
   const auto fm = controller_->featureMap();
   // B's map as the merge will use it: the feature-constrained one when it is current.
-  const core::MatX3d* mapB = controller_->isCurrent(Stage::FeatureMap) && fm ? &fm->sphere : (sb ? &sb->map.sphere : nullptr);
-  if (a && b && sa && mapB && sa->map.sphere.rows() == a->mesh.vertexCount() && mapB->rows() == b->mesh.vertexCount())
-    errors = pairErrorsDeg(pairs, sa->map.sphere, *mapB);
+  const bool inter = controller_->isCurrent(Stage::FeatureMap) && fm && fm->status == core::Status::Ok;
+  const core::MatX3d* mapA = inter ? &fm->sphereA : (sa ? &sa->map.sphere : nullptr);
+  const core::MatX3d* mapB = inter ? &fm->sphereB : (sb ? &sb->map.sphere : nullptr);
+  if (a && b && mapA && mapB && mapA->rows() == a->mesh.vertexCount() && mapB->rows() == b->mesh.vertexCount())
+    errors = pairErrorsDeg(pairs, *mapA, *mapB);
   pairModel_->setPairs(pairs, std::move(errors), a ? a->mesh.vertexCount() : 0, b ? b->mesh.vertexCount() : 0);
   pairTool_->setPairs(pairs);
   pairPanel_->setEditable(a && b && morphable(a->report) && morphable(b->report));

@@ -1,5 +1,6 @@
 // MainWindow's views: the View menu, switching views and rebuilding the scene from the results.
 #include "ui/main_window.h"
+
 #include "ui/mesh_viewer.h"
 #include "ui/morph_bar.h"
 #include "ui/pair_drag_tool.h"
@@ -8,6 +9,7 @@
 #include "ui/scene_builder.h"
 
 #include <QAction>
+#include <QStatusBar>
 #include <QActionGroup>
 #include <QMenuBar>
 
@@ -105,6 +107,12 @@ void MainWindow::onResultsChanged(Stage stage) {
   case Stage::Merge:
   case Stage::Morph: affects = view_ == View::Morph || view_ == View::SphereOverlay; break;
   default: break;  // jobs without a result of their own
+  }
+  if (stage == Stage::Morph && controller_->morph() && controller_->isCurrent(Stage::Morph)) {
+    const core::MapDistortion& d = controller_->morph()->mapDistortion;
+    statusBar()->showMessage(tr("Morph ready: map distortion %1 mean, %2 at the 95th percentile.")
+                                 .arg(d.mean, 0, 'f', 2)
+                                 .arg(d.p95, 0, 'f', 1));
   }
   if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {
     applyView(View::Morph);

@@ -98,7 +98,7 @@ QString PipelineController::stageTitle(Stage stage) {
   case Stage::SphereB: return tr("Sphere map of B");
   case Stage::SphereMaps: return tr("Sphere maps of A and B");
   case Stage::Correspondence: return tr("Feature correspondence");
-  case Stage::FeatureMap: return tr("Feature-constrained map of B");
+  case Stage::FeatureMap: return tr("Inter-surface map");
   case Stage::Merge:
   case Stage::Morph: return tr("Merging the two maps");
   case Stage::LoadA: return tr("Loading model A");

@@ -72,7 +72,7 @@ public:
   [[nodiscard]] std::shared_ptr<const SphereState> sphere(int slot) const { return spheres_[slot & 1]; }
   [[nodiscard]] std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence() const { return correspondence_; }
   [[nodiscard]] std::shared_ptr<const core::FeaturePairs> pairs() const { return pairs_; }
-  [[nodiscard]] std::shared_ptr<const core::FeatureMapResult> featureMap() const { return featureMap_; }
+  [[nodiscard]] std::shared_ptr<const core::InterSurfaceMapResult> featureMap() const { return featureMap_; }
   [[nodiscard]] std::shared_ptr<const MorphState> morph() const { return morph_; }
   [[nodiscard]] bool isCurrent(Stage stage) const;
   // The message of the most recent failure ("" when none since the last model change).
@@ -195,7 +195,7 @@ private:
   std::shared_ptr<const SphereState> spheres_[2];
   std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence_;
   std::shared_ptr<const core::FeaturePairs> pairs_;
-  std::shared_ptr<const core::FeatureMapResult> featureMap_;
+  std::shared_ptr<const core::InterSurfaceMapResult> featureMap_;
   std::shared_ptr<const MorphState> morph_;
   std::map<Stage, core::StageKey> heldKey_;    // the key each shown result was computed for
   std::set<KeyedStage> failed_;                // stages that failed for a key (not retried for it)

@@ -3,6 +3,8 @@
 #include "core/features/feature_correspondence.h"
 #include "core/io/project_file.h"
 #include "core/merge/merge_maps.h"
+#include "core/morph/map_distortion.h"
+#include "core/pipeline/pipeline.h"
 #include "core/sphere/sphere_map.h"
 #include "ui/morph_data.h"
 
@@ -35,7 +37,8 @@ struct MorphState {
   core::MergeResult merge;
   std::shared_ptr<const MorphData> gpu;
   std::shared_ptr<const core::MorphPath> path;  // the rigid path (null: linear)
-  bool featureMapUsed = false;  // B's map was the feature-constrained one
+  bool featureMapUsed = false;  // the maps were made to agree (low-distortion or thesis feature map)
+  core::MapDistortion mapDistortion;  // of the merged mesh's map A -> B (METRICS.md)
 };
 
 // Parameters users need (side panel, QSettings, project files).

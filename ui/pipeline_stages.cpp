@@ -272,7 +272,7 @@ void PipelineController::runFeatureMap(const Plan& plan) {
   enqueuePipeline(plan, {{Stage::FeatureMap, key}}, Stage::FeatureMap, [this, key](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     const auto inter = pipeline.interSurfaceMap(progress);
     check(inter->status, inter->message, std::string());
-    auto result = std::make_shared<const core::FeatureMapResult>(inter->featureMap);
+    auto result = inter;
     return [this, key, result] {
       if (!hold(Stage::FeatureMap, key)) return;
       featureMap_ = result;
@@ -290,7 +290,9 @@ void PipelineController::runMerge(const Plan& plan) {
     const auto merged = pipeline.merge(mergeProgress);
     check(merged->status, merged->message, std::string());
     state->merge = *merged;
-    state->featureMapUsed = pipeline.interSurfaceMap(progress)->featureMapUsed;
+    const auto inter = pipeline.interSurfaceMap(progress);
+    state->featureMapUsed = inter->featureMapUsed || inter->lowDistortionUsed;
+    state->mapDistortion = core::measureMapDistortion(state->merge.merged.VA, state->merge.merged.VB, state->merge.merged.F);
     core::PathKeyFrames keys;
     if (const auto path = pipeline.morphPath(pathProgress)) {
       check(path->status, path->message, std::string());

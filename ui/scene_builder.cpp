@@ -214,16 +214,19 @@ bool buildScene(MeshViewer& viewer, View view, const SceneInputs& in) {
   case View::SphereOverlay: {
     // A's map as a light surface, A's edges (orange) and B's edges (blue) just above it. B's map
     // is the one the merge used: the feature-constrained one when it exists.
+    const bool useFeature = in.featureMap && in.featureMap->status == core::Status::Ok &&
+                            in.featureMap->sphereB.rows() == in.models[1]->mesh.vertexCount() &&
+                            in.featureMap->sphereA.rows() == in.models[0]->mesh.vertexCount() && in.morph &&
+                            in.morph->featureMapUsed;
+    const core::MatX3d& sa = useFeature ? in.featureMap->sphereA : in.spheres[0]->map.sphere;
+    const core::MatX3d& sb = useFeature ? in.featureMap->sphereB : in.spheres[1]->map.sphere;
     core::Mesh sphereA;
-    sphereA.V = in.spheres[0]->map.sphere;
+    sphereA.V = sa;
     sphereA.F = in.models[0]->mesh.F;
     SurfaceData s = surfaceFromMesh(sphereA, QColor(235, 235, 235));
     s.normals.assign(s.positions.begin(), s.positions.end());
     viewer.setSurface(QStringLiteral("sphere A"), std::move(s));
-    const bool useFeature = in.featureMap && in.featureMap->sphere.rows() == in.models[1]->mesh.vertexCount() && in.morph &&
-                            in.morph->featureMapUsed;
-    const core::MatX3d& sb = useFeature ? in.featureMap->sphere : in.spheres[1]->map.sphere;
-    viewer.setLines(QStringLiteral("edges A"), edgeLines(in.spheres[0]->map.sphere, in.models[0]->mesh.F, QColor(210, 110, 30), 1.002f));
+    viewer.setLines(QStringLiteral("edges A"), edgeLines(sa, in.models[0]->mesh.F, QColor(210, 110, 30), 1.002f));
     viewer.setLines(QStringLiteral("edges B"), edgeLines(sb, in.models[1]->mesh.F, QColor(30, 80, 200), 1.004f));
     break;
   }

@@ -8,7 +8,7 @@
 namespace spheremorph::core {
 struct FeatureCorrespondenceResult;
 struct FeaturePairs;
-struct FeatureMapResult;
+struct InterSurfaceMapResult;
 }
 
 namespace spheremorph::ui {
@@ -24,7 +24,7 @@ struct SceneInputs {
   std::shared_ptr<const SphereState> spheres[2];
   std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence;
   std::shared_ptr<const core::FeaturePairs> pairs;
-  std::shared_ptr<const core::FeatureMapResult> featureMap;
+  std::shared_ptr<const core::InterSurfaceMapResult> featureMap;  // both maps as the merge uses them
   std::shared_ptr<const MorphState> morph;
   int selectedPair = -1;  // highlighted in the feature view
 };

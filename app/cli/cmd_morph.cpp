@@ -39,6 +39,12 @@ core::PipelineInputs readInputs(const MorphRequest& request) {
 void warnUnreachable(core::Pipeline& pipeline) {
   const auto inter = pipeline.store()->find<core::InterSurfaceMapResult>(core::StageId::InterSurfaceMap,
                                                                           pipeline.keys().interSurface);
+  if (inter && inter->lowDistortionUsed)
+    for (const core::UnmetPair& u : inter->lowDistortion.unmet) {
+      const core::FeaturePair& p = inter->pairs.pairs[u.index];
+      std::fprintf(stderr, "pair %d (A %d, B %d%s%s) is not exact: %.3g degrees apart; %s\n", u.index + 1, p.a, p.b,
+                   p.name.empty() ? "" : ", ", p.name.c_str(), u.angleDeg, u.reason.c_str());
+    }
   if (!inter || !inter->featureMapUsed || inter->featureMap.unreachable.empty()) return;
   std::fprintf(stderr, "%s: %zu manual pair(s) stay farther than %g degrees apart on the sphere; a larger "
                "--epsilon-deg lets the map bend more\n", pipeline.inputs().models[1].mesh->name.c_str(),

@@ -12,7 +12,7 @@ const char* kHelp =
     "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
     "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
-    "                             [--path rigid|linear] [--json FILE]\n"
+    "                             [--map low-distortion|thesis] [--path rigid|linear] [--json FILE]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -28,15 +28,19 @@ const char* kHelp =
     "              PAIRS.csv: like auto, but only the pairs in the file (a_vertex,b_vertex[,name])\n"
     "  --landmarks landmark files of A and of B (MeshLab .pp picked points, paired by name, or\n"
     "              vertex-index lists, paired by order); added to the pairs\n"
-    "  --epsilon-deg  freedom of every edge's arc in the feature optimisation (default 0.5)\n"
-    "  --feature-solver  optimiser of the feature map: barrier (default, the tailored log-barrier\n"
+    "  --map       how B's map is made to agree with A's: low-distortion (default; every pair exact,\n"
+    "              the stretch between the two surfaces minimised) or thesis (the thesis's\n"
+    "              ε-constrained feature map, section 3.2.4, for comparison)\n"
+    "  --epsilon-deg  --map thesis: freedom of every edge's arc (default 0.5)\n"
+    "  --feature-solver  --map thesis: optimiser of the feature map: barrier (default, the tailored log-barrier\n"
     "              Newton method) or ipopt (the reference; much slower on large models)\n"
     "  --path      how the in-betweens move: rigid (default; every coherent part turns and\n"
     "              stretches as rigidly as it can, as-rigid-as-possible interpolation) or linear\n"
     "              (every vertex on a straight line, the thesis)\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --json      write the report (features, merged_vertices, merged_faces, intersections,\n"
-    "              timings, spheremap_a, spheremap_b, features_report, feature_map, b_transform,\n"
+    "              timings, spheremap_a, spheremap_b, features_report, map, low_distortion_map,\n"
+    "              feature_map, b_transform,\n"
     "              map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
     "              b_vertex_to_merged)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
@@ -79,11 +83,16 @@ std::string readFlags(const Args& args, MorphRequest& r) {
   if (!(r.options.featureEpsilonDeg > 0 && r.options.featureEpsilonDeg <= 90)) return "--epsilon-deg must be in (0, 90]";
   if (auto v = args.value("--feature-solver"); v && !core::parseFeatureMapSolver(*v, r.options.featureSolver))
     return "unknown --feature-solver '" + *v + "' (barrier or ipopt)";
+  if (auto v = args.value("--map"); v && !core::parseInterSurfaceMethod(*v, r.options.map))
+    return "unknown --map '" + *v + "' (low-distortion or thesis)";
   // Without automatic features or given pairs there is no feature map for these flags to tune.
-  for (const char* flag : {"--epsilon-deg", "--feature-solver"})
+  for (const char* flag : {"--epsilon-deg", "--feature-solver"}) {
     if (r.features == "none" && r.landmarks.empty() && args.value(flag))
       return std::string(flag) + " tunes the feature map, which --features none without --landmarks does not run; "
                                  "drop it or give pairs";
+    if (r.options.map != core::InterSurfaceMethod::Thesis && args.value(flag))
+      return std::string(flag) + " tunes the thesis's feature map; add --map thesis or drop it";
+  }
   if (auto v = args.value("--path"); v && !core::parsePathMethod(*v, r.options.path))
     return "unknown --path '" + *v + "' (rigid or linear)";
   r.json = args.value("--json");
@@ -104,7 +113,7 @@ std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& ar
   const std::optional<Args> args =
       parseCommand("morph", kHelp, argv, {},
                    {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver",
-                    "--path"},
+                    "--path", "--map"},
                    exitCode);
   if (!args) return std::nullopt;
   try {

@@ -34,6 +34,19 @@ const std::shared_ptr<const T>& require(const std::shared_ptr<const T>& result) 
 
 } // namespace
 
+const char* interSurfaceMethodName(InterSurfaceMethod method) {
+  return method == InterSurfaceMethod::Thesis ? "thesis" : "low-distortion";
+}
+
+bool parseInterSurfaceMethod(const std::string& name, InterSurfaceMethod& out) {
+  for (auto m : {InterSurfaceMethod::LowDistortion, InterSurfaceMethod::Thesis})
+    if (name == interSurfaceMethodName(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
 PipelineModel pipelineModel(std::shared_ptr<const Mesh> mesh) {
   Hasher h;
   h.add("model").add(mesh->V).add(mesh->F).add(mesh->N).add(mesh->UV).add(mesh->T).add(mesh->faceMaterial).add(mesh->name);
@@ -74,15 +87,10 @@ StageKeys stageKeys(const PipelineInputs& in) {
     addPairs(pairs.add("given pairs"), in.givenPairs);
   }
   k.pairs = pairs.key();
-  k.interSurface = Hasher()
-                       .add("inter-surface")
-                       .add(kAlgorithmVersion)
-                       .add(k.sphere[0])
-                       .add(k.sphere[1])
-                       .add(k.pairs)
-                       .add(o.featureEpsilonDeg)
-                       .add(o.featureSolver)
-                       .key();
+  Hasher inter;
+  inter.add("inter-surface").add(kAlgorithmVersion).add(k.sphere[0]).add(k.sphere[1]).add(k.pairs).add(o.map);
+  if (o.map == InterSurfaceMethod::Thesis) inter.add(o.featureEpsilonDeg).add(o.featureSolver);  // they tune only it
+  k.interSurface = inter.key();
   k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).key();
   if (o.path == PathMethod::Rigid) k.morphPath = Hasher().add("morph path").add(kAlgorithmVersion).add(k.merge).key();
   return k;
@@ -187,8 +195,20 @@ std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress&
   const auto used = pairs(progress);
   auto r = std::make_shared<InterSurfaceMapResult>();
   r->pairs = *used;
+  r->sphereA = sa->sphere;
   r->sphereB = sb->sphere;
-  if (used->enabledCount() > 0) {
+  if (inputs_.options.map == InterSurfaceMethod::LowDistortion) {
+    const Mesh& a = *inputs_.models[0].mesh;
+    const auto b = alignedB(progress);
+    r->lowDistortionUsed = true;
+    r->lowDistortion = computeLowDistortionMap(a.V, a.F, sa->sphere, b->V, b->F, sb->sphere, *used, {}, progress);
+    r->status = r->lowDistortion.status;
+    r->message = r->lowDistortion.message;
+    if (r->status == Status::Ok) {
+      r->sphereA = r->lowDistortion.sphereA;
+      r->sphereB = r->lowDistortion.sphere;
+    }
+  } else if (used->enabledCount() > 0) {
     r->featureMapUsed = true;
     r->featureMap = computeFeatureCorrespondenceMap(alignedB(progress)->F, sa->sphere, sb->sphere, *used,
                                                     featureOptions(inputs_.options), progress);
@@ -202,10 +222,9 @@ std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress&
 
 std::shared_ptr<const MergeResult> Pipeline::merge(Progress& progress) {
   if (auto found = store_->find<MergeResult>(StageId::Merge, keys_.merge)) return found;
-  const auto sa = require(sphereMap(0, progress));
   const auto inter = require(interSurfaceMap(progress));
   auto r = std::make_shared<const MergeResult>(
-      mergeSphereMaps(*inputs_.models[0].mesh, sa->sphere, *alignedB(progress), inter->sphereB, {}, progress));
+      mergeSphereMaps(*inputs_.models[0].mesh, inter->sphereA, *alignedB(progress), inter->sphereB, {}, progress));
   if (r->status != Status::Cancelled) store_->put(StageId::Merge, keys_.merge, r);
   return r;
 }
@@ -244,8 +263,8 @@ PipelineOutcome Pipeline::runStep(StageId stage, Progress& progress) {
     break;
   case StageId::InterSurfaceMap: {
     const auto m = interSurfaceMap(progress);
-    if (m->featureMapUsed) timings_.emplace_back("feature_map", since(t));
-    if (m->status != Status::Ok) return fail(m->status, "feature optimisation: " + m->message);
+    if (m->featureMapUsed || m->lowDistortionUsed) timings_.emplace_back("feature_map", since(t));
+    if (m->status != Status::Ok) return fail(m->status, "inter-surface map: " + m->message);
     break;
   }
   case StageId::Merge:

@@ -8,6 +8,7 @@
 #include "core/common/progress.h"
 #include "core/common/status.h"
 #include "core/features/feature_correspondence.h"
+#include "core/features/low_distortion_map.h"
 #include "core/merge/merge_maps.h"
 #include "core/morph/frame_quality.h"
 #include "core/morph/morph_path.h"
@@ -80,10 +81,13 @@ struct ValidationResult {
 struct InterSurfaceMapResult {
   Status status = Status::Ok;
   std::string message;
+  MatX3d sphereA;              // #VA x 3 unit vectors: A's map as the merge uses it (moved by the low-distortion map)
   MatX3d sphereB;              // #VB x 3 unit vectors: B's map, moved towards A's at the pairs
   FeaturePairs pairs;          // the pairs it honours
-  bool featureMapUsed = false; // false: no enabled pair, B's own map
+  bool featureMapUsed = false; // the thesis's feature map ran (--map thesis with enabled pairs)
   FeatureMapResult featureMap; // the feature-constrained map (thesis §3.2.4) when used
+  bool lowDistortionUsed = false;        // the low-distortion map ran (--map low-distortion)
+  LowDistortionMapResult lowDistortion;  // ... and what it achieved
 };
 
 // How a run of the pipeline ended: the first stage that failed or was cancelled, or Ok.
@@ -125,7 +129,8 @@ public:
   std::shared_ptr<const SphereMapResult> sphereMap(int slot, Progress& progress);
   // Both sphere maps, the missing ones at once on two threads (core::parallelFor).
   void sphereMaps(Progress& progress);
-  // B's map made to honour the pairs (thesis §3.2.4), or B's own map when no pair is enabled.
+  // B's map made to agree with A's: the low-distortion map (default), or the thesis's feature map
+  // (§3.2.4; B's own map when no pair is enabled).
   std::shared_ptr<const InterSurfaceMapResult> interSurfaceMap(Progress& progress);
   // The merged mesh of A and aligned B (thesis §2.3).
   std::shared_ptr<const MergeResult> merge(Progress& progress);

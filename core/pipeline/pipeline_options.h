@@ -6,7 +6,20 @@
 #include "core/morph/morph_path.h"
 #include "core/sphere/sphere_map.h"
 
+#include <string>
+
 namespace spheremorph::core {
+
+// How the inter-surface map stage makes B's map agree with A's (--map).
+enum class InterSurfaceMethod {
+  LowDistortion,  // distortion between the two surfaces minimised, every pair exact (low_distortion_map.h)
+  Thesis,         // the thesis's ε-constrained feature map (§3.2.4), kept for comparison
+};
+
+// The method's name on the command line and in reports ("low-distortion", "thesis").
+const char* interSurfaceMethodName(InterSurfaceMethod method);
+// Parses such a name; returns false for an unknown one.
+bool parseInterSurfaceMethod(const std::string& name, InterSurfaceMethod& out);
 
 // Parameters of the whole pipeline that users set (the GUI's side panel, project files, CLI flags).
 struct PipelineOptions {
@@ -15,7 +28,8 @@ struct PipelineOptions {
   double featureEpsilonDeg = 0.5;  // eq. 3.3 arc freedom in degrees (--epsilon-deg)
   bool features = true;            // automatic analysis and alignment (--features auto; off: none)
   bool autoPairs = true;           // pair feature points automatically (off: only the given pairs)
-  FeatureMapSolver featureSolver = FeatureMapSolver::Barrier;  // --feature-solver
+  FeatureMapSolver featureSolver = FeatureMapSolver::Barrier;  // --feature-solver (thesis map)
+  InterSurfaceMethod map = InterSurfaceMethod::LowDistortion;   // --map
   PathMethod path = PathMethod::Rigid;  // how the in-betweens move (--path)
   int frameCount = 30;             // frames for export and playback
   bool operator==(const PipelineOptions&) const = default;

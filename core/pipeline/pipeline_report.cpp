@@ -51,6 +51,34 @@ Json pathStatsJson(const MorphPathStats& s) {
       .set("check_seconds", s.checkSeconds);
 }
 
+// The low-distortion map's figures and every pair's final angle on the sphere.
+Json lowDistortionJson(const LowDistortionMapResult& r, const FeaturePairs& pairs) {
+  Json each = Json::array(), unmet = Json::array();
+  for (std::size_t i = 0; i < pairs.pairs.size(); ++i) {
+    const FeaturePair& p = pairs.pairs[i];
+    Json row = Json::object().set("a", p.a).set("b", p.b).set("name", p.name).set("origin", pairOriginName(p.origin));
+    row.set("enabled", p.enabled);
+    if (p.enabled && i < r.pairAngleRad.size()) row.set("angle_rad", r.pairAngleRad[i]);
+    each.push(row);
+  }
+  for (const UnmetPair& u : r.unmet) {
+    const FeaturePair& p = pairs.pairs[u.index];
+    unmet.push(Json::object().set("a", p.a).set("b", p.b).set("name", p.name).set("angle_deg", u.angleDeg).set("reason", u.reason));
+  }
+  return Json::object()
+      .set("status", statusName(r.status))
+      .set("message", r.message)
+      .set("pairs_used", r.pairsUsed)
+      .set("energy_start", r.energyStart)
+      .set("energy_end", r.energyEnd)
+      .set("iterations", r.iterations)
+      .set("seconds", r.seconds)
+      .set("flipped", r.flipped)
+      .set("degenerate", r.degenerate)
+      .set("pairs", each)
+      .set("unmet_pairs", unmet);
+}
+
 } // namespace
 
 void addExportReport(Json& report, const ExportResult& written) {
@@ -86,6 +114,8 @@ void addPipelineReport(Json& report, Pipeline& pipeline) {
     if (const auto m = store.find<SphereMapResult>(StageId::SphereMap, k.sphere[i]); m && mapped[i])
       report.set(sphereKeys[i], sphereMapReportJson(*m, *mapped[i]));
   const auto inter = store.find<InterSurfaceMapResult>(StageId::InterSurfaceMap, k.interSurface);
+  report.set("map", interSurfaceMethodName(pipeline.inputs().options.map));
+  if (inter && inter->lowDistortionUsed) report.set("low_distortion_map", lowDistortionJson(inter->lowDistortion, inter->pairs));
   if (inter && inter->featureMapUsed)
     report.set("feature_map", featureMapReportJson(inter->featureMap, inter->pairs, pipeline.inputs().options.featureEpsilonDeg));
   if (const auto merged = store.find<MergeResult>(StageId::Merge, k.merge); merged && merged->status == Status::Ok) {

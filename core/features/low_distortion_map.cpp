@@ -1,0 +1,439 @@
+#include "core/features/low_distortion_map.h"
+
+#include "core/common/parallel_for.h"
+#include "core/common/supernodal_cholesky.h"
+#include "core/features/symmetric_dirichlet.h"
+#include "core/merge/sphere_predicates.h"
+#include "core/sphere/certify.h"
+#include "core/sphere/sphere_locator.h"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace spheremorph::core {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Mat23 = Eigen::Matrix<double, 2, 3>;
+using SpMat = Eigen::SparseMatrix<double>;
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// An orthonormal basis (rows) of the tangent plane at the unit vector x.
+Mat23 tangentBasis(const Vec3& x) {
+  Eigen::Index axis;
+  x.cwiseAbs().minCoeff(&axis);
+  const Vec3 e1 = x.cross(Vec3::Unit(axis)).normalized();
+  Mat23 T;
+  T.row(0) = e1.transpose();
+  T.row(1) = x.cross(e1).transpose();
+  return T;
+}
+
+// The fixed parts of the energy: B's rest triangles, A's map, the pulled pairs and their weight.
+struct Problem {
+  const MatX3d& VA;
+  const SphereLocator& locA;
+  const MatX3i& FB;
+  std::vector<RestTriangle> rest;           // #FB, B scaled to A's area
+  std::vector<double> weight;               // #FB area shares (sum 1)
+  std::vector<std::pair<int, Vec3>> pull;   // (B vertex, target on A's sphere) under the penalty
+  double kappa = 0;                         // penalty weight
+  double mu = 0;                            // log-barrier weight
+  std::vector<RestTriangle> sphereRest;     // #FB, B scaled to the sphere's area 4π
+  double lambda = 0;
+  double inter = 1;                         // weight of the inter-surface energy (0 while the pairs are pulled)
+  int threads = 1;                          // of the parallel loops                       // weight of B's own map's symmetric Dirichlet energy (a barrier)
+};
+
+// An iterate: B's sphere points, where each falls on A and the energy there.
+struct State {
+  MatX3d X;
+  std::vector<int> hint;  // #VB: A's face containing each row of X
+  double energy = kInf;
+};
+
+// Places every point of `s` on A (walking from the previous faces) and evaluates the energy;
+// infinite when a spherical triangle is not positively oriented (double arithmetic; the result is
+// certified exactly at the end) or an image triangle is degenerate. Parallel over vertices and
+// faces; the sum runs in face order, so the value does not depend on the thread count.
+double evaluate(const Problem& pb, State& s) {
+  const int nv = static_cast<int>(s.X.rows()), nf = static_cast<int>(pb.FB.rows());
+  std::vector<Vec3> P(nv);
+  parallelFor(nv, pb.threads, [&](int v, int) {
+    const Vec3 u = s.X.row(v);
+    s.hint[v] = pb.locA.locate(u, s.hint[v]);
+    if (pb.inter > 0) P[v] = surfacePoint(pb.locA, pb.VA, u, s.hint[v]).p;
+  });
+  std::vector<double> term(nf);
+  parallelFor(nf, pb.threads, [&](int f, int) {
+    const int a = pb.FB(f, 0), b = pb.FB(f, 1), c = pb.FB(f, 2);
+    const Vec3 xa = s.X.row(a), xb = s.X.row(b), xc = s.X.row(c);
+    const double det = xa.dot(xb.cross(xc));
+    if (!(det > 0)) {
+      term[f] = kInf;
+      return;
+    }
+    const double between = pb.inter > 0 ? pb.inter * symmetricDirichlet(pb.rest[f], P[a], P[b], P[c]) : 0.0;
+    term[f] = pb.weight[f] * (between - pb.mu * std::log(det) +
+                              pb.lambda * sphereSymmetricDirichletTerm(pb.sphereRest[f], xa, xb, xc, false).value);
+  });
+  double e = 0;
+  for (double t : term) e += t;
+  for (const auto& [v, t] : pb.pull) e += pb.kappa * (Vec3(s.X.row(v)) - t).squaredNorm();
+  return s.energy = std::isfinite(e) ? e : kInf;
+}
+
+// Newton's method on the free vertices with a sparsity pattern fixed for the phase.
+class NewtonPhase {
+public:
+  NewtonPhase(const Problem& pb, const std::vector<int>& var, int threads) : pb_(pb), var_(var), threads_(threads) {
+    nfree_ = static_cast<int>(std::count_if(var.begin(), var.end(), [](int i) { return i >= 0; }));
+    assemble(nullptr);
+    chol_.analyzePattern(H_);
+  }
+
+  // One step from s (evaluated): false when it found no decrease (converged or stuck).
+  bool step(State& s, Progress& progress, double maxStep) {
+    Eigen::VectorXd g;
+    std::vector<Mat23> T;
+    assemble(&s, &g, &T);
+    Eigen::VectorXd d;
+    if (!solve(g, d)) return false;
+    double alpha = 1;
+    for (Eigen::Index v = 0; v < s.X.rows(); ++v)
+      if (var_[v] >= 0) alpha = std::min(alpha, maxStep / std::max(1e-300, d.segment<2>(2 * var_[v]).norm()));
+    const double slope = g.dot(d);
+    if (!(slope < 0)) return false;
+    State trial = s;
+    for (int k = 0; k < 40 && !progress.cancelled(); ++k, alpha *= 0.5) {
+      for (Eigen::Index v = 0; v < s.X.rows(); ++v)
+        if (var_[v] >= 0) trial.X.row(v) = (Vec3(s.X.row(v)) + T[v].transpose() * d.segment<2>(2 * var_[v])* alpha).normalized();
+      trial.hint = s.hint;
+      if (evaluate(pb_, trial) <= s.energy + 1e-4 * alpha * slope) {
+        s = std::move(trial);
+        damping_ = k == 0 ? std::max(1e-8, damping_ / 3) : std::min(1e6, damping_ * (k > 2 ? 10 : 2));
+        return true;
+      }
+    }
+    damping_ = std::min(1e6, damping_ * 10);
+    return !progress.cancelled();
+  }
+
+private:
+  // Builds the lower triangle of the Gauss–Newton Hessian in tangent coordinates (2 per free
+  // vertex) and the gradient at s; with s null only the pattern (the same entries every time).
+  // The faces' terms are computed in parallel and summed in face order (thread-count independent).
+  void assemble(const State* s, Eigen::VectorXd* g = nullptr, std::vector<Mat23>* T = nullptr) {
+    const int nv = static_cast<int>(var_.size()), nf = static_cast<int>(pb_.FB.rows());
+    std::vector<FaceTerm> terms(nf);
+    if (s) {
+      T->resize(nv);
+      g->setZero(2 * nfree_);
+      std::vector<Eigen::Matrix<double, 3, 2>> K(nv);
+      std::vector<Vec3> P(nv);
+      parallelFor(nv, pb_.threads, [&](int v, int) {
+        (*T)[v] = tangentBasis(s->X.row(v).transpose());
+        const SurfacePoint sp = surfacePoint(pb_.locA, pb_.VA, s->X.row(v).transpose(), s->hint[v]);
+        P[v] = sp.p;
+        K[v] = sp.dp * (*T)[v].transpose();
+      });
+      parallelFor(nf, pb_.threads, [&](int f, int) { terms[f] = faceTerm(f, *s, *T, K, P); });
+    }
+    trip_.clear();
+    for (int v = 0; v < nfree_; ++v)
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c <= r; ++c) trip_.emplace_back(2 * v + r, 2 * v + c, 0.0);
+    for (int f = 0; f < nf; ++f) scatter(f, terms[f], g);
+    if (s)
+      for (const auto& [v, t] : pb_.pull)
+        if (var_[v] >= 0) {
+          g->segment<2>(2 * var_[v]) += (*T)[v] * (2 * pb_.kappa * (Vec3(s->X.row(v)) - t));
+          for (int r = 0; r < 2; ++r) trip_.emplace_back(2 * var_[v] + r, 2 * var_[v] + r, 2 * pb_.kappa);
+        }
+    H_.resize(2 * nfree_, 2 * nfree_);
+    H_.setFromTriplets(trip_.begin(), trip_.end());
+    H_.makeCompressed();
+  }
+
+  // One face's gradient and Hessian in its corners' tangent coordinates.
+  struct FaceTerm {
+    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  };
+
+  // Face f's terms: symmetric Dirichlet through A's map (Gauss–Newton: K = dp/du in tangent
+  // coordinates), the log barrier, and the symmetric Dirichlet energy of the map itself.
+  FaceTerm faceTerm(int f, const State& s, const std::vector<Mat23>& T, const std::vector<Eigen::Matrix<double, 3, 2>>& K,
+                    const std::vector<Vec3>& P) const {
+    int corner[3];
+    Vec3 x[3];
+    for (int i = 0; i < 3; ++i) {
+      corner[i] = pb_.FB(f, i);
+      x[i] = s.X.row(corner[i]);
+    }
+    const double w = pb_.weight[f];
+    SymmetricDirichletTerm sd;
+    sd.gradient.setZero();
+    sd.hessian.setZero();
+    if (pb_.inter > 0) {
+      sd = symmetricDirichletTerm(pb_.rest[f], P[corner[0]], P[corner[1]], P[corner[2]]);
+      sd.gradient *= pb_.inter;
+      sd.hessian *= pb_.inter;
+    }
+    const double det = x[0].dot(x[1].cross(x[2]));
+    Eigen::Matrix<double, 6, 1> gb;
+    for (int i = 0; i < 3; ++i) gb.segment<2>(2 * i) = T[corner[i]] * x[(i + 1) % 3].cross(x[(i + 2) % 3]);
+    const SymmetricDirichletTerm ss = sphereSymmetricDirichletTerm(pb_.sphereRest[f], x[0], x[1], x[2]);
+    FaceTerm t;
+    t.H = (w * pb_.mu / (det * det)) * gb * gb.transpose();
+    for (int i = 0; i < 3; ++i) {
+      const Mat23& Ti = T[corner[i]];
+      t.g.segment<2>(2 * i) = w * (K[corner[i]].transpose() * sd.gradient.segment<3>(3 * i) - (pb_.mu / det) * gb.segment<2>(2 * i) +
+                                   pb_.lambda * Ti * ss.gradient.segment<3>(3 * i));
+      for (int j = 0; j < 3; ++j)
+        t.H.block<2, 2>(2 * i, 2 * j) += w * (K[corner[i]].transpose() * sd.hessian.block<3, 3>(3 * i, 3 * j) * K[corner[j]] +
+                                              pb_.lambda * Ti * ss.hessian.block<3, 3>(3 * i, 3 * j) * T[corner[j]].transpose());
+    }
+    return t;
+  }
+
+  // Adds a face's terms to the gradient and the triplets of the free corners' blocks.
+  void scatter(int f, const FaceTerm& t, Eigen::VectorXd* g) {
+    int vi[3];
+    for (int i = 0; i < 3; ++i) vi[i] = var_[pb_.FB(f, i)];
+    for (int i = 0; i < 3; ++i) {
+      if (g && vi[i] >= 0) g->segment<2>(2 * vi[i]) += t.g.segment<2>(2 * i);
+      for (int j = 0; j < 3; ++j) {
+        if (vi[i] < 0 || vi[j] < 0 || vi[i] < vi[j]) continue;
+        for (int r = 0; r < 2; ++r)
+          for (int c = 0; c < 2; ++c)
+            if (vi[i] > vi[j] || c <= r) trip_.emplace_back(2 * vi[i] + r, 2 * vi[j] + c, t.H(2 * i + r, 2 * j + c));
+      }
+    }
+  }
+
+  // Solves (H + damping·diag H) d = −g (Levenberg–Marquardt: the damping grows after steps that
+  // had to be cut and shrinks after full ones), shifting further until the factorisation succeeds.
+  bool solve(const Eigen::VectorXd& g, Eigen::VectorXd& d) {
+    const double scale = H_.diagonal().cwiseAbs().mean() + 1e-300;
+    for (double shift = 1e-10; shift < 1e2; shift *= 100) {
+      SpMat A = H_;
+      for (int i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += damping_ * A.coeffRef(i, i) + shift * scale;
+      if (chol_.factorize(A, threads_)) {
+        d = chol_.solve(-g);
+        if (d.allFinite()) return true;
+      }
+    }
+    return false;
+  }
+
+  const Problem& pb_;
+  const std::vector<int>& var_;
+  int threads_;
+  int nfree_ = 0;
+  double damping_ = 1e-3;
+  std::vector<Eigen::Triplet<double>> trip_;
+  SpMat H_;
+  SupernodalCholesky chol_;
+};
+
+// The enabled pairs as (B vertex, A vertex, index); `why` names the first pair (by its row, from
+// 1) with an index out of range or a vertex paired twice, and `used` is then incomplete.
+std::vector<std::array<int, 3>> usablePairs(const FeaturePairs& pairs, Eigen::Index nva, Eigen::Index nvb,
+                                            std::string& why) {
+  std::vector<std::array<int, 3>> used;
+  std::vector<int> ofA(nva, -1), ofB(nvb, -1);
+  for (int i = 0; i < static_cast<int>(pairs.pairs.size()); ++i) {
+    const FeaturePair& p = pairs.pairs[i];
+    if (!p.enabled) continue;
+    std::ostringstream out;
+    if (p.a < 0 || p.a >= nva || p.b < 0 || p.b >= nvb)
+      out << "pair " << i + 1 << " (" << p.a << ", " << p.b << "): vertex index out of range (A has " << nva
+          << " vertices, B " << nvb << ")";
+    else if (ofA[p.a] >= 0 || ofB[p.b] >= 0)
+      out << "pair " << i + 1 << " (" << p.a << ", " << p.b << "): its " << (ofA[p.a] >= 0 ? "A" : "B")
+          << " vertex is already paired by pair " << (ofA[p.a] >= 0 ? ofA[p.a] : ofB[p.b]) + 1;
+    why = out.str();
+    if (!why.empty()) return used;
+    ofA[p.a] = ofB[p.b] = i;
+    used.push_back({p.b, p.a, i});
+  }
+  return used;
+}
+
+// The rotation about the origin that best moves B's paired points onto their targets (Kabsch).
+Mat3 pairRotation(const MatX3d& X, const MatX3d& SA, const std::vector<std::array<int, 3>>& used) {
+  Mat3 C = Mat3::Zero();
+  for (const auto& u : used) C += Vec3(SA.row(u[1])) * X.row(u[0]);
+  if (used.size() < 3) return Mat3::Identity();
+  Eigen::JacobiSVD<Mat3> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Mat3 D = Mat3::Identity();
+  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+  return svd.matrixU() * D * svd.matrixV().transpose();
+}
+
+// Sets every pulled pair exactly onto its target where all of its B triangles stay positively
+// oriented (exact predicate); such pairs leave the penalty and their vertices are fixed.
+void snapPairs(Problem& pb, State& s, std::vector<int>& var, const std::vector<std::vector<int>>& facesOf) {
+  std::vector<std::pair<int, Vec3>> still;
+  for (const auto& [v, t] : pb.pull) {
+    const Vec3 old = s.X.row(v);
+    s.X.row(v) = t;
+    bool ok = true;
+    for (int f : facesOf[v])
+      ok = ok && sphereOrientation(s.X.row(pb.FB(f, 0)).data(), s.X.row(pb.FB(f, 1)).data(), s.X.row(pb.FB(f, 2)).data()) > 0;
+    if (ok) {
+      var[v] = -1;
+    } else {
+      s.X.row(v) = old;
+      still.emplace_back(v, t);
+    }
+  }
+  pb.pull = std::move(still);
+  int next = 0;
+  for (int& i : var)
+    if (i >= 0) i = next++;
+}
+
+// What one pass achieved: the moving side's map and its energy.
+struct SidePass {
+  Status status = Status::Ok;
+  MatX3d sphere;
+  double energyStart = 0, energyEnd = 0;
+  int iterations = 0;
+};
+
+// One pass: moves the map of `mover` (V, F; start map) so that its faces map onto `fixed` (whose
+// map stays) with least symmetric Dirichlet energy; used: (mover vertex, fixed vertex, pair index).
+SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA, const MatX3d& VB, const MatX3i& FB,
+                      const MatX3d& startB, const std::vector<std::array<int, 3>>& used,
+                      const LowDistortionMapOptions& options, Progress& progress, Clock::time_point deadline) {
+  SidePass r;
+  const SphereLocator locA(sphereA, FA);
+  Problem pb{VA, locA, FB, {}, {}, {}, 0, options.barrierWeight, {}, options.sphereWeight, 1,
+             options.threads > 0 ? options.threads : parallelThreads()};
+  const double scale = std::sqrt(faceAreas(VA, FA).sum() / faceAreas(VB, FB).sum());
+  double total = 0;
+  for (Eigen::Index f = 0; f < FB.rows(); ++f) {
+    pb.rest.push_back(restTriangle(scale * VB.row(FB(f, 0)).transpose(), scale * VB.row(FB(f, 1)).transpose(),
+                                   scale * VB.row(FB(f, 2)).transpose()));
+    total += pb.rest.back().area;
+  }
+  for (const auto& rt : pb.rest) pb.weight.push_back(rt.area / total);
+  const double toSphere = std::sqrt(4 * M_PI / total) * scale;
+  for (Eigen::Index f = 0; f < FB.rows(); ++f)
+    pb.sphereRest.push_back(restTriangle(toSphere * VB.row(FB(f, 0)).transpose(), toSphere * VB.row(FB(f, 1)).transpose(),
+                                         toSphere * VB.row(FB(f, 2)).transpose()));
+  State s;
+  s.X = startB * pairRotation(startB, sphereA, used).transpose();
+  s.hint.assign(VB.rows(), 0);
+  // Rows of a model are usually in a spatially coherent order: each walk starts where the last ended.
+  for (Eigen::Index v = 0; v < VB.rows(); ++v) s.hint[v] = locA.locate(s.X.row(v).transpose(), v ? s.hint[v - 1] : 0);
+  std::vector<std::vector<int>> facesOf(VB.rows());
+  for (Eigen::Index f = 0; f < FB.rows(); ++f)
+    for (int k = 0; k < 3; ++k) facesOf[FB(f, k)].push_back(static_cast<int>(f));
+  for (const auto& u : used) pb.pull.emplace_back(u[0], Vec3(sphereA.row(u[1])));
+  std::vector<int> var(VB.rows());
+  for (int v = 0; v < VB.rows(); ++v) var[v] = v;
+  r.energyStart = evaluate(pb, s);
+  snapPairs(pb, s, var, facesOf);  // pairs already met (the second pass) are fixed at once
+  std::vector<double> weights = options.pullWeights;
+  if (pb.pull.empty()) weights.clear();
+  weights.push_back(weights.empty() ? 0.0 : weights.back());  // the free phase keeps the last pull on unmet pairs
+  const int phases = static_cast<int>(weights.size());
+  for (int phase = 0; phase < phases && !progress.cancelled(); ++phase) {
+    const bool last = phase == phases - 1;
+    if (last) snapPairs(pb, s, var, facesOf);
+    pb.kappa = weights[phase];
+    pb.inter = last ? 1.0 : 0.0;  // pull on the map alone (well posed, strongly barriered), then relax
+    pb.lambda = last ? options.sphereWeight : 1.0;
+    evaluate(pb, s);
+    NewtonPhase newton(pb, var, options.threads);
+    const int maxIt = last ? options.relaxIterations : options.pullIterations;
+    for (int it = 0; it < maxIt && !progress.cancelled() && Clock::now() < deadline; ++it) {
+      progress.report((phase + static_cast<double>(it) / maxIt) / phases, "low-distortion map");
+      const double before = s.energy;
+      ++r.iterations;
+      if (!newton.step(s, progress, options.maxStepRad)) break;
+      if (before - s.energy < options.tolerance * std::abs(before)) break;
+    }
+    if (last && !pb.pull.empty()) snapPairs(pb, s, var, facesOf);
+  }
+  if (progress.cancelled()) r.status = Status::Cancelled;
+  pb.pull.clear();
+  pb.kappa = 0;
+  r.energyEnd = evaluate(pb, s);
+  r.sphere = std::move(s.X);
+  return r;
+}
+
+} // namespace
+
+LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
+                                               const MatX3d& VB, const MatX3i& FB, const MatX3d& startB,
+                                               const FeaturePairs& pairs, const LowDistortionMapOptions& options,
+                                               Progress& progress) {
+  const auto t0 = Clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                 options.maxSeconds > 0 ? options.maxSeconds : 1e9));
+  LowDistortionMapResult r;
+  const auto used = usablePairs(pairs, VA.rows(), VB.rows(), r.message);
+  if (!r.message.empty()) {
+    r.status = Status::BadInput;
+    return r;
+  }
+  r.pairsUsed = static_cast<int>(used.size());
+  r.sphereA = sphereA;
+  r.sphere = startB;
+  std::vector<std::array<int, 3>> swapped;
+  for (const auto& u : used) swapped.push_back({u[1], u[0], u[2]});
+  // Passes alternate: B's faces measured against A (B's map moves), then A's against B (A's moves),
+  // so that both surfaces' areas weigh the distortion.
+  for (int pass = 0; pass < options.passes && r.status == Status::Ok; ++pass) {
+    SubProgress sub(progress, static_cast<double>(pass) / options.passes, static_cast<double>(pass + 1) / options.passes);
+    const bool moveB = pass % 2 == 0;
+    SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, sub, deadline)
+                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, sub, deadline);
+    r.status = side.status;
+    r.iterations += side.iterations;
+    if (pass == 0) r.energyStart = side.energyStart;
+    r.energyEnd = side.energyEnd;
+    (moveB ? r.sphere : r.sphereA) = std::move(side.sphere);
+  }
+  if (r.status == Status::Cancelled) {
+    r.message = "cancelled";
+    return r;
+  }
+  for (const MatX3d* map : {&r.sphereA, &r.sphere}) {
+    const SphereCertificate cert = certifySphereMap(*map, map == &r.sphere ? FB : FA);
+    r.flipped += cert.flipped;
+    r.degenerate += cert.degenerate + (cert.degree == 1 ? 0 : 1);
+  }
+  r.pairAngleRad.assign(pairs.pairs.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& u : used) {
+    const Vec3 a = r.sphereA.row(u[1]), b = r.sphere.row(u[0]);
+    r.pairAngleRad[u[2]] = std::atan2(a.cross(b).norm(), a.dot(b));
+    if (r.pairAngleRad[u[2]] > 1e-9)
+      r.unmet.push_back({u[2], r.pairAngleRad[u[2]] * 180 / M_PI,
+                         "its B vertex cannot reach its partner without folding B's triangles around it"});
+  }
+  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (r.flipped > 0 || r.degenerate > 0) {
+    r.status = Status::Failed;
+    r.message = "the optimised maps are not fold-free (" + std::to_string(r.flipped) + " flipped, " +
+                std::to_string(r.degenerate) + " degenerate triangles)";
+  }
+  return r;
+}
+
+} // namespace spheremorph::core

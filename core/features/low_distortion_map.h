@@ -1,0 +1,70 @@
+#pragma once
+// The low-distortion inter-surface map (issue 13): B's sphere map optimised so that the map it
+// induces between the two surfaces is as isometric as possible, with every enabled pair exact.
+#include "core/common/log.h"
+#include "core/common/progress.h"
+#include "core/common/status.h"
+#include "core/features/feature_pairs.h"
+#include "core/mesh/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace spheremorph::core {
+
+// Options of computeLowDistortionMap().
+struct LowDistortionMapOptions {
+  int pullIterations = 25;        // Newton steps per pull phase (each a sparse Cholesky solve)
+  int relaxIterations = 40;       // Newton steps of the last phase, the pairs fixed
+  double tolerance = 1e-4;        // a phase ends when a step lowers the energy by less than this share
+  double barrierWeight = 1e-4;    // weight of −log det of B's spherical triangles (keeps them oriented)
+  double sphereWeight = 1e-2;     // weight of the symmetric Dirichlet energy of B's map itself: infinite where a
+                                  // spherical triangle degenerates, so Newton steps see the fold coming
+  double maxStepRad = 0.1;        // no vertex moves farther than this along the sphere in one step
+  std::vector<double> pullWeights = {10, 1e3, 1e5};  // penalty weights that pull the pairs in turn
+  int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
+  double maxSeconds = 60;         // wall-clock limit; the last fold-free iterate is kept
+  int threads = 0;                // threads of the loops and factorisations (0: every core); the result does not depend on it
+  LogSink log;
+};
+
+// A pair the map could not make exact, and why.
+struct UnmetPair {
+  int index = -1;          // into the pairs
+  double angleDeg = 0;     // its final angle on the sphere
+  std::string reason;
+};
+
+// The optimised map of B and what it achieved.
+struct LowDistortionMapResult {
+  Status status = Status::Ok;
+  std::string message;
+  MatX3d sphere;                   // #VB x 3 unit rows, certified fold-free: B's map
+  MatX3d sphereA;                  // #VA x 3 A's map (moved by the second pass), certified fold-free
+  std::vector<double> pairAngleRad;  // per pair (NaN for a disabled one): angle between map_B(b) and map_A(a)
+  std::vector<UnmetPair> unmet;    // enabled pairs not exact (empty when all are)
+  int pairsUsed = 0;               // enabled pairs
+  double energyStart = 0;          // Σ_f w_f·SD_f over B's faces (w: area shares; 4 = isometric) at the start
+  double energyEnd = 0;            // ... at the result
+  int iterations = 0;              // Newton steps, all phases
+  double seconds = 0;
+  int flipped = 0, degenerate = 0; // exact certificate of both maps (both 0)
+};
+
+// Minimises the symmetric Dirichlet energy of the map from B's surface (scaled to A's area) to
+// A's: each B vertex stands for the point of A its sphere position falls on through A's map
+// (piecewise linear, SphereLocator), each B face for the triangle of those points. Projected Newton
+// (PSD per-face Hessians, Gauss–Newton through A's map) on the tangent planes of B's sphere points,
+// with a log barrier on the orientation of B's spherical triangles and a line search that keeps
+// them all positive. First the pairs are pulled to their partners by growing penalties, then set
+// exactly (map_B(b) = map_A(a), bit for bit) where B's triangles stay oriented, and held fixed while
+// the rest relaxes. Ideas from Schmidt, Pieper, Kobbelt 2023 and Schreiner et al. 2004 (landmark
+// phase, then distortion); the result is certified with exact predicates.
+// VA, FA, sphereA: model A and its certified map; VB, FB: model B (in A's frame);
+// startB: #VB x 3 a certified fold-free map of B.
+LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
+                                               const MatX3d& VB, const MatX3i& FB, const MatX3d& startB,
+                                               const FeaturePairs& pairs, const LowDistortionMapOptions& options,
+                                               Progress& progress);
+
+} // namespace spheremorph::core

@@ -1,0 +1,137 @@
+#include "core/features/symmetric_dirichlet.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+
+namespace spheremorph::core {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// The columns x1, x2 of J = [p1 − p0, p2 − p0] · inverseEdges (3 x 2).
+void jacobianColumns(const RestTriangle& rest, const Vec3& p0, const Vec3& p1, const Vec3& p2, Vec3& x1, Vec3& x2) {
+  const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+  const Eigen::Matrix2d& D = rest.inverseEdges;
+  x1 = e1 * D(0, 0) + e2 * D(1, 0);
+  x2 = e1 * D(0, 1) + e2 * D(1, 1);
+}
+
+} // namespace
+
+RestTriangle restTriangle(const Vec3& q0, const Vec3& q1, const Vec3& q2) {
+  RestTriangle r;
+  const Vec3 e1 = q1 - q0, e2 = q2 - q0;
+  const double l1 = e1.norm();
+  const Vec3 n = e1.cross(e2);
+  r.area = 0.5 * n.norm();
+  if (!(l1 > 0) || !(r.area > 0)) return r;
+  const Vec3 a1 = e1 / l1, a2 = n.normalized().cross(a1);
+  Eigen::Matrix2d E;
+  E << l1, e2.dot(a1), 0, e2.dot(a2);
+  r.inverseEdges = E.inverse();
+  return r;
+}
+
+double symmetricDirichlet(const RestTriangle& rest, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  Vec3 x1, x2;
+  jacobianColumns(rest, p0, p1, p2, x1, x2);
+  const double S = x1.squaredNorm() + x2.squaredNorm();
+  const double q = x1.cross(x2).squaredNorm();  // det JᵀJ
+  if (!(q > 0)) return std::numeric_limits<double>::infinity();
+  return S + S / q;  // tr JᵀJ + tr (JᵀJ)⁻¹, the latter = tr / det for 2 x 2
+}
+
+SymmetricDirichletTerm symmetricDirichletTerm(const RestTriangle& rest, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  SymmetricDirichletTerm t;
+  Vec3 x1, x2;
+  jacobianColumns(rest, p0, p1, p2, x1, x2);
+  const double S = x1.squaredNorm() + x2.squaredNorm();
+  const double c = x1.dot(x2), n1 = x1.squaredNorm(), n2 = x2.squaredNorm();
+  const double q = n1 * n2 - c * c;
+  if (!(q > 0)) {
+    t.value = std::numeric_limits<double>::infinity();
+    return t;
+  }
+  t.value = S + S / q;
+  // E(x) = S·(1 + 1/q) over x = (x1, x2): ∇E = f ∇S + S ∇f with f = 1 + 1/q, ∇f = −∇q / q².
+  Eigen::Matrix<double, 6, 1> X, gq;
+  X << x1, x2;
+  gq << 2 * n2 * x1 - 2 * c * x2, 2 * n1 * x2 - 2 * c * x1;
+  const double f = 1 + 1 / q;
+  const Eigen::Matrix<double, 6, 1> gS = 2 * X, gf = -gq / (q * q);
+  const Eigen::Matrix<double, 6, 1> gx = f * gS + S * gf;
+  Eigen::Matrix<double, 6, 6> Hq;
+  const Mat3 I = Mat3::Identity();
+  Hq.block<3, 3>(0, 0) = 2 * n2 * I - 2 * x2 * x2.transpose();
+  Hq.block<3, 3>(3, 3) = 2 * n1 * I - 2 * x1 * x1.transpose();
+  Hq.block<3, 3>(3, 0) = 4 * x2 * x1.transpose() - 2 * x1 * x2.transpose() - 2 * c * I;
+  Hq.block<3, 3>(0, 3) = Hq.block<3, 3>(3, 0).transpose();
+  const Eigen::Matrix<double, 6, 6> Hf = -Hq / (q * q) + 2 * gq * gq.transpose() / (q * q * q);
+  Eigen::Matrix<double, 6, 6> Hx = f * 2 * Eigen::Matrix<double, 6, 6>::Identity() + gS * gf.transpose() +
+                                   gf * gS.transpose() + S * Hf;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(Hx);
+  Hx = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+  // x_k = Σ_i c_ki p_i: the chain rule through the (constant) linear map from corners to columns.
+  const Eigen::Matrix2d& D = rest.inverseEdges;
+  const double coef[2][3] = {{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}};
+  for (int i = 0; i < 3; ++i) {
+    t.gradient.segment<3>(3 * i) = coef[0][i] * gx.head<3>() + coef[1][i] * gx.tail<3>();
+    for (int j = 0; j < 3; ++j) {
+      Mat3 h = Mat3::Zero();
+      for (int k = 0; k < 2; ++k)
+        for (int l = 0; l < 2; ++l) h += coef[k][i] * coef[l][j] * Hx.block<3, 3>(3 * k, 3 * l);
+      t.hessian.block<3, 3>(3 * i, 3 * j) = h;
+    }
+  }
+  return t;
+}
+
+SymmetricDirichletTerm sphereSymmetricDirichletTerm(const RestTriangle& rest, const Vec3& u0, const Vec3& u1,
+                                                    const Vec3& u2, bool derivatives) {
+  SymmetricDirichletTerm t;
+  Vec3 x1, x2;
+  jacobianColumns(rest, u0, u1, u2, x1, x2);
+  const double S = x1.squaredNorm() + x2.squaredNorm();
+  const double det = u0.dot(u1.cross(u2));
+  const double c = 4 * rest.area * rest.area;
+  if (!(det > 0)) {
+    t.value = std::numeric_limits<double>::infinity();
+    return t;
+  }
+  const double f = 1 + c / (det * det);
+  t.value = S * f;
+  if (!derivatives) return t;
+  const Eigen::Matrix2d& D = rest.inverseEdges;
+  const double coef[2][3] = {{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}};
+  const Vec3 u[3] = {u0, u1, u2};
+  Eigen::Matrix<double, 9, 1> gS, gd;
+  Eigen::Matrix<double, 9, 9> HS = Eigen::Matrix<double, 9, 9>::Zero(), Hd = Eigen::Matrix<double, 9, 9>::Zero();
+  auto skew = [](const Vec3& v) {
+    Mat3 m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+  };
+  for (int i = 0; i < 3; ++i) {
+    gS.segment<3>(3 * i) = 2 * (coef[0][i] * x1 + coef[1][i] * x2);
+    gd.segment<3>(3 * i) = u[(i + 1) % 3].cross(u[(i + 2) % 3]);
+    for (int j = 0; j < 3; ++j)
+      HS.block<3, 3>(3 * i, 3 * j) = 2 * (coef[0][i] * coef[0][j] + coef[1][i] * coef[1][j]) * Mat3::Identity();
+    // d²det / du_i du_{i+1} = −[u_{i+2}]×, and its transpose below the diagonal.
+    Hd.block<3, 3>(3 * i, 3 * ((i + 1) % 3)) = -skew(u[(i + 2) % 3]);
+    Hd.block<3, 3>(3 * ((i + 1) % 3), 3 * i) = skew(u[(i + 2) % 3]);
+  }
+  const double d2 = det * det, d3 = d2 * det;
+  t.gradient = f * gS - (2 * S * c / d3) * gd;
+  Eigen::Matrix<double, 9, 9> H = f * HS - (2 * c / d3) * (gS * gd.transpose() + gd * gS.transpose()) +
+                                  (6 * S * c / (d2 * d2)) * gd * gd.transpose() - (2 * S * c / d3) * Hd;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(H);
+  t.hessian = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+  return t;
+}
+
+} // namespace spheremorph::core
