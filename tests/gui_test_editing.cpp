@@ -308,10 +308,10 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   QTRY_VERIFY(!running.load());
   QCOMPARE(w.controller()->morph(), morph);
 
-  // 2. A real stage: a new feature ε reruns the feature optimisation; cancel it mid-run.
+  // 2. A real stage: switching to the thesis's map reruns the inter-surface map; cancel it mid-run.
   ui::PipelineOptions options = w.controller()->options();
   const ui::PipelineOptions original = options;
-  options.featureEpsilonDeg = 0.7;
+  options.map = core::InterSurfaceMethod::Thesis;
   cancelled.clear();
   // The click lands 20 ms into the stage (on these small models the whole map takes ~0.1 s, so a
   // later click could find the next stage running instead).
@@ -341,7 +341,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
     }
   }
   QVERIFY(!w.viewer()->layerNames().isEmpty());
-  // Back to the original ε: the morph is recomputed for it.
+  // Back to the original map: the morph is recomputed for it.
   w.controller()->setOptions(original);
   w.controller()->resume();
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(w), kPipelineTimeoutMs);

@@ -73,10 +73,12 @@ private slots:
     disabled.editedPairs->pairs[1].enabled = false;
     QVERIFY(stageKeys(disabled).merge != kp.merge);
 
-    PipelineInputs solver = base;
+    PipelineInputs solver = base;  // the thesis map's solver: its inter-surface map, not the default one
     solver.options.featureSolver = FeatureMapSolver::Ipopt;
+    QCOMPARE(stageKeys(solver).interSurface, k.interSurface);
+    solver.options.map = InterSurfaceMethod::Thesis;
     QCOMPARE(stageKeys(solver).sphere[1], k.sphere[1]);
-    QVERIFY(stageKeys(solver).interSurface != k.interSurface);
+    QVERIFY(stageKeys(solver).interSurface != kt.interSurface);
 
     PipelineInputs init = base;  // the initial map: both sphere maps and what follows
     init.options.initialMap = InitialMapMethod::Thermal;
@@ -138,11 +140,20 @@ private slots:
     Pipeline third = runThroughMerge(in, store);
     QCOMPARE(third.merge(nullProgress()).get(), merged.get());
 
-    // Without any pair, B's own map is merged.
+    // Without any pair the thesis's map leaves B's own map; the low-distortion one still lowers
+    // the distortion, on certified maps.
     in.givenPairs.pairs.clear();
+    in.options.map = InterSurfaceMethod::Thesis;
     Pipeline plain = runThroughMerge(in, store);
     QVERIFY(!plain.interSurfaceMap(nullProgress())->featureMapUsed);
     QVERIFY(plain.interSurfaceMap(nullProgress())->sphereB == sb->sphere);
+    in.options.map = InterSurfaceMethod::LowDistortion;
+    Pipeline unpaired = runThroughMerge(in, store);
+    const auto low = unpaired.interSurfaceMap(nullProgress());
+    QVERIFY(low->lowDistortionUsed);
+    QCOMPARE(low->lowDistortion.pairsUsed, 0);
+    QCOMPARE(low->lowDistortion.flipped + low->lowDistortion.degenerate, 0);
+    QVERIFY(low->lowDistortion.energyEnd < low->lowDistortion.energyStart);
   }
 
   void failureStopsAtItsStage() {

@@ -1,7 +1,6 @@
 #pragma once
 // The low-distortion inter-surface map (issue 13): B's sphere map optimised so that the map it
 // induces between the two surfaces is as isometric as possible, with every enabled pair exact.
-#include "core/common/log.h"
 #include "core/common/progress.h"
 #include "core/common/status.h"
 #include "core/features/feature_pairs.h"
@@ -25,7 +24,6 @@ struct LowDistortionMapOptions {
   int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
   double maxSeconds = 60;         // wall-clock limit; the last fold-free iterate is kept
   int threads = 0;                // threads of the loops and factorisations (0: every core); the result does not depend on it
-  LogSink log;
 };
 
 // A pair the map could not make exact, and why.
