@@ -2,6 +2,7 @@
 
 #include "core/common/parallel_for.h"
 #include "core/common/supernodal_cholesky.h"
+#include "core/sphere/sphere_geometry.h"
 #include "core/mesh/edge_key.h"
 
 #include <Eigen/SparseCore>
@@ -27,17 +28,6 @@ double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// An orthonormal basis (rows) of the tangent plane at the unit vector x.
-Mat23 tangentBasis(const Vec3& x) {
-  Eigen::Index axis;
-  x.cwiseAbs().minCoeff(&axis);
-  const Vec3 e1 = x.cross(Vec3::Unit(axis)).normalized();
-  Mat23 T;
-  T.row(0) = e1.transpose();
-  T.row(1) = x.cross(e1).transpose();
-  return T;
 }
 
 // The barrier problem at one weight mu over the fixed sparsity pattern of the tangent Hessian:

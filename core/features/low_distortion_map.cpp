@@ -2,6 +2,7 @@
 
 #include "core/common/parallel_for.h"
 #include "core/common/supernodal_cholesky.h"
+#include "core/sphere/sphere_geometry.h"
 #include "core/features/symmetric_dirichlet.h"
 #include "core/merge/sphere_predicates.h"
 #include "core/sphere/certify.h"
@@ -27,17 +28,6 @@ using Mat23 = Eigen::Matrix<double, 2, 3>;
 using SpMat = Eigen::SparseMatrix<double>;
 using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// An orthonormal basis (rows) of the tangent plane at the unit vector x.
-Mat23 tangentBasis(const Vec3& x) {
-  Eigen::Index axis;
-  x.cwiseAbs().minCoeff(&axis);
-  const Vec3 e1 = x.cross(Vec3::Unit(axis)).normalized();
-  Mat23 T;
-  T.row(0) = e1.transpose();
-  T.row(1) = x.cross(e1).transpose();
-  return T;
-}
 
 // The fixed parts of the energy: B's rest triangles, A's map, the pulled pairs and their weight.
 struct Problem {

@@ -29,6 +29,18 @@ inline double sphericalTriangleArea(const Eigen::Vector3d& a, const Eigen::Vecto
 // Row r of a #N x 3 matrix as a vector.
 inline Eigen::Vector3d rowOf(const MatX3d& M, int r) { return M.row(r).transpose(); }
 
+// An orthonormal basis (the two rows) of the tangent plane of the sphere at the unit vector x,
+// for Newton steps in tangent coordinates.
+inline Eigen::Matrix<double, 2, 3> tangentBasis(const Eigen::Vector3d& x) {
+  Eigen::Index axis;
+  x.cwiseAbs().minCoeff(&axis);
+  const Eigen::Vector3d e1 = x.cross(Eigen::Vector3d::Unit(axis)).normalized();
+  Eigen::Matrix<double, 2, 3> T;
+  T.row(0) = e1.transpose();
+  T.row(1) = x.cross(e1).transpose();
+  return T;
+}
+
 // For every vertex v, the faces around it written as (v, b, c) counter-clockwise, in compressed
 // rows: the faces of v are k = start[v] .. start[v+1]-1 with opposite vertices b[k], c[k].
 struct VertexStars {
