@@ -303,11 +303,19 @@ struct SidePass {
   int iterations = 0;
 };
 
-// One pass: moves the map of `mover` (V, F; start map) so that its faces map onto `fixed` (whose
-// map stays) with least symmetric Dirichlet energy; used: (mover vertex, fixed vertex, pair index).
+// How a pass runs: whether B's own map is first relaxed by its own energy even without pairs to
+// pull, and how many Newton steps the inter-surface relaxation gets (0: none).
+struct PassPlan {
+  bool ownPhase = true;
+  int relaxIterations = 0;
+};
+
+// One pass: moves B's map (start map startB) so that its faces map onto A (whose map stays) with
+// least symmetric Dirichlet energy; used: (B vertex, A vertex, pair index).
 SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA, const MatX3d& VB, const MatX3i& FB,
                       const MatX3d& startB, const std::vector<std::array<int, 3>>& used,
-                      const LowDistortionMapOptions& options, Progress& progress, Clock::time_point deadline) {
+                      const LowDistortionMapOptions& options, const PassPlan& plan, Progress& progress,
+                      Clock::time_point deadline) {
   SidePass r;
   const SphereLocator locA(sphereA, FA);
   Problem pb{VA, locA, FB, {}, {}, {}, 0, options.barrierWeight, {}, options.sphereWeight, 1,
@@ -338,7 +346,7 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
   r.energyStart = evaluate(pb, s);
   snapPairs(pb, s, var, facesOf);  // pairs already met (the second pass) are fixed at once
   std::vector<double> weights = options.pullWeights;
-  if (pb.pull.empty()) weights.clear();
+  if (pb.pull.empty()) weights.assign(plan.ownPhase ? 1 : 0, 0.0);
   weights.push_back(weights.empty() ? 0.0 : weights.back());  // the free phase keeps the last pull on unmet pairs
   const int phases = static_cast<int>(weights.size());
   for (int phase = 0; phase < phases && !progress.cancelled(); ++phase) {
@@ -349,7 +357,7 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
     pb.lambda = last ? options.sphereWeight : 1.0;
     evaluate(pb, s);
     NewtonPhase newton(pb, var, options.threads);
-    const int maxIt = last ? options.relaxIterations : options.pullIterations;
+    const int maxIt = last ? plan.relaxIterations : options.pullIterations;
     for (int it = 0; it < maxIt && !progress.cancelled() && Clock::now() < deadline; ++it) {
       progress.report((phase + static_cast<double>(it) / maxIt) / phases, "low-distortion map");
       const double before = s.energy;
@@ -387,16 +395,20 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   r.sphere = startB;
   std::vector<std::array<int, 3>> swapped;
   for (const auto& u : used) swapped.push_back({u[1], u[0], u[2]});
-  // Passes alternate: B's faces measured against A (B's map moves), then A's against B (A's moves),
-  // so that both surfaces' areas weigh the distortion.
-  for (int pass = 0; pass < options.passes && r.status == Status::Ok; ++pass) {
-    SubProgress sub(progress, static_cast<double>(pass) / options.passes, static_cast<double>(pass + 1) / options.passes);
-    const bool moveB = pass % 2 == 0;
-    SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, sub, deadline)
-                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, sub, deadline);
+  // First A's map is relaxed by its own energy (B's is in its first pass): two maps that each
+  // spread their surface evenly are far closer to each other than two maps made independently.
+  // Then passes alternate: B's faces measured against A (B's map moves), then A's against B (A's
+  // moves), so that both surfaces' areas weigh the distortion.
+  const int steps = options.passes + 1;
+  for (int pass = -1; pass < options.passes && r.status == Status::Ok; ++pass) {
+    SubProgress sub(progress, static_cast<double>(pass + 1) / steps, static_cast<double>(pass + 2) / steps);
+    const bool moveB = pass >= 0 && pass % 2 == 0;
+    const PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations};
+    SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, plan, sub, deadline)
+                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, plan, sub, deadline);
     r.status = side.status;
     r.iterations += side.iterations;
-    if (pass == 0) r.energyStart = side.energyStart;
+    if (pass == 0) r.energyStart = side.energyStart;  // the inter-surface energy B's map starts from
     r.energyEnd = side.energyEnd;
     (moveB ? r.sphere : r.sphereA) = std::move(side.sphere);
   }

@@ -1,0 +1,83 @@
+// Ground-truth correspondence benchmark (issue 13): for each model A, B = A remeshed, bent and
+// twisted (core/mesh/ground_truth.h), so the true map is known at every B vertex. Runs the
+// pipeline through the merge with automatic features, with no pairs, and with 3 and 10 pairs
+// taken from the truth, for the low-distortion and the thesis map; prints the mean map error at
+// B's vertices / √area(A), the map distortion (METRICS.md), the largest pair angle and the time.
+//   bench_ground_truth [MODEL.off ...]   (default: cow, camel, dino, triceratops from the data dir)
+#include "core/io/load_mesh.h"
+#include "core/mesh/ground_truth.h"
+#include "core/morph/map_distortion.h"
+#include "core/pipeline/pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace spheremorph::core;
+
+namespace {
+
+// `count` pairs spread over A (farthest-point order from vertex 0), each A vertex with the B
+// vertex whose true source lies nearest to it.
+FeaturePairs truthPairs(const Mesh& a, const GroundTruthPair& t, int count) {
+  FeaturePairs pairs;
+  std::vector<double> dist(a.vertexCount(), 1e300);
+  int next = 0;
+  for (int k = 0; k < count; ++k) {
+    int best = 0;
+    double bestD = 1e300;
+    for (int v = 0; v < t.b.vertexCount(); ++v)
+      if (const double d = (t.source(a, v) - a.V.row(next).transpose()).norm(); d < bestD) bestD = d, best = v;
+    pairs.pairs.push_back({next, best, PairOrigin::Manual, true, "truth " + std::to_string(k + 1)});
+    for (int v = 0; v < a.vertexCount(); ++v) dist[v] = std::min(dist[v], (a.V.row(v) - a.V.row(next)).norm());
+    next = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+  }
+  return pairs;
+}
+
+void runCase(const Mesh& a, const GroundTruthPair& t, const char* label, bool features, int given, InterSurfaceMethod map) {
+  PipelineInputs in;
+  in.models[0] = pipelineModel(std::make_shared<const Mesh>(a));
+  in.models[1] = pipelineModel(std::make_shared<const Mesh>(t.b));
+  in.options.features = features;
+  in.options.map = map;
+  in.givenPairs = truthPairs(a, t, given);
+  const auto t0 = std::chrono::steady_clock::now();
+  Pipeline p(in, std::make_shared<PipelineStore>());
+  const PipelineOutcome o = p.run(StageId::Merge, nullProgress());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.status != Status::Ok) {
+    std::printf("| %s | %s | %d | failed: %s |\n", a.name.c_str(), label, given, o.message.c_str());
+    return;
+  }
+  const MergedMesh& m = p.merge(nullProgress())->merged;
+  MatX3d onA(t.b.vertexCount(), 3);
+  for (int v = 0; v < t.b.vertexCount(); ++v) onA.row(v) = m.VA.row(m.bVertexToMerged[v]);
+  const MapDistortion d = measureMapDistortion(m.VA, m.VB, m.F);
+  double worst = 0;
+  if (const auto inter = p.interSurfaceMap(nullProgress()); inter->lowDistortionUsed)
+    for (double r : inter->lowDistortion.pairAngleRad) worst = std::isnan(r) ? worst : std::max(worst, r);
+  std::printf("| %s | %s | %d | %.4f | %.2f / %.2f | %.1e | %.1f |\n", a.name.c_str(), label, given,
+              groundTruthError(a, t, onA), d.mean, d.p95, worst, seconds);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> models;
+  for (int i = 1; i < argc; ++i) models.push_back(argv[i]);
+  if (models.empty())
+    for (const char* name : {"cow", "camel", "dino", "triceratops"}) models.push_back(std::string(SPHEREMORPH_DATA_DIR) + "/meshes/" + name + ".off");
+  std::printf("| model | map | given pairs | map error / √area | distortion mean / p95 | max pair angle rad | s |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const std::string& path : models) {
+    const Mesh a = loadMesh(path).mesh;
+    const GroundTruthPair t = makeGroundTruthPair(a);
+    runCase(a, t, "low-distortion, auto features", true, 0, InterSurfaceMethod::LowDistortion);
+    for (int given : {0, 3, 10}) runCase(a, t, "low-distortion", false, given, InterSurfaceMethod::LowDistortion);
+    runCase(a, t, "thesis, auto features", true, 0, InterSurfaceMethod::Thesis);
+    runCase(a, t, "thesis", false, 10, InterSurfaceMethod::Thesis);
+  }
+  return 0;
+}
