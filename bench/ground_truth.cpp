@@ -18,21 +18,11 @@ using namespace spheremorph::core;
 
 namespace {
 
-// `count` pairs spread over A (farthest-point order from vertex 0), each A vertex with the B
-// vertex whose true source lies nearest to it.
+// The truth's landmark pairs as manual feature pairs.
 FeaturePairs truthPairs(const Mesh& a, const GroundTruthPair& t, int count) {
   FeaturePairs pairs;
-  std::vector<double> dist(a.vertexCount(), 1e300);
-  int next = 0;
-  for (int k = 0; k < count; ++k) {
-    int best = 0;
-    double bestD = 1e300;
-    for (int v = 0; v < t.b.vertexCount(); ++v)
-      if (const double d = (t.source(a, v) - a.V.row(next).transpose()).norm(); d < bestD) bestD = d, best = v;
-    pairs.pairs.push_back({next, best, PairOrigin::Manual, true, "truth " + std::to_string(k + 1)});
-    for (int v = 0; v < a.vertexCount(); ++v) dist[v] = std::min(dist[v], (a.V.row(v) - a.V.row(next)).norm());
-    next = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
-  }
+  for (const auto& [va, vb] : groundTruthPairs(a, t, count))
+    pairs.pairs.push_back({va, vb, PairOrigin::Manual, true, "truth " + std::to_string(pairs.pairs.size() + 1)});
   return pairs;
 }
 

@@ -40,9 +40,13 @@ struct Problem {
   double kappa = 0;                         // penalty weight
   double mu = 0;                            // log-barrier weight
   std::vector<RestTriangle> sphereRest;     // #FB, B scaled to the sphere's area 4π
-  double lambda = 0;
+  double lambda = 0;                        // weight of B's own map's symmetric Dirichlet energy (a barrier)
   double inter = 1;                         // weight of the inter-surface energy (0 while the pairs are pulled)
-  int threads = 1;                          // of the parallel loops                       // weight of B's own map's symmetric Dirichlet energy (a barrier)
+  int threads = 1;                          // of the parallel loops
+  std::vector<char> soft;                   // #VB: 1 for a pulled vertex whose penalty weight stays <= softCap
+  double softCap = 0;
+  // The penalty weight on vertex v.
+  [[nodiscard]] double kappaOf(int v) const { return soft.empty() || !soft[v] ? kappa : std::min(kappa, softCap); }
 };
 
 // An iterate: B's sphere points, where each falls on A and the energy there.
@@ -79,7 +83,7 @@ double evaluate(const Problem& pb, State& s) {
   });
   double e = 0;
   for (double t : term) e += t;
-  for (const auto& [v, t] : pb.pull) e += pb.kappa * (Vec3(s.X.row(v)) - t).squaredNorm();
+  for (const auto& [v, t] : pb.pull) e += pb.kappaOf(v) * (Vec3(s.X.row(v)) - t).squaredNorm();
   return s.energy = std::isfinite(e) ? e : kInf;
 }
 
@@ -147,8 +151,8 @@ private:
     if (s)
       for (const auto& [v, t] : pb_.pull)
         if (var_[v] >= 0) {
-          g->segment<2>(2 * var_[v]) += (*T)[v] * (2 * pb_.kappa * (Vec3(s->X.row(v)) - t));
-          for (int r = 0; r < 2; ++r) trip_.emplace_back(2 * var_[v] + r, 2 * var_[v] + r, 2 * pb_.kappa);
+          g->segment<2>(2 * var_[v]) += (*T)[v] * (2 * pb_.kappaOf(v) * (Vec3(s->X.row(v)) - t));
+          for (int r = 0; r < 2; ++r) trip_.emplace_back(2 * var_[v] + r, 2 * var_[v] + r, 2 * pb_.kappaOf(v));
         }
     H_.resize(2 * nfree_, 2 * nfree_);
     H_.setFromTriplets(trip_.begin(), trip_.end());
@@ -308,6 +312,7 @@ struct SidePass {
 struct PassPlan {
   bool ownPhase = true;
   int relaxIterations = 0;
+  std::vector<int> release;  // paired vertices that are pulled, then let go for the relaxation
 };
 
 // One pass: moves B's map (start map startB) so that its faces map onto A (whose map stays) with
@@ -341,17 +346,26 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
   for (Eigen::Index f = 0; f < FB.rows(); ++f)
     for (int k = 0; k < 3; ++k) facesOf[FB(f, k)].push_back(static_cast<int>(f));
   for (const auto& u : used) pb.pull.emplace_back(u[0], Vec3(sphereA.row(u[1])));
+  if (!plan.release.empty()) {  // the pairs to be let go only guide: their pull stays gentle
+    pb.soft.assign(VB.rows(), 0);
+    for (int v : plan.release) pb.soft[v] = 1;
+    pb.softCap = options.releasedPullWeight;
+  }
   std::vector<int> var(VB.rows());
   for (int v = 0; v < VB.rows(); ++v) var[v] = v;
   r.energyStart = evaluate(pb, s);
-  snapPairs(pb, s, var, facesOf);  // pairs already met (the second pass) are fixed at once
+  // Pairs already met (the second pass) are fixed at once, except those to be let go.
+  if (plan.release.empty()) snapPairs(pb, s, var, facesOf);
   std::vector<double> weights = options.pullWeights;
   if (pb.pull.empty()) weights.assign(plan.ownPhase ? 1 : 0, 0.0);
   weights.push_back(weights.empty() ? 0.0 : weights.back());  // the free phase keeps the last pull on unmet pairs
   const int phases = static_cast<int>(weights.size());
   for (int phase = 0; phase < phases && !progress.cancelled(); ++phase) {
     const bool last = phase == phases - 1;
-    if (last) snapPairs(pb, s, var, facesOf);
+    if (last) {
+      std::erase_if(pb.pull, [&](const auto& p) { return std::count(plan.release.begin(), plan.release.end(), p.first) > 0; });
+      snapPairs(pb, s, var, facesOf);
+    }
     pb.kappa = weights[phase];
     pb.inter = last ? 1.0 : 0.0;  // pull on the map alone (well posed, strongly barriered), then relax
     pb.lambda = last ? options.sphereWeight : 1.0;
@@ -393,8 +407,11 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   r.pairsUsed = static_cast<int>(used.size());
   r.sphereA = sphereA;
   r.sphere = startB;
+  // A's passes hold only the manual pairs: the automatic ones, placed by the features, are then
+  // released so that the distortion decides their fine placement.
   std::vector<std::array<int, 3>> swapped;
-  for (const auto& u : used) swapped.push_back({u[1], u[0], u[2]});
+  for (const auto& u : used)
+    if (!options.releaseAutomaticPairs || pairs.pairs[u[2]].origin == PairOrigin::Manual) swapped.push_back({u[1], u[0], u[2]});
   // First A's map is relaxed by its own energy (B's is in its first pass): two maps that each
   // spread their surface evenly are far closer to each other than two maps made independently.
   // Then passes alternate: B's faces measured against A (B's map moves), then A's against B (A's
@@ -403,7 +420,10 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   for (int pass = -1; pass < options.passes && r.status == Status::Ok; ++pass) {
     SubProgress sub(progress, static_cast<double>(pass + 1) / steps, static_cast<double>(pass + 2) / steps);
     const bool moveB = pass >= 0 && pass % 2 == 0;
-    const PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations};
+    PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations, {}};
+    if (moveB && options.releaseAutomaticPairs)
+      for (const auto& u : used)
+        if (pairs.pairs[u[2]].origin != PairOrigin::Manual) plan.release.push_back(u[0]);
     SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, plan, sub, deadline)
                           : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, plan, sub, deadline);
     r.status = side.status;
@@ -425,8 +445,9 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   for (const auto& u : used) {
     const Vec3 a = r.sphereA.row(u[1]), b = r.sphere.row(u[0]);
     r.pairAngleRad[u[2]] = std::atan2(a.cross(b).norm(), a.dot(b));
-    if (r.pairAngleRad[u[2]] > 1e-9)
-      r.unmet.push_back({u[2], r.pairAngleRad[u[2]] * 180 / M_PI,
+    const bool held = !options.releaseAutomaticPairs || pairs.pairs[u[2]].origin == PairOrigin::Manual;
+    if (held && r.pairAngleRad[u[2]] > 1e-9)
+    r.unmet.push_back({u[2], r.pairAngleRad[u[2]] * 180 / M_PI,
                          "its B vertex cannot reach its partner without folding B's triangles around it"});
   }
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -8,7 +8,9 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace spheremorph::core {
 
@@ -93,6 +95,22 @@ GroundTruthPair makeGroundTruthPair(const Mesh& a, const GroundTruthOptions& opt
   }
   r.b.name = a.name + " (remeshed, bent and twisted)";
   return r;
+}
+
+std::vector<std::pair<int, int>> groundTruthPairs(const Mesh& a, const GroundTruthPair& truth, int count) {
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<double> dist(a.vertexCount(), std::numeric_limits<double>::infinity());
+  int next = 0;
+  for (int k = 0; k < count; ++k) {
+    int best = 0;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (int v = 0; v < truth.b.vertexCount(); ++v)
+      if (const double d = (truth.source(a, v) - a.V.row(next).transpose()).norm(); d < bestD) bestD = d, best = v;
+    pairs.emplace_back(next, best);
+    for (int v = 0; v < a.vertexCount(); ++v) dist[v] = std::min(dist[v], (a.V.row(v) - a.V.row(next)).norm());
+    next = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+  }
+  return pairs;
 }
 
 double groundTruthError(const Mesh& a, const GroundTruthPair& truth, const MatX3d& onA) {

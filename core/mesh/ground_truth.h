@@ -4,6 +4,7 @@
 // vertex records the point of A it came from.
 #include "core/mesh/mesh.h"
 
+#include <utility>
 #include <vector>
 
 namespace spheremorph::core {
@@ -29,6 +30,10 @@ struct GroundTruthPair {
 // result by a smooth bend and twist (rotations whose angle varies linearly along A's longest
 // bounding-box axis), so the true map B -> A is known at every B vertex.
 GroundTruthPair makeGroundTruthPair(const Mesh& a, const GroundTruthOptions& options = {});
+
+// `count` landmark pairs (A vertex, B vertex) from the truth, spread over A in farthest-point
+// order from vertex 0: each A vertex with the B vertex whose source lies nearest to it.
+std::vector<std::pair<int, int>> groundTruthPairs(const Mesh& a, const GroundTruthPair& truth, int count);
 
 // Mean over B's vertices of |where `onA` puts each B vertex − its true source| / √area(A).
 // onA: #VB x 3 the positions on A that a computed map gives B's vertices.
