@@ -45,11 +45,14 @@ void runCase(const Mesh& a, const GroundTruthPair& t, const char* label, bool fe
   MatX3d onA(t.b.vertexCount(), 3);
   for (int v = 0; v < t.b.vertexCount(); ++v) onA.row(v) = m.VA.row(m.bVertexToMerged[v]);
   const MapDistortion d = measureMapDistortion(m.VA, m.VB, m.F);
-  double worst = 0;
-  if (const auto inter = p.interSurfaceMap(nullProgress()); inter->lowDistortionUsed)
-    for (double r : inter->lowDistortion.pairAngleRad) worst = std::isnan(r) ? worst : std::max(worst, r);
-  std::printf("| %s | %s | %d | %.4f | %.2f / %.2f | %.1e | %.1f |\n", a.name.c_str(), label, given,
-              groundTruthError(a, t, onA), d.mean, d.p95, worst, seconds);
+  double worst = 0;  // over the pairs held exact (automatic ones are let go)
+  const auto inter = p.interSurfaceMap(nullProgress());
+  for (std::size_t i = 0; i < inter->lowDistortion.pairAngleRad.size(); ++i)
+    if (inter->pairs.pairs[i].origin == PairOrigin::Manual && !std::isnan(inter->lowDistortion.pairAngleRad[i]))
+      worst = std::max(worst, inter->lowDistortion.pairAngleRad[i]);
+  const std::string angle = inter->lowDistortionUsed && given > 0 ? std::to_string(worst) : "–";
+  std::printf("| %s | %s | %d | %.4f | %.2f / %.2f | %s | %.1f |\n", a.name.c_str(), label, given,
+              groundTruthError(a, t, onA), d.mean, d.p95, angle.c_str(), seconds);
 }
 
 } // namespace
@@ -58,8 +61,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> models;
   for (int i = 1; i < argc; ++i) models.push_back(argv[i]);
   if (models.empty())
-    for (const char* name : {"cow", "camel", "dino", "triceratops"}) models.push_back(std::string(SPHEREMORPH_DATA_DIR) + "/meshes/" + name + ".off");
-  std::printf("| model | map | given pairs | map error / √area | distortion mean / p95 | max pair angle rad | s |\n");
+    for (const char* name : {"cow", "camel", "dino", "triceratops"}) models.push_back(std::string(SPHEREMORPH_DATA_DIR) + "/" + name + ".off");
+  std::printf("| model | map | given pairs | map error / √area | distortion mean / p95 | max given-pair angle rad | s |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const std::string& path : models) {
     const Mesh a = loadMesh(path).mesh;

@@ -110,14 +110,11 @@ private slots:
     QCOMPARE(r.status, Status::Ok);
     QCOMPARE(r.pairsUsed, 3);
     QVERIFY(r.unmet.empty());
-    for (int i = 0; i < 2; ++i) {  // the manual pairs
+    for (int i = 0; i < 3; ++i) {  // manual and automatic pairs alike
       const FeaturePair& p = hc.pairs.pairs[i];
       const double angle = std::acos(std::clamp(r.sphereA.row(p.a).dot(r.sphere.row(p.b)), -1.0, 1.0));
       QVERIFY2(r.pairAngleRad[i] <= 1e-9 && angle <= 1e-7, qPrintable(QString::number(r.pairAngleRad[i])));
     }
-    // The automatic pair only guided the map and was let go; it is reported, not "unmet".
-    QVERIFY(std::isfinite(r.pairAngleRad[2]));
-    qInfo("automatic pair let go: %.3g rad", r.pairAngleRad[2]);
     QVERIFY(std::isnan(r.pairAngleRad[3]));  // the disabled pair is not used
     QVERIFY(certifySphereMap(r.sphere, hc.b.F).valid());
     QVERIFY(certifySphereMap(r.sphereA, hc.a.F).valid());
@@ -125,14 +122,16 @@ private slots:
     QVERIFY(r.energyEnd < r.energyStart);
   }
 
-  void automaticPairsHeldWhenAsked() {
+  void automaticPairsLetGoWhenAsked() {
     const HandCactus hc;
     LowDistortionMapOptions o;
-    o.releaseAutomaticPairs = false;
+    o.releaseAutomaticPairs = true;
     const LowDistortionMapResult r = hc.run(hc.pairs, o);
     QCOMPARE(r.status, Status::Ok);
-    for (int i = 0; i < 3; ++i) QVERIFY(r.pairAngleRad[i] <= 1e-9);
-    QVERIFY(r.unmet.empty());
+    for (int i = 0; i < 2; ++i) QVERIFY(r.pairAngleRad[i] <= 1e-9);  // manual pairs are never let go
+    QVERIFY(std::isfinite(r.pairAngleRad[2]));
+    qInfo("automatic pair let go: %.3g rad", r.pairAngleRad[2]);
+    QVERIFY(r.unmet.empty());  // a pair let go is reported with its angle, not as unmet
   }
 
   void sameResultOnOneAndTwoThreads() {

@@ -43,10 +43,6 @@ struct Problem {
   double lambda = 0;                        // weight of B's own map's symmetric Dirichlet energy (a barrier)
   double inter = 1;                         // weight of the inter-surface energy (0 while the pairs are pulled)
   int threads = 1;                          // of the parallel loops
-  std::vector<char> soft;                   // #VB: 1 for a pulled vertex whose penalty weight stays <= softCap
-  double softCap = 0;
-  // The penalty weight on vertex v.
-  [[nodiscard]] double kappaOf(int v) const { return soft.empty() || !soft[v] ? kappa : std::min(kappa, softCap); }
 };
 
 // An iterate: B's sphere points, where each falls on A and the energy there.
@@ -83,7 +79,7 @@ double evaluate(const Problem& pb, State& s) {
   });
   double e = 0;
   for (double t : term) e += t;
-  for (const auto& [v, t] : pb.pull) e += pb.kappaOf(v) * (Vec3(s.X.row(v)) - t).squaredNorm();
+  for (const auto& [v, t] : pb.pull) e += pb.kappa * (Vec3(s.X.row(v)) - t).squaredNorm();
   return s.energy = std::isfinite(e) ? e : kInf;
 }
 
@@ -151,8 +147,8 @@ private:
     if (s)
       for (const auto& [v, t] : pb_.pull)
         if (var_[v] >= 0) {
-          g->segment<2>(2 * var_[v]) += (*T)[v] * (2 * pb_.kappaOf(v) * (Vec3(s->X.row(v)) - t));
-          for (int r = 0; r < 2; ++r) trip_.emplace_back(2 * var_[v] + r, 2 * var_[v] + r, 2 * pb_.kappaOf(v));
+          g->segment<2>(2 * var_[v]) += (*T)[v] * (2 * pb_.kappa * (Vec3(s->X.row(v)) - t));
+          for (int r = 0; r < 2; ++r) trip_.emplace_back(2 * var_[v] + r, 2 * var_[v] + r, 2 * pb_.kappa);
         }
     H_.resize(2 * nfree_, 2 * nfree_);
     H_.setFromTriplets(trip_.begin(), trip_.end());
@@ -312,7 +308,6 @@ struct SidePass {
 struct PassPlan {
   bool ownPhase = true;
   int relaxIterations = 0;
-  std::vector<int> release;  // paired vertices that are pulled, then let go for the relaxation
 };
 
 // One pass: moves B's map (start map startB) so that its faces map onto A (whose map stays) with
@@ -346,26 +341,17 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
   for (Eigen::Index f = 0; f < FB.rows(); ++f)
     for (int k = 0; k < 3; ++k) facesOf[FB(f, k)].push_back(static_cast<int>(f));
   for (const auto& u : used) pb.pull.emplace_back(u[0], Vec3(sphereA.row(u[1])));
-  if (!plan.release.empty()) {  // the pairs to be let go only guide: their pull stays gentle
-    pb.soft.assign(VB.rows(), 0);
-    for (int v : plan.release) pb.soft[v] = 1;
-    pb.softCap = options.releasedPullWeight;
-  }
   std::vector<int> var(VB.rows());
   for (int v = 0; v < VB.rows(); ++v) var[v] = v;
   r.energyStart = evaluate(pb, s);
-  // Pairs already met (the second pass) are fixed at once, except those to be let go.
-  if (plan.release.empty()) snapPairs(pb, s, var, facesOf);
+  snapPairs(pb, s, var, facesOf);  // pairs already met (the second pass) are fixed at once
   std::vector<double> weights = options.pullWeights;
   if (pb.pull.empty()) weights.assign(plan.ownPhase ? 1 : 0, 0.0);
   weights.push_back(weights.empty() ? 0.0 : weights.back());  // the free phase keeps the last pull on unmet pairs
   const int phases = static_cast<int>(weights.size());
   for (int phase = 0; phase < phases && !progress.cancelled(); ++phase) {
     const bool last = phase == phases - 1;
-    if (last) {
-      std::erase_if(pb.pull, [&](const auto& p) { return std::count(plan.release.begin(), plan.release.end(), p.first) > 0; });
-      snapPairs(pb, s, var, facesOf);
-    }
+    if (last) snapPairs(pb, s, var, facesOf);
     pb.kappa = weights[phase];
     pb.inter = last ? 1.0 : 0.0;  // pull on the map alone (well posed, strongly barriered), then relax
     pb.lambda = last ? options.sphereWeight : 1.0;
@@ -420,10 +406,7 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   for (int pass = -1; pass < options.passes && r.status == Status::Ok; ++pass) {
     SubProgress sub(progress, static_cast<double>(pass + 1) / steps, static_cast<double>(pass + 2) / steps);
     const bool moveB = pass >= 0 && pass % 2 == 0;
-    PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations, {}};
-    if (moveB && options.releaseAutomaticPairs)
-      for (const auto& u : used)
-        if (pairs.pairs[u[2]].origin != PairOrigin::Manual) plan.release.push_back(u[0]);
+    const PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations};
     SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, plan, sub, deadline)
                           : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, plan, sub, deadline);
     r.status = side.status;

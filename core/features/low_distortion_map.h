@@ -21,8 +21,8 @@ struct LowDistortionMapOptions {
                                   // spherical triangle degenerates, so Newton steps see the fold coming
   double maxStepRad = 0.1;        // no vertex moves farther than this along the sphere in one step
   std::vector<double> pullWeights = {10, 1e3, 1e5};  // penalty weights that pull the pairs in turn
-  bool releaseAutomaticPairs = true;  // automatic pairs only guide: pulled gently, then let go
-  double releasedPullWeight = 10;     // the largest pull on a pair that is let go
+  bool releaseAutomaticPairs = false; // true: automatic pairs are exact after B's pass, then let go for A's
+                                      // (measured worse on camel -> bear_bis, 4.2 -> 7.1 mean distortion)
   int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
   double maxSeconds = 60;         // wall-clock limit; the last fold-free iterate is kept
   int threads = 0;                // threads of the loops and factorisations (0: every core); the result does not depend on it
