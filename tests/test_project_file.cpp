@@ -36,6 +36,7 @@ private slots:
     p.options.features = false;
     p.options.autoPairs = false;
     p.options.frameCount = 12;
+    p.options.map = InterSurfaceMethod::Thesis;
     p.pairsEdited = true;
     p.pairs.pairs.push_back({3, 7, PairOrigin::Auto, false, ""});
     p.pairs.pairs.push_back({10, 2, PairOrigin::Manual, true, "left \"ear\", tip"});

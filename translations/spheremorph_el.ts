@@ -600,6 +600,22 @@
 <context>
     <name>spheremorph::ui::OptionsPanel</name>
     <message>
+        <source>Low distortion, pairs exact</source>
+        <translation>Χαμηλή παραμόρφωση, ακριβή ζεύγη</translation>
+    </message>
+    <message>
+        <source>Thesis feature map (ε)</source>
+        <translation>Απεικόνιση χαρακτηριστικών της διατριβής (ε)</translation>
+    </message>
+    <message>
+        <source>How B's map is made to agree with A's: every pair exact and the stretch between the surfaces minimised, or the thesis's ε-constrained feature map</source>
+        <translation>Πώς η απεικόνιση του B συμφωνεί με του A: κάθε ζεύγος ακριβές και ελάχιστη παραμόρφωση μεταξύ των επιφανειών, ή η απεικόνιση χαρακτηριστικών της διατριβής με περιορισμό ε</translation>
+    </message>
+    <message>
+        <source>Correspondence map</source>
+        <translation>Απεικόνιση αντιστοίχισης</translation>
+    </message>
+    <message>
         <source>Laplacian smoothing (thesis §2.2.1)</source>
         <translation>Εξομάλυνση Laplace (διατριβή §2.2.1)</translation>
     </message>

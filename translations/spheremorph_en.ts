@@ -32,15 +32,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown view &apos;%1&apos;; choose one of %2</source>
+        <source>unknown view '%1'; choose one of %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--t needs a number in [0, 1], not &apos;%1&apos;</source>
+        <source>--t needs a number in [0, 1], not '%1'</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--size needs WIDTHxHEIGHT between 16 and 8192, not &apos;%1&apos;</source>
+        <source>--size needs WIDTHxHEIGHT between 16 and 8192, not '%1'</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -48,7 +48,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Render the view to a PNG file and exit (%v in FILE: the view&apos;s name).</source>
+        <source>Render the view to a PNG file and exit (%v in FILE: the view's name).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -605,6 +605,22 @@
 <context>
     <name>spheremorph::ui::OptionsPanel</name>
     <message>
+        <source>Low distortion, pairs exact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thesis feature map (ε)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How B's map is made to agree with A's: every pair exact and the stretch between the surfaces minimised, or the thesis's ε-constrained feature map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correspondence map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Laplacian smoothing (thesis §2.2.1)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -629,7 +645,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>How far each edge&apos;s arc may change in the feature optimisation (eq. 3.3)</source>
+        <source>How far each edge's arc may change in the feature optimisation (eq. 3.3)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -716,7 +732,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Drag a pair&apos;s end over the model in the feature view; Shift-click A then B to add one.</source>
+        <source>Drag a pair's end over the model in the feature view; Shift-click A then B to add one.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -813,7 +829,7 @@
 <context>
     <name>spheremorph::ui::ScreenshotRunner</name>
     <message>
-        <source>the view &apos;%1&apos; has nothing to show for these models</source>
+        <source>the view '%1' has nothing to show for these models</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

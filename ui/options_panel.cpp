@@ -30,6 +30,7 @@ PipelineOptions loadOptions(const QSettings& settings) {
   o.features = settings.value(QStringLiteral("options/features"), o.features).toBool();
   o.autoPairs = settings.value(QStringLiteral("options/autoPairs"), o.autoPairs).toBool();
   core::parsePathMethod(settings.value(QStringLiteral("options/path")).toString().toStdString(), o.path);
+  core::parseInterSurfaceMethod(settings.value(QStringLiteral("options/map")).toString().toStdString(), o.map);
   const int frames = settings.value(QStringLiteral("options/frameCount")).toInt(&ok);
   if (ok && frames >= 2) o.frameCount = frames;
   return o;
@@ -42,6 +43,7 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
   settings.setValue(QStringLiteral("options/features"), o.features);
   settings.setValue(QStringLiteral("options/autoPairs"), o.autoPairs);
   settings.setValue(QStringLiteral("options/path"), QString::fromLatin1(core::pathMethodName(o.path)));
+  settings.setValue(QStringLiteral("options/map"), QString::fromLatin1(core::interSurfaceMethodName(o.map)));
   settings.setValue(QStringLiteral("options/frameCount"), o.frameCount);
 }
 
@@ -59,6 +61,12 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   epsilon_->setRange(1e-6, 0.1);
   epsilon_->setSingleStep(1e-4);
   epsilon_->setToolTip(tr("Margin of the orientation constraint (eq. 2.5): larger keeps triangles fatter"));
+  map_ = new QComboBox(this);
+  map_->setObjectName(QStringLiteral("map"));
+  map_->addItem(tr("Low distortion, pairs exact"));
+  map_->addItem(tr("Thesis feature map (ε)"));
+  map_->setToolTip(tr("How B's map is made to agree with A's: every pair exact and the stretch between the "
+                      "surfaces minimised, or the thesis's ε-constrained feature map"));
   featureEpsilon_ = new QDoubleSpinBox(this);
   featureEpsilon_->setObjectName(QStringLiteral("featureEpsilon"));
   featureEpsilon_->setRange(0.01, 90.0);
@@ -94,6 +102,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   epsLayout->addWidget(epsilon_, 1);
   epsLayout->addWidget(autoEpsilon_);
   form->addRow(tr("Orientation ε"), epsRow);
+  form->addRow(tr("Correspondence map"), map_);
   form->addRow(tr("Feature ε"), featureEpsilon_);
   form->addRow(features_);
   form->addRow(autoPairs_);
@@ -111,6 +120,10 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(epsilon_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
   connect(featureEpsilon_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
+  connect(map_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    featureEpsilon_->setEnabled(index == 1);  // ε tunes only the thesis's map
+    emitChanged();
+  });
   connect(features_, &QCheckBox::toggled, this, [this](bool on) {
     autoPairs_->setEnabled(on);
     emitChanged();
@@ -132,6 +145,8 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   epsilon_->setEnabled(o.orientationEpsilon >= 0);
   if (o.orientationEpsilon >= 0) epsilon_->setValue(o.orientationEpsilon);
   featureEpsilon_->setValue(o.featureEpsilonDeg);
+  map_->setCurrentIndex(o.map == core::InterSurfaceMethod::Thesis ? 1 : 0);
+  featureEpsilon_->setEnabled(o.map == core::InterSurfaceMethod::Thesis);
   features_->setChecked(o.features);
   autoPairs_->setChecked(o.autoPairs);
   autoPairs_->setEnabled(o.features);
@@ -145,6 +160,7 @@ PipelineOptions OptionsPanel::options() const {
   o.initialMap = kMethods[std::clamp(init_->currentIndex(), 0, 2)];
   o.orientationEpsilon = autoEpsilon_->isChecked() ? -1.0 : epsilon_->value();
   o.featureEpsilonDeg = featureEpsilon_->value();
+  o.map = map_->currentIndex() == 1 ? core::InterSurfaceMethod::Thesis : core::InterSurfaceMethod::LowDistortion;
   o.features = features_->isChecked();
   o.autoPairs = autoPairs_->isChecked();
   o.path = path_->currentIndex() == 1 ? core::PathMethod::Linear : core::PathMethod::Rigid;

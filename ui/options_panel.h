@@ -43,6 +43,7 @@ private:
   QCheckBox* features_;
   QCheckBox* autoPairs_;
   QComboBox* path_;
+  QComboBox* map_;  // low-distortion or thesis
   QSpinBox* frames_;
   QComboBox* language_;
   bool updating_ = false;

@@ -94,6 +94,7 @@ std::string encodeProject(const ProjectFile& p) {
       .set("features", p.options.features)
       .set("auto_pairs", p.options.autoPairs)
       .set("path", pathMethodName(p.options.path))
+      .set("map", interSurfaceMethodName(p.options.map))
       .set("frame_count", p.options.frameCount);
   Json pairs = Json::array();
   for (const auto& pair : p.pairs.pairs) pairs.push(encodePair(pair));
@@ -142,6 +143,8 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
     p.options.autoPairs = opt.boolean("auto_pairs", p.options.autoPairs);
     const std::string path = opt.string("path", pathMethodName(p.options.path));
     if (!parsePathMethod(path, p.options.path)) opt.fail("unknown 'path' \"" + path + "\" (rigid or linear)");
+    const std::string map = opt.string("map", interSurfaceMethodName(p.options.map));
+    if (!parseInterSurfaceMethod(map, p.options.map)) opt.fail("unknown 'map' \"" + map + "\" (low-distortion or thesis)");
     p.options.frameCount = opt.integer("frame_count", p.options.frameCount, 2, 100000);
   }
   p.pairsEdited = r.boolean("pairs_edited", false);

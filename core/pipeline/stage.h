@@ -11,7 +11,7 @@ enum class StageId {
   Analysis,         // per model: concavity, regions, region graph, feature points (thesis §3.2.1–3.2.3)
   Correspondence,   // alignment of B to A and the feature pairs (thesis §3.2.3, Algorithm 4)
   SphereMap,        // per model: fold-free sphere map (thesis §2.2)
-  InterSurfaceMap,  // B's map made to honour the pairs (thesis §3.2.4); B's own map without pairs
+  InterSurfaceMap,  // both maps made to agree: the low-distortion map (default) or the thesis feature map (§3.2.4)
   Merge,            // the overlay of both maps: one mesh that is A and B (thesis §2.3)
   MorphPath,        // the as-rigid-as-possible path of the merged mesh (core/morph/morph_path.h)
   Export,           // frames or a glTF morph
