@@ -128,6 +128,36 @@ private slots:
     QVERIFY2(err.contains("--landmarks given twice"), qPrintable(err));
     QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--landmarks", "x"}, &err), 1);
     QVERIFY2(err.contains("--landmarks needs two files"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--keep-largest"}, &err), 1);
+    QVERIFY2(err.contains("--keep-largest needs --repair"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--epsilon-deg", "5"}, &err), 1);
+    QVERIFY2(err.contains("add --map thesis"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--map", "best"}, &err), 1);
+    QVERIFY2(err.contains("unknown --map 'best'"), qPrintable(err));
+  }
+
+  // Issue 15 item 2: morph --repair repairs both models first (an open cube gets its hole filled)
+  // and lists the changes per model in the report; without it the open model is refused with the hint.
+  void repairBeforeMorphing() {
+    const QString open = QString::fromStdString(spheremorph::test::samplePath("cube-ouvert.off"));
+    const QString hand = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
+    const std::string dir = spheremorph::test::makeTempDir("morph-cli-repair");
+    const QString json = QString::fromStdString(dir + "/report.json");
+    QString err;
+    QCOMPARE(runCli({"morph", open, hand, "--frames", "2", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
+    QVERIFY2(err.contains("open") && err.contains("try --repair"), qPrintable(err));
+    QCOMPARE(runCli({"morph", open, hand, "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--repair",
+                     "--features", "none", "--json", json}, &err), 0);
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const Json r = Json::parse(f.readAll().toStdString());
+    const auto& forA = r.at("repairs").at("a").asArray();
+    QVERIFY(!forA.empty());
+    bool filled = false;
+    for (const Json& change : forA) filled = filled || change.asString().find("filled 1 hole") != std::string::npos;
+    QVERIFY(filled);
+    QVERIFY(r.at("repairs").at("b").asArray().empty());  // the hand needed nothing
+    QCOMPARE(r.at("status").asString(), std::string("ok"));
   }
 
   // Ctrl-C cancels the running stage instead of killing the process: exit code 4 within 0.5 s, a

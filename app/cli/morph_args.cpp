@@ -13,6 +13,7 @@ const char* kHelp =
     "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
     "                             [--map low-distortion|thesis] [--path rigid|linear] [--json FILE]\n"
+    "                             [--repair [--keep-largest]]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -38,6 +39,8 @@ const char* kHelp =
     "              stretches as rigidly as it can, as-rigid-as-possible interpolation) or linear\n"
     "              (every vertex on a straight line, the thesis)\n"
     "  --cache     reuse / store sphere maps in DIR\n"
+    "  --repair    repair both models first, as 'info --repair' does (the changes go in the report's\n"
+    "              \"repairs\"); --keep-largest also drops all but each model's largest component\n"
     "  --json      write the report (features, merged_vertices, merged_faces, intersections,\n"
     "              timings, spheremap_a, spheremap_b, features_report, map, low_distortion_map,\n"
     "              feature_map, b_transform,\n"
@@ -95,6 +98,9 @@ std::string readFlags(const Args& args, MorphRequest& r) {
   }
   if (auto v = args.value("--path"); v && !core::parsePathMethod(*v, r.options.path))
     return "unknown --path '" + *v + "' (rigid or linear)";
+  r.repair = args.flag("--repair");
+  r.keepLargest = args.flag("--keep-largest");
+  if (r.keepLargest && !r.repair) return "--keep-largest needs --repair";
   r.json = args.value("--json");
   r.cacheDir = args.value("--cache").value_or("");
   return "";
@@ -111,7 +117,7 @@ std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& ar
     return std::nullopt;
   }
   const std::optional<Args> args =
-      parseCommand("morph", kHelp, argv, {},
+      parseCommand("morph", kHelp, argv, {"--repair", "--keep-largest"},
                    {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver",
                     "--path", "--map"},
                    exitCode);

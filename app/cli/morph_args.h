@@ -18,6 +18,8 @@ struct MorphRequest {
   core::ExportOptions output;
   std::optional<std::string> json;     // --json FILE
   std::string cacheDir;                // --cache DIR, or ""
+  bool repair = false;                 // --repair: repair both models (CGAL PMP) before mapping
+  bool keepLargest = false;            // --keep-largest: with --repair, keep each model's largest component
 };
 
 // Parses morph's arguments. Returns nothing, with the exit code in `exitCode`, after printing the
