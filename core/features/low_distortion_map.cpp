@@ -92,7 +92,8 @@ public:
     chol_.analyzePattern(H_);
   }
 
-  // One step from s (evaluated): false when it found no decrease (converged or stuck).
+  // One damped Newton step from s (evaluated), line-searched to stay fold-free and lower the energy
+  // (Armijo); false when no step of the 40 tried lowered it (converged or stuck) or on cancel.
   bool step(State& s, Progress& progress, double maxStep) {
     Eigen::VectorXd g;
     std::vector<Mat23> T;
@@ -107,7 +108,7 @@ public:
     State trial = s;
     for (int k = 0; k < 40 && !progress.cancelled(); ++k, alpha *= 0.5) {
       for (Eigen::Index v = 0; v < s.X.rows(); ++v)
-        if (var_[v] >= 0) trial.X.row(v) = (Vec3(s.X.row(v)) + T[v].transpose() * d.segment<2>(2 * var_[v])* alpha).normalized();
+        if (var_[v] >= 0) trial.X.row(v) = (Vec3(s.X.row(v)) + T[v].transpose() * d.segment<2>(2 * var_[v]) * alpha).normalized();
       trial.hint = s.hint;
       if (evaluate(pb_, trial) <= s.energy + 1e-4 * alpha * slope) {
         s = std::move(trial);
@@ -115,8 +116,7 @@ public:
         return true;
       }
     }
-    damping_ = std::min(1e6, damping_ * 10);
-    return !progress.cancelled();
+    return false;
   }
 
 private:
