@@ -183,7 +183,8 @@ private:
     const double det = x[0].dot(x[1].cross(x[2]));
     Eigen::Matrix<double, 6, 1> gb;
     for (int i = 0; i < 3; ++i) gb.segment<2>(2 * i) = T[corner[i]] * x[(i + 1) % 3].cross(x[(i + 2) % 3]);
-    const SymmetricDirichletTerm ss = sphereSymmetricDirichletTerm(pb_.sphereRest[f], x[0], x[1], x[2]);
+    // Where the map's own energy only regularises (small weight), its cheaper Hessian suffices.
+    const SymmetricDirichletTerm ss = sphereSymmetricDirichletTerm(pb_.sphereRest[f], x[0], x[1], x[2], true, pb_.lambda < 0.5);
     FaceTerm t;
     t.H = (w * pb_.mu / (det * det)) * gb * gb.transpose();
     for (int i = 0; i < 3; ++i) {

@@ -92,7 +92,7 @@ SymmetricDirichletTerm symmetricDirichletTerm(const RestTriangle& rest, const Ve
 }
 
 SymmetricDirichletTerm sphereSymmetricDirichletTerm(const RestTriangle& rest, const Vec3& u0, const Vec3& u1,
-                                                    const Vec3& u2, bool derivatives) {
+                                                    const Vec3& u2, bool derivatives, bool gaussNewton) {
   SymmetricDirichletTerm t;
   Vec3 x1, x2;
   jacobianColumns(rest, u0, u1, u2, x1, x2);
@@ -127,6 +127,19 @@ SymmetricDirichletTerm sphereSymmetricDirichletTerm(const RestTriangle& rest, co
   }
   const double d2 = det * det, d3 = d2 * det;
   t.gradient = f * gS - (2 * S * c / d3) * gd;
+  if (gaussNewton) {
+    // E = S + g(S, det), g = c·S/det²: f·∇²S plus the PSD part of g's 2 x 2 Hessian in (S, det)
+    // pulled back through [∇S ∇det]; the term g_det·∇²det is dropped. No 9 x 9 eigensolve.
+    Eigen::Matrix2d G;
+    G << 0, -2 * c / d3, -2 * c / d3, 6 * S * c / (d2 * d2);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> e2(G);
+    Eigen::Matrix<double, 2, 9> J;
+    J.row(0) = gS.transpose();
+    J.row(1) = gd.transpose();
+    t.hessian = f * HS + J.transpose() * (e2.eigenvectors() * e2.eigenvalues().cwiseMax(0.0).asDiagonal() *
+                                          e2.eigenvectors().transpose()) * J;
+    return t;
+  }
   Eigen::Matrix<double, 9, 9> H = f * HS - (2 * c / d3) * (gS * gd.transpose() + gd * gS.transpose()) +
                                   (6 * S * c / (d2 * d2)) * gd * gd.transpose() - (2 * S * c / d3) * Hd;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(H);

@@ -33,9 +33,10 @@ SymmetricDirichletTerm symmetricDirichletTerm(const RestTriangle& rest, const Ei
 // The same energy for a triangle of unit vectors u0, u1, u2 on the sphere, with its area taken
 // from det[u0 u1 u2] / 2 (the flat triangle's area for small ones): S·(1 + 4·area_rest²/det²) with
 // S = ‖J‖², so it grows without bound as the spherical triangle flips (det → 0), which the flat
-// triangle's own area does not. Infinite for det <= 0.
+// triangle's own area does not. Infinite for det <= 0. gaussNewton: a cheaper PSD Hessian (no
+// 9 x 9 eigensolve), for where this term only regularises.
 SymmetricDirichletTerm sphereSymmetricDirichletTerm(const RestTriangle& rest, const Eigen::Vector3d& u0,
                                                     const Eigen::Vector3d& u1, const Eigen::Vector3d& u2,
-                                                    bool derivatives = true);
+                                                    bool derivatives = true, bool gaussNewton = false);
 
 } // namespace spheremorph::core
