@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,12 @@ void jacobianColumns(const RestTriangle& rest, const Vec3& p0, const Vec3& p1, c
   const Eigen::Matrix2d& D = rest.inverseEdges;
   x1 = e1 * D(0, 0) + e2 * D(1, 0);
   x2 = e1 * D(0, 1) + e2 * D(1, 1);
+}
+
+// x_k = Σ_i coef[k][i]·p_i: how the columns of J depend on the corners (a constant linear map).
+std::array<std::array<double, 3>, 2> cornerCoefficients(const RestTriangle& rest) {
+  const Eigen::Matrix2d& D = rest.inverseEdges;
+  return {{{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}}};
 }
 
 } // namespace
@@ -76,9 +83,8 @@ SymmetricDirichletTerm symmetricDirichletTerm(const RestTriangle& rest, const Ve
                                    gf * gS.transpose() + S * Hf;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(Hx);
   Hx = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
-  // x_k = Σ_i c_ki p_i: the chain rule through the (constant) linear map from corners to columns.
-  const Eigen::Matrix2d& D = rest.inverseEdges;
-  const double coef[2][3] = {{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}};
+  // The chain rule through the (constant) linear map from corners to columns.
+  const auto coef = cornerCoefficients(rest);
   for (int i = 0; i < 3; ++i) {
     t.gradient.segment<3>(3 * i) = coef[0][i] * gx.head<3>() + coef[1][i] * gx.tail<3>();
     for (int j = 0; j < 3; ++j) {
@@ -106,24 +112,15 @@ SymmetricDirichletTerm sphereSymmetricDirichletTerm(const RestTriangle& rest, co
   const double f = 1 + c / (det * det);
   t.value = S * f;
   if (!derivatives) return t;
-  const Eigen::Matrix2d& D = rest.inverseEdges;
-  const double coef[2][3] = {{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}};
+  const auto coef = cornerCoefficients(rest);
   const Vec3 u[3] = {u0, u1, u2};
   Eigen::Matrix<double, 9, 1> gS, gd;
-  Eigen::Matrix<double, 9, 9> HS = Eigen::Matrix<double, 9, 9>::Zero(), Hd = Eigen::Matrix<double, 9, 9>::Zero();
-  auto skew = [](const Vec3& v) {
-    Mat3 m;
-    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return m;
-  };
+  Eigen::Matrix<double, 9, 9> HS = Eigen::Matrix<double, 9, 9>::Zero();
   for (int i = 0; i < 3; ++i) {
     gS.segment<3>(3 * i) = 2 * (coef[0][i] * x1 + coef[1][i] * x2);
     gd.segment<3>(3 * i) = u[(i + 1) % 3].cross(u[(i + 2) % 3]);
     for (int j = 0; j < 3; ++j)
       HS.block<3, 3>(3 * i, 3 * j) = 2 * (coef[0][i] * coef[0][j] + coef[1][i] * coef[1][j]) * Mat3::Identity();
-    // d²det / du_i du_{i+1} = −[u_{i+2}]×, and its transpose below the diagonal.
-    Hd.block<3, 3>(3 * i, 3 * ((i + 1) % 3)) = -skew(u[(i + 2) % 3]);
-    Hd.block<3, 3>(3 * ((i + 1) % 3), 3 * i) = skew(u[(i + 2) % 3]);
   }
   const double d2 = det * det, d3 = d2 * det;
   t.gradient = f * gS - (2 * S * c / d3) * gd;
@@ -139,6 +136,16 @@ SymmetricDirichletTerm sphereSymmetricDirichletTerm(const RestTriangle& rest, co
     t.hessian = f * HS + J.transpose() * (e2.eigenvectors() * e2.eigenvalues().cwiseMax(0.0).asDiagonal() *
                                           e2.eigenvectors().transpose()) * J;
     return t;
+  }
+  auto skew = [](const Vec3& v) {
+    Mat3 m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+  };
+  Eigen::Matrix<double, 9, 9> Hd = Eigen::Matrix<double, 9, 9>::Zero();
+  for (int i = 0; i < 3; ++i) {  // d²det / du_i du_{i+1} = −[u_{i+2}]×, and its transpose below the diagonal
+    Hd.block<3, 3>(3 * i, 3 * ((i + 1) % 3)) = -skew(u[(i + 2) % 3]);
+    Hd.block<3, 3>(3 * ((i + 1) % 3), 3 * i) = skew(u[(i + 2) % 3]);
   }
   Eigen::Matrix<double, 9, 9> H = f * HS - (2 * c / d3) * (gS * gd.transpose() + gd * gS.transpose()) +
                                   (6 * S * c / (d2 * d2)) * gd * gd.transpose() - (2 * S * c / d3) * Hd;

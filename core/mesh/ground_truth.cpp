@@ -1,12 +1,12 @@
 #include "core/mesh/ground_truth.h"
 
+#include "core/mesh/cgal_surface_mesh.h"
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,17 +17,8 @@ namespace spheremorph::core {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
-
-SurfaceMesh toSurfaceMesh(const Mesh& m) {
-  SurfaceMesh sm;
-  std::vector<SurfaceMesh::Vertex_index> vertex;
-  for (int i = 0; i < m.vertexCount(); ++i) vertex.push_back(sm.add_vertex(Point(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
-  for (int f = 0; f < m.faceCount(); ++f) sm.add_face(vertex[m.F(f, 0)], vertex[m.F(f, 1)], vertex[m.F(f, 2)]);
-  return sm;
-}
+using Kernel = CgalKernel;
+using SurfaceMesh = CgalSurfaceMesh;
 
 double meanEdgeLength(const Mesh& m) {
   double sum = 0;
@@ -50,7 +41,7 @@ Eigen::Vector3d GroundTruthPair::source(const Mesh& a, int v) const {
 }
 
 GroundTruthPair makeGroundTruthPair(const Mesh& a, const GroundTruthOptions& options) {
-  const SurfaceMesh original = toSurfaceMesh(a);
+  const SurfaceMesh original = toCgalSurfaceMesh(a.V, a.F);
   SurfaceMesh sm = original;
   PMP::isotropic_remeshing(faces(sm), options.edgeLengthFactor * meanEdgeLength(a), sm,
                            CGAL::parameters::number_of_iterations(options.remeshIterations));
