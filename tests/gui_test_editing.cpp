@@ -475,13 +475,18 @@ void GuiEditingTest::optionsAreRememberedInSettings() {
   // The side panel's widgets change the controller's options at once ...
   w.optionsPanel()->findChild<QSpinBox*>(QStringLiteral("frameCount"))->setValue(17);
   w.optionsPanel()->findChild<QComboBox*>(QStringLiteral("initialMap"))->setCurrentIndex(1);
+  auto* maxError = w.optionsPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("maxError"));
+  maxError->setValue(0.15);  // per cent of the diagonal
+  emit maxError->editingFinished();
   QCOMPARE(w.controller()->options().frameCount, 17);
   QCOMPARE(w.controller()->options().initialMap, core::InitialMapMethod::Thermal);
+  QCOMPARE(w.controller()->options().maxError, 0.0015);
   w.controller()->cancel();
   // ... and a new window starts with them.
   ui::MainWindow fresh;
   QCOMPARE(fresh.controller()->options().frameCount, 17);
   QCOMPARE(fresh.controller()->options().initialMap, core::InitialMapMethod::Thermal);
+  QCOMPARE(fresh.controller()->options().maxError, 0.0015);
 }
 
 SPHEREMORPH_GUI_TEST_MAIN(GuiEditingTest)

@@ -1,6 +1,7 @@
 // `spheremorph-cli morph` end to end: exit codes, frames, and the JSON report's correspondence.
 #include "core/common/json.h"
 #include "core/io/load_mesh.h"
+#include "core/mesh/surface_distance.h"
 #include "support/test_support.h"
 
 #include <QtTest>
@@ -134,6 +135,38 @@ private slots:
     QVERIFY2(err.contains("add --map thesis"), qPrintable(err));
     QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--map", "best"}, &err), 1);
     QVERIFY2(err.contains("unknown --map 'best'"), qPrintable(err));
+  }
+
+  // Issue 17 item 2: --max-error E writes a compact merged mesh whose first frame stays within E
+  // of A and whose last frame within E of B, both ways; A's and B's vertices keep their places.
+  void compactMergedMesh() {
+    const std::string dir = spheremorph::test::makeTempDir("morph-cli-compact");
+    const QString a = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
+    const QString b = QString::fromStdString(spheremorph::test::samplePath("cactus.off"));
+    const QString json = QString::fromStdString(dir + "/report.json"), out = QString::fromStdString(dir + "/frames");
+    QString err;
+    QCOMPARE(runCli({"morph", a, b, "--frames", "3", "--out", out, "--features", "none", "--max-error", "0.002", "--json", json}, &err), 0);
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const Json r = Json::parse(f.readAll().toStdString());
+    const Json& c = r.at("compaction");
+    QVERIFY(c.at("compacted").asBool());
+    QCOMPARE(c.at("faces_after").asNumber(), r.at("merged_faces").asNumber());
+    QVERIFY(c.at("faces_after").asNumber() < 0.5 * c.at("faces_before").asNumber());
+    LoadOptions lo;
+    lo.weldSeams = false;
+    const Mesh first = loadMesh(dir + "/frames/frame_0000.obj", lo).mesh, last = loadMesh(dir + "/frames/frame_0002.obj", lo).mesh;
+    const Mesh A = spheremorph::test::loadSample("hand.off"), B = spheremorph::test::loadSample("cactus.off");
+    QCOMPARE(first.faceCount(), int(c.at("faces_after").asNumber()));
+    const TwoSidedDistance da = twoSidedDistance(first.V, first.F, A.V, A.F, boundingBoxDiagonal(A.V));
+    const TwoSidedDistance db = twoSidedDistance(last.V, last.F, B.V, B.F, boundingBoxDiagonal(B.V));
+    QVERIFY2(da.max() <= 0.002 && db.max() <= 0.002, qPrintable(QString("%1 %2").arg(da.max()).arg(db.max())));
+    QVERIFY(da.max() > 0 && db.max() > 0);
+    const auto& aMap = r.at("a_vertex_to_merged").asArray();
+    for (int i = 0; i < A.vertexCount(); ++i) QVERIFY((first.V.row(int(aMap[i].asNumber())) - A.V.row(i)).norm() <= 1e-12);
+    // The bound must be a fraction below 0.1.
+    QCOMPARE(runCli({"morph", a, b, "--frames", "2", "--out", out, "--max-error", "-1"}, &err), 1);
+    QVERIFY2(err.contains("--max-error must be in [0, 0.1)"), qPrintable(err));
   }
 
   // Issue 15 item 2: morph --repair repairs both models first (an open cube gets its hole filled)

@@ -37,6 +37,7 @@ private slots:
     p.options.autoPairs = false;
     p.options.frameCount = 12;
     p.options.map = InterSurfaceMethod::Thesis;
+    p.options.maxError = 0.0015;
     p.pairsEdited = true;
     p.pairs.pairs.push_back({3, 7, PairOrigin::Auto, false, ""});
     p.pairs.pairs.push_back({10, 2, PairOrigin::Manual, true, "left \"ear\", tip"});

@@ -207,8 +207,12 @@
         <translation>Όλα τα αρχεία (*)</translation>
     </message>
     <message>
-        <source>Morph ready: map distortion %1 mean, %2 at the 95th percentile.</source>
-        <translation>Η μεταμόρφωση είναι έτοιμη: παραμόρφωση απεικόνισης %1 κατά μέσο όρο, %2 στο 95ο εκατοστημόριο.</translation>
+        <source>Morph ready: %1 merged faces; map distortion %2 mean, %3 at the 95th percentile.</source>
+        <translation>Η μεταμόρφωση είναι έτοιμη: %1 συγχωνευμένες έδρες· παραμόρφωση απεικόνισης %2 κατά μέσο όρο, %3 στο 95ο εκατοστημόριο.</translation>
+    </message>
+    <message>
+        <source>The compact mesh missed its bound; the exact overlay is shown.</source>
+        <translation>Το συμπαγές πλέγμα ξεπέρασε το όριό του· εμφανίζεται η ακριβής επικάλυψη.</translation>
     </message>
     <message>
         <source>Spheremorph</source>
@@ -614,6 +618,22 @@
     <message>
         <source>Correspondence map</source>
         <translation>Απεικόνιση αντιστοίχισης</translation>
+    </message>
+    <message>
+        <source>Merged mesh</source>
+        <translation>Συγχωνευμένο πλέγμα</translation>
+    </message>
+    <message>
+        <source> % of the diagonal</source>
+        <translation> % της διαγωνίου</translation>
+    </message>
+    <message>
+        <source>exact overlay</source>
+        <translation>ακριβής επικάλυψη</translation>
+    </message>
+    <message>
+        <source>Compact the merged mesh: collapse edges while both ends stay this close to A and B (fewer faces, faster playback and export)</source>
+        <translation>Συμπίεση του συγχωνευμένου πλέγματος: σύμπτυξη ακμών όσο και τα δύο άκρα μένουν τόσο κοντά στα A και B (λιγότερες έδρες, ταχύτερη αναπαραγωγή και εξαγωγή)</translation>
     </message>
     <message>
         <source>Laplacian smoothing (thesis §2.2.1)</source>

@@ -210,7 +210,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Morph ready: map distortion %1 mean, %2 at the 95th percentile.</source>
+        <source>Morph ready: %1 merged faces; map distortion %2 mean, %3 at the 95th percentile.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The compact mesh missed its bound; the exact overlay is shown.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -110,9 +110,14 @@ void MainWindow::onResultsChanged(Stage stage) {
   }
   if (stage == Stage::Morph && controller_->morph() && controller_->isCurrent(Stage::Morph)) {
     const core::MapDistortion& d = controller_->morph()->mapDistortion;
-    statusBar()->showMessage(tr("Morph ready: map distortion %1 mean, %2 at the 95th percentile.")
-                                 .arg(d.mean, 0, 'f', 2)
-                                 .arg(d.p95, 0, 'f', 1));
+    const core::MergeResult& merge = controller_->morph()->merge;
+    QString message = tr("Morph ready: %1 merged faces; map distortion %2 mean, %3 at the 95th percentile.")
+                          .arg(merge.merged.faceCount())
+                          .arg(d.mean, 0, 'f', 2)
+                          .arg(d.p95, 0, 'f', 1);
+    if (merge.compaction && !merge.compaction->compacted)
+      message += QLatin1Char(' ') + tr("The compact mesh missed its bound; the exact overlay is shown.");
+    statusBar()->showMessage(message);
   }
   if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {
     applyView(View::Morph);

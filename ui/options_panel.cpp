@@ -31,6 +31,8 @@ PipelineOptions loadOptions(const QSettings& settings) {
   o.autoPairs = settings.value(QStringLiteral("options/autoPairs"), o.autoPairs).toBool();
   core::parsePathMethod(settings.value(QStringLiteral("options/path")).toString().toStdString(), o.path);
   core::parseInterSurfaceMethod(settings.value(QStringLiteral("options/map")).toString().toStdString(), o.map);
+  const double maxError = settings.value(QStringLiteral("options/maxError")).toDouble(&ok);
+  if (ok && maxError >= 0 && maxError < 0.1) o.maxError = maxError;
   const int frames = settings.value(QStringLiteral("options/frameCount")).toInt(&ok);
   if (ok && frames >= 2) o.frameCount = frames;
   return o;
@@ -44,6 +46,7 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
   settings.setValue(QStringLiteral("options/autoPairs"), o.autoPairs);
   settings.setValue(QStringLiteral("options/path"), QString::fromLatin1(core::pathMethodName(o.path)));
   settings.setValue(QStringLiteral("options/map"), QString::fromLatin1(core::interSurfaceMethodName(o.map)));
+  settings.setValue(QStringLiteral("options/maxError"), o.maxError);
   settings.setValue(QStringLiteral("options/frameCount"), o.frameCount);
 }
 
@@ -84,6 +87,15 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   path_->addItem(tr("Linear (thesis)"));
   path_->setToolTip(tr("How the in-betweens move: parts turn and stretch as rigidly as they can, or every "
                        "point on a straight line"));
+  maxError_ = new QDoubleSpinBox(this);
+  maxError_->setObjectName(QStringLiteral("maxError"));
+  maxError_->setRange(0.0, 5.0);
+  maxError_->setDecimals(3);
+  maxError_->setSingleStep(0.05);
+  maxError_->setSuffix(tr(" % of the diagonal"));
+  maxError_->setSpecialValueText(tr("exact overlay"));
+  maxError_->setToolTip(tr("Compact the merged mesh: collapse edges while both ends stay this close to A and B "
+                           "(fewer faces, faster playback and export)"));
   frames_ = new QSpinBox(this);
   frames_->setObjectName(QStringLiteral("frameCount"));
   frames_->setRange(2, 10000);
@@ -107,6 +119,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(features_);
   form->addRow(autoPairs_);
   form->addRow(tr("In-betweens"), path_);
+  form->addRow(tr("Merged mesh"), maxError_);
   form->addRow(tr("Frames"), frames_);
   form->addRow(tr("Language"), language_);
   auto* note = new QLabel(tr("The language applies at the next start."), this);
@@ -130,6 +143,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(autoPairs_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
   connect(path_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
+  connect(maxError_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
   connect(frames_, &QSpinBox::valueChanged, this, &OptionsPanel::emitChanged);
   connect(language_, &QComboBox::currentIndexChanged, this, [this](int) {
     if (!updating_) emit languageChanged(language_->currentData().toString());
@@ -151,6 +165,7 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   autoPairs_->setChecked(o.autoPairs);
   autoPairs_->setEnabled(o.features);
   path_->setCurrentIndex(o.path == core::PathMethod::Rigid ? 0 : 1);
+  maxError_->setValue(o.maxError * 100.0);
   frames_->setValue(o.frameCount);
   updating_ = false;
 }
@@ -164,6 +179,7 @@ PipelineOptions OptionsPanel::options() const {
   o.features = features_->isChecked();
   o.autoPairs = autoPairs_->isChecked();
   o.path = path_->currentIndex() == 1 ? core::PathMethod::Linear : core::PathMethod::Rigid;
+  o.maxError = maxError_->value() / 100.0;
   o.frameCount = frames_->value();
   return o;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The side panel of pipeline parameters (initial map, the two epsilons, automatic features,
-// frame count) and the interface language; remembered with QSettings.
+// The side panel of pipeline parameters (initial map, the two epsilons, automatic features, map,
+// in-betweens, merged-mesh bound, frame count) and the interface language; remembered with QSettings.
 #include "ui/pipeline_results.h"
 
 #include <QWidget>
@@ -44,6 +44,7 @@ private:
   QCheckBox* autoPairs_;
   QComboBox* path_;
   QComboBox* map_;  // low-distortion or thesis
+  QDoubleSpinBox* maxError_;  // the compact merged mesh's bound, in % of the diagonal (0: exact)
   QSpinBox* frames_;
   QComboBox* language_;
   bool updating_ = false;

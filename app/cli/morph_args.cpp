@@ -13,7 +13,7 @@ const char* kHelp =
     "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
     "                             [--map low-distortion|thesis] [--path rigid|linear] [--json FILE]\n"
-    "                             [--repair [--keep-largest]]\n"
+    "                             [--max-error E] [--repair [--keep-largest]]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -38,13 +38,16 @@ const char* kHelp =
     "  --path      how the in-betweens move: rigid (default; every coherent part turns and\n"
     "              stretches as rigidly as it can, as-rigid-as-possible interpolation) or linear\n"
     "              (every vertex on a straight line, the thesis)\n"
+    "  --max-error compact the merged mesh: collapse its edges while frame 0 stays within E of A\n"
+    "              and the last frame within E of B, both ways (E a fraction of each model's\n"
+    "              bounding-box diagonal, e.g. 0.001); 0 (default) keeps the exact overlay\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --repair    repair both models first, as 'info --repair' does (the changes go in the report's\n"
     "              \"repairs\"); --keep-largest also drops all but each model's largest component\n"
     "  --json      write the report (features, merged_vertices, merged_faces, intersections,\n"
     "              timings, spheremap_a, spheremap_b, features_report, map, low_distortion_map,\n"
     "              feature_map, b_transform,\n"
-    "              map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
+    "              compaction (with --max-error), map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
     "              b_vertex_to_merged)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
 
@@ -98,6 +101,8 @@ std::string readFlags(const Args& args, MorphRequest& r) {
   }
   if (auto v = args.value("--path"); v && !core::parsePathMethod(*v, r.options.path))
     return "unknown --path '" + *v + "' (rigid or linear)";
+  r.options.maxError = args.number("--max-error", 0);
+  if (!(r.options.maxError >= 0 && r.options.maxError < 0.1)) return "--max-error must be in [0, 0.1)";
   r.repair = args.flag("--repair");
   r.keepLargest = args.flag("--keep-largest");
   if (r.keepLargest && !r.repair) return "--keep-largest needs --repair";
@@ -119,7 +124,7 @@ std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& ar
   const std::optional<Args> args =
       parseCommand("morph", kHelp, argv, {"--repair", "--keep-largest"},
                    {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver",
-                    "--path", "--map"},
+                    "--path", "--map", "--max-error"},
                    exitCode);
   if (!args) return std::nullopt;
   try {

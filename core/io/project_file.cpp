@@ -95,6 +95,7 @@ std::string encodeProject(const ProjectFile& p) {
       .set("auto_pairs", p.options.autoPairs)
       .set("path", pathMethodName(p.options.path))
       .set("map", interSurfaceMethodName(p.options.map))
+      .set("max_error", p.options.maxError)
       .set("frame_count", p.options.frameCount);
   Json pairs = Json::array();
   for (const auto& pair : p.pairs.pairs) pairs.push(encodePair(pair));
@@ -145,6 +146,8 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
     if (!parsePathMethod(path, p.options.path)) opt.fail("unknown 'path' \"" + path + "\" (rigid or linear)");
     const std::string map = opt.string("map", interSurfaceMethodName(p.options.map));
     if (!parseInterSurfaceMethod(map, p.options.map)) opt.fail("unknown 'map' \"" + map + "\" (low-distortion or thesis)");
+    p.options.maxError = opt.number("max_error", p.options.maxError);
+    if (!(p.options.maxError >= 0 && p.options.maxError < 0.1)) opt.fail("'max_error' must lie in [0, 0.1)");
     p.options.frameCount = opt.integer("frame_count", p.options.frameCount, 2, 100000);
   }
   p.pairsEdited = r.boolean("pairs_edited", false);

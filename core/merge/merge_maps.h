@@ -3,9 +3,11 @@
 #include "core/common/log.h"
 #include "core/common/progress.h"
 #include "core/common/status.h"
+#include "core/merge/compact_merged.h"
 #include "core/merge/merged_mesh.h"
 #include "core/mesh/mesh.h"
 
+#include <optional>
 #include <string>
 
 namespace spheremorph::core {
@@ -37,6 +39,7 @@ struct MergeResult {
   std::string message;
   MergedMesh merged;
   MergeStats stats;
+  std::optional<CompactStats> compaction;  // set when the pipeline compacted the overlay (--max-error)
 };
 
 // Overlays the sphere maps of A and B (#V x 3 unit vectors each, valid spherical triangulations)

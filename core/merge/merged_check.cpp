@@ -1,5 +1,11 @@
 #include "core/merge/merged_check.h"
 
+#include "core/merge/sphere_predicates.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+
 #include <algorithm>
 #include <numeric>
 #include <vector>
@@ -90,6 +96,65 @@ std::string mergedMeshProblem(const MatX3i& F, int vertexCount) {
   const long long euler = static_cast<long long>(vertexCount) - edges + nf;
   if (euler != 2) return "the merged mesh has Euler characteristic " + std::to_string(euler) + " instead of 2";
   return {};
+}
+
+namespace {
+
+// ((p1 − p0) × (p2 − p0)) · ((q1 − q0) × (q2 − q0)) in number type NT.
+template <typename NT>
+NT normalAgreement(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eigen::Vector3d, 3>& q) {
+  auto cross = [](const std::array<Eigen::Vector3d, 3>& t) {
+    std::array<NT, 3> u, v;
+    for (int k = 0; k < 3; ++k) {
+      u[k] = NT(t[1](k)) - NT(t[0](k));
+      v[k] = NT(t[2](k)) - NT(t[0](k));
+    }
+    return std::array<NT, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  };
+  const std::array<NT, 3> m = cross(p), n = cross(q);
+  return m[0] * n[0] + m[1] * n[1] + m[2] * n[2];
+}
+
+std::array<Eigen::Vector3d, 3> corners(const MatX3d& V, const MatX3i& F, Eigen::Index f) {
+  return {Eigen::Vector3d(V.row(F(f, 0))), Eigen::Vector3d(V.row(F(f, 1))), Eigen::Vector3d(V.row(F(f, 2)))};
+}
+
+bool collinear(const std::array<Eigen::Vector3d, 3>& t) {
+  using P = CGAL::Epick::Point_3;
+  return CGAL::collinear(P(t[0].x(), t[0].y(), t[0].z()), P(t[1].x(), t[1].y(), t[1].z()), P(t[2].x(), t[2].y(), t[2].z()));
+}
+
+} // namespace
+
+int normalAgreementSign(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eigen::Vector3d, 3>& q) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const CGAL::Interval_nt<false> v = normalAgreement<CGAL::Interval_nt<false>>(p, q);
+    if (v.inf() > 0) return 1;
+    if (v.sup() < 0) return -1;
+  }
+  return CGAL::sign(normalAgreement<CGAL::Exact_rational>(p, q));
+}
+
+std::string mergedFoldProblem(const MergedMesh& m, const Mesh& a, const Mesh& b) {
+  int degenerate = 0, turnedA = 0, turnedB = 0, sphere = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const auto pa = corners(m.VA, m.F, f), pb = corners(m.VB, m.F, f);
+    const bool flat = collinear(pa) || collinear(pb);
+    degenerate += flat ? 1 : 0;
+    turnedA += !flat && normalAgreementSign(pa, corners(a.V, a.F, m.faceA(f))) <= 0 ? 1 : 0;
+    turnedB += !flat && normalAgreementSign(pb, corners(b.V, b.F, m.faceB(f))) <= 0 ? 1 : 0;
+    sphere += sphereOrientation(m.sphere.row(m.F(f, 0)), m.sphere.row(m.F(f, 1)), m.sphere.row(m.F(f, 2))) <= 0 ? 1 : 0;
+  }
+  std::string why;
+  const auto add = [&](int n, const char* what) {
+    if (n) why += (why.empty() ? "" : "; ") + std::to_string(n) + what;
+  };
+  add(degenerate, " merged faces are degenerate at one end");
+  add(turnedA, " merged faces turn against the face of A they lie over");
+  add(turnedB, " merged faces turn against the face of B they lie over");
+  add(sphere, " merged faces are not positively oriented on the sphere");
+  return why;
 }
 
 } // namespace spheremorph::core

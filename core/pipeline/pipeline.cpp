@@ -91,7 +91,7 @@ StageKeys stageKeys(const PipelineInputs& in) {
   inter.add("inter-surface").add(kAlgorithmVersion).add(k.sphere[0]).add(k.sphere[1]).add(k.pairs).add(o.map);
   if (o.map == InterSurfaceMethod::Thesis) inter.add(o.featureEpsilonDeg).add(o.featureSolver);  // they tune only it
   k.interSurface = inter.key();
-  k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).key();
+  k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).add(o.maxError).key();
   if (o.path == PathMethod::Rigid) k.morphPath = Hasher().add("morph path").add(kAlgorithmVersion).add(k.merge).key();
   return k;
 }
@@ -223,8 +223,19 @@ std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress&
 std::shared_ptr<const MergeResult> Pipeline::merge(Progress& progress) {
   if (auto found = store_->find<MergeResult>(StageId::Merge, keys_.merge)) return found;
   const auto inter = require(interSurfaceMap(progress));
-  auto r = std::make_shared<const MergeResult>(
-      mergeSphereMaps(*inputs_.models[0].mesh, inter->sphereA, *alignedB(progress), inter->sphereB, {}, progress));
+  const double maxError = inputs_.options.maxError;
+  SubProgress overlay(progress, 0, maxError > 0 ? 0.3 : 1.0), compaction(progress, 0.3, 1.0);
+  MergeResult exact = mergeSphereMaps(*inputs_.models[0].mesh, inter->sphereA, *alignedB(progress), inter->sphereB, {}, overlay);
+  if (exact.status == Status::Ok && maxError > 0) {
+    CompactOptions co;
+    co.maxError = maxError;
+    CompactResult c = compactMergedMesh(exact.merged, *inputs_.models[0].mesh, *alignedB(progress), co, compaction);
+    exact.status = c.status;
+    exact.message = c.message;
+    if (c.status == Status::Ok) exact.merged = std::move(c.merged);
+    exact.compaction = c.stats;
+  }
+  auto r = std::make_shared<const MergeResult>(std::move(exact));
   if (r->status != Status::Cancelled) store_->put(StageId::Merge, keys_.merge, r);
   return r;
 }

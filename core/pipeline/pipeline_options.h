@@ -31,6 +31,7 @@ struct PipelineOptions {
   FeatureMapSolver featureSolver = FeatureMapSolver::Barrier;  // --feature-solver (thesis map)
   InterSurfaceMethod map = InterSurfaceMethod::LowDistortion;   // --map
   PathMethod path = PathMethod::Rigid;  // how the in-betweens move (--path)
+  double maxError = 0;             // compact merged mesh within this fraction of the diagonals; 0: exact (--max-error)
   int frameCount = 30;             // frames for export and playback
   bool operator==(const PipelineOptions&) const = default;
 };

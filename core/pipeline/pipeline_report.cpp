@@ -22,6 +22,22 @@ Json matrixRows(const Eigen::Matrix4d& M) {
   return rows;
 }
 
+Json distanceJson(const TwoSidedDistance& d) {
+  return Json::object()
+      .set("to_model_max", d.toModel.max).set("to_model_mean", d.toModel.mean)
+      .set("from_model_max", d.fromModel.max).set("from_model_mean", d.fromModel.mean);
+}
+
+// The compact merged mesh's counts and its measured two-sided distances (fractions of each diagonal).
+Json compactionJson(const CompactStats& c) {
+  return Json::object()
+      .set("compacted", c.compacted).set("faces_before", c.facesBefore).set("faces_after", c.facesAfter)
+      .set("vertices_before", c.verticesBefore).set("vertices_after", c.verticesAfter)
+      .set("attempts", c.attempts).set("envelope", c.envelope).set("seconds", c.seconds)
+      .set("simplify_seconds", c.simplifySeconds).set("measure_seconds", c.measureSeconds)
+      .set("distance_a", distanceJson(c.onA)).set("distance_b", distanceJson(c.onB));
+}
+
 void addMerge(Json& report, const MergeResult& merged) {
   const MergedMesh& m = merged.merged;
   const MergeStats& s = merged.stats;
@@ -32,6 +48,7 @@ void addMerge(Json& report, const MergeResult& merged) {
       {"shared_edge_pieces", s.sharedEdgePieces},    {"sphere_degenerate_faces", s.sphereDegenerateFaces}};
   for (const auto& [name, value] : counts) report.set(name, value);
   report.set("a_vertex_to_merged", intArray(m.aVertexToMerged)).set("b_vertex_to_merged", intArray(m.bVertexToMerged));
+  if (merged.compaction) report.set("compaction", compactionJson(*merged.compaction));
 }
 
 Json distortionJson(const MergedMesh& m) {
