@@ -33,6 +33,7 @@ private slots:
   void opensTwoModelsAndShadesThem();
   void insideOutSurfaceShowsBackFaceColour();
   void trackballRotatesPansZoomsFitsResets();
+  void pickingUsesTheTreeOnceBuilt();
   void unreadableFileGivesClearErrorAndKeepsModel();
   void openModelOffersRepairAndRepairCloses();
   void genusOneIsExplainedWithoutRepair();
@@ -113,6 +114,32 @@ void GuiViewerTest::insideOutSurfaceShowsBackFaceColour() {
   const auto si = measure(inward, ui::MeshViewer::backgroundColor(), QRect(), ui::MeshViewer::backFaceColor());
   QVERIFY(double(si.nearColor) / si.foreground > 0.9);
   QVERIFY(si.meanLuma > 40);  // still lit (two-sided), only the colour tells
+}
+
+// The first pick tests every triangle and starts the layer's AABB tree; once it is built, picks go
+// through it and find the same point, display transform included; a miss is a miss both ways.
+void GuiViewerTest::pickingUsesTheTreeOnceBuilt() {
+  ui::MeshViewer viewer;
+  viewer.resize(400, 300);
+  viewer.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&viewer));
+  ui::SurfaceData s = ui::surfaceFromMesh(core::makeIcosphere(4), QColor(60, 200, 90));
+  s.transform.translate(0.3f, -0.2f, 0.1f);
+  s.transform.rotate(30.0f, 0.0f, 1.0f, 0.0f);
+  viewer.setSurface(QStringLiteral("sphere"), std::move(s));
+  viewer.resetView();
+  const QPointF inside(210, 160), outside(2, 2);
+  QVERIFY(!viewer.pickerReady(QStringLiteral("sphere")));
+  const auto first = viewer.pickSurface(QStringLiteral("sphere"), inside);
+  QVERIFY(first.has_value());
+  QVERIFY(!viewer.pickSurface(QStringLiteral("sphere"), outside));
+  QTRY_VERIFY_WITH_TIMEOUT(viewer.pickerReady(QStringLiteral("sphere")), 10000);
+  const auto second = viewer.pickSurface(QStringLiteral("sphere"), inside);
+  QVERIFY(second.has_value());
+  QCOMPARE(second->triangle, first->triangle);
+  QCOMPARE(second->vertex, first->vertex);
+  QVERIFY((second->world - first->world).length() < 1e-4f);
+  QVERIFY(!viewer.pickSurface(QStringLiteral("sphere"), outside));
 }
 
 void GuiViewerTest::trackballRotatesPansZoomsFitsResets() {

@@ -9,6 +9,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QPainter>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QWheelEvent>
 #include <algorithm>
 #include <limits>
@@ -49,6 +50,8 @@ void MeshViewer::setLayer(const QString& name, Kind kind, decltype(Layer::source
   layer.kind = kind;
   layer.source = std::move(data);
   layer.dirty = true;
+  layer.picker = {};
+  layer.pickerStarted = false;
   const float inf = std::numeric_limits<float>::infinity();
   layer.lo = QVector3D(inf, inf, inf);
   layer.hi = -layer.lo;
@@ -338,35 +341,19 @@ std::optional<SurfaceHit> MeshViewer::pickSurface(const QString& layer, QPointF 
   const float y = static_cast<float>(1.0 - 2.0 * pos.y() / std::max(1, height()));
   const QVector3D from = inverse.map(QVector3D(x, y, -1.0f));
   const QVector3D dir = (inverse.map(QVector3D(x, y, 1.0f)) - from).normalized();
-  auto corner = [&](quint32 v) {
-    const std::size_t i = 3 * static_cast<std::size_t>(v);
-    return s->transform.map(QVector3D(s->positions[i], s->positions[i + 1], s->positions[i + 2]));
-  };
-  SurfaceHit best;
-  float bestT = std::numeric_limits<float>::infinity();
-  for (std::size_t f = 0; f + 2 < s->indices.size(); f += 3) {
-    const QVector3D p0 = corner(s->indices[f]), p1 = corner(s->indices[f + 1]), p2 = corner(s->indices[f + 2]);
-    // Möller–Trumbore: a display question (what is under the cursor), so floats are fine here.
-    const QVector3D e1 = p1 - p0, e2 = p2 - p0, h = QVector3D::crossProduct(dir, e2);
-    const float det = QVector3D::dotProduct(e1, h);
-    if (std::abs(det) < 1e-12f) continue;
-    const QVector3D d = from - p0;
-    const float u = QVector3D::dotProduct(d, h) / det;
-    if (u < 0.0f || u > 1.0f) continue;
-    const QVector3D q = QVector3D::crossProduct(d, e1);
-    const float v = QVector3D::dotProduct(dir, q) / det;
-    if (v < 0.0f || u + v > 1.0f) continue;
-    const float t = QVector3D::dotProduct(e2, q) / det;
-    if (t <= 0.0f || t >= bestT) continue;
-    bestT = t;
-    best.triangle = static_cast<int>(f / 3);
-    best.world = from + t * dir;
-    const float w[3] = {1.0f - u - v, u, v};
-    const int k = w[0] >= w[1] && w[0] >= w[2] ? 0 : (w[1] >= w[2] ? 1 : 2);
-    best.vertex = static_cast<int>(s->indices[f + static_cast<std::size_t>(k)]);
+  const Layer& l = it->second;
+  if (!l.pickerStarted) {
+    l.pickerStarted = true;
+    l.picker = QtConcurrent::run([positions = s->positions, indices = s->indices] {
+      return std::make_shared<const core::RayPicker>(positions, indices);
+    });
   }
-  if (best.triangle < 0) return std::nullopt;
-  return best;
+  return pickSurfaceData(*s, l.picker.isFinished() ? l.picker.result().get() : nullptr, from, dir);
+}
+
+bool MeshViewer::pickerReady(const QString& layer) const {
+  const auto it = layers_.find(layer);
+  return it != layers_.end() && it->second.pickerStarted && it->second.picker.isFinished();
 }
 
 void MeshViewer::drawLegend(QPainter& painter, const QSize& size) const {

@@ -3,8 +3,10 @@
 // with a trackball camera. It copies the data it is given into its own GPU buffers and runs no
 // geometry algorithm; what to show is decided by the window.
 #include "ui/render_data.h"
+#include "ui/surface_pick.h"
 #include "ui/trackball_camera.h"
 
+#include <QFuture>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLWidget>
 #include <map>
@@ -31,11 +33,6 @@ public:
 };
 
 // Where the cursor ray meets a surface layer.
-struct SurfaceHit {
-  int triangle = -1;  // index into the layer's triangles
-  int vertex = -1;    // the hit triangle's render vertex nearest to the hit point
-  QVector3D world;    // hit point after the layer's display transform
-};
 
 // Renders named layers; everything is drawn on the next paint after it is set.
 class MeshViewer : public QOpenGLWidget, protected QOpenGLExtraFunctions {
@@ -79,6 +76,8 @@ public:
   [[nodiscard]] QPointF projectToWidget(const QVector3D& world) const;
   // The nearest hit of the ray under widget pixel `pos` on surface layer `layer`, if any.
   [[nodiscard]] std::optional<SurfaceHit> pickSurface(const QString& layer, QPointF pos) const;
+  // True once picking on surface layer `layer` goes through its AABB tree (built after the first pick).
+  [[nodiscard]] bool pickerReady(const QString& layer) const;
   // Render vertex `vertex` of surface layer `layer` after its display transform, if it exists.
   [[nodiscard]] std::optional<QVector3D> surfaceVertex(const QString& layer, int vertex) const;
 
@@ -127,6 +126,9 @@ private:
     std::unique_ptr<GpuLayer> gpu;
     bool visible = true;
     QVector3D lo, hi;  // bounds after the display transform
+    // Surfaces: the AABB tree for picking, started on the first pick and built on a worker.
+    mutable QFuture<std::shared_ptr<const core::RayPicker>> picker;
+    mutable bool pickerStarted = false;
   };
   void setLayer(const QString& name, Kind kind, decltype(Layer::source) data, const std::vector<float>& positions, const QMatrix4x4& transform);
   void uploadPending();
