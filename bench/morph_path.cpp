@@ -4,50 +4,19 @@
 // its path timings, and the self-intersecting face pairs of the t = 0.5 frame (CGAL PMP,
 // reported only).
 //   bench_morph_path [--cache DIR] [--features auto|none] [A.off B.off ...]
-#include "core/common/json.h"
+#include "bench/cli_morph.h"
 #include "core/io/load_mesh.h"
 #include "core/mesh/self_intersections.h"
 
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace spheremorph::core;
+using spheremorph::bench::runCliMorph;
 
 namespace {
-
-std::string samplePath(const std::string& n) {
-  return n.find('/') != std::string::npos ? n : std::string(SPHEREMORPH_DATA_DIR) + "/" + n;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs the CLI's morph of a and b along `path`; returns its report, or null on failure.
-Json runMorph(const std::string& a, const std::string& b, const std::string& path, const std::string& features,
-              const std::string& cache, const std::string& out, double& wall) {
-  const std::string json = out + "/report.json";
-  const std::string cmd = std::string(SPHEREMORPH_CLI) + " morph '" + samplePath(a) + "' '" + samplePath(b) +
-                          "' --frames 5 --features " + features + " --path " + path + " --cache '" + cache +
-                          "' --out '" + out + "' --json '" + json + "' > /dev/null";
-  const auto start = std::chrono::steady_clock::now();
-  const int rc = std::system(cmd.c_str());
-  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (rc != 0) {
-    std::printf("%s + %s (%s): the CLI failed (exit status %d)\n", a.c_str(), b.c_str(), path.c_str(), rc);
-    return Json();
-  }
-  return Json::parse(readFile(json));
-}
 
 void row(const std::string& label, const std::string& path, const Json& r, double wall, const std::string& out) {
   const double faces = r.at("merged_faces").asNumber();
@@ -91,7 +60,7 @@ int main(int argc, char** argv) {
     const std::string label = names[i].substr(0, names[i].find('.')) + "->" + names[i + 1].substr(0, names[i + 1].find('.'));
     for (const char* path : {"linear", "rigid"}) {
       double wall = 0;
-      const Json r = runMorph(names[i], names[i + 1], path, features, cache, out, wall);
+      const Json r = runCliMorph(names[i], names[i + 1], "--features " + features + " --path " + path + " --cache '" + cache + "'", out, wall);
       if (!r.isNull()) row(label, path, r, wall, out);
     }
   }
