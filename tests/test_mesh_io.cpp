@@ -5,11 +5,17 @@
 #include "core/io/load_mesh.h"
 #include "core/io/save_mesh.h"
 #include "core/mesh/primitives.h"
+#include "core/mesh/tangents.h"
 #include "core/mesh/validate.h"
 
 #include <QImage>
+#include <QFile>
 #include <QtTest>
 
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -221,6 +227,53 @@ private slots:
       // glTF stores float32.
       QVERIFY((r.mesh.V - m.V).cwiseAbs().maxCoeff() < 1e-5 * (1 + m.V.cwiseAbs().maxCoeff()));
       QVERIFY(core::validateMesh(r.mesh).genus0);
+    }
+  }
+  // Issue 15 item 3: a textured, normal-mapped model exported as GLB and as glTF carries both images
+  // (embedded in the buffer, bit for bit) and its tangents; Assimp reads them back.
+  void gltfEmbedsTexturesAndTangents() {
+    const std::string dir = test::makeTempDir("io-gltf-textures");
+    core::Mesh m = core::makeIcosphere(2);
+    m.UV.resize(m.vertexCount(), 2);
+    for (int i = 0; i < m.vertexCount(); ++i)
+      m.UV.row(i) << 0.5 + std::atan2(m.V(i, 1), m.V(i, 0)) / (2 * M_PI), std::acos(std::clamp(m.V(i, 2), -1.0, 1.0)) / M_PI;
+    m.N = m.V;
+    m = core::withTangents(m);
+    QVERIFY(m.hasTangents());
+    QImage diffuse(8, 8, QImage::Format_RGB32), normal(8, 8, QImage::Format_RGB32);
+    diffuse.fill(QColor(200, 40, 30));
+    normal.fill(QColor(128, 128, 255));
+    QVERIFY(diffuse.save(QString::fromStdString(dir + "/diffuse.png")));
+    QVERIFY(normal.save(QString::fromStdString(dir + "/normal.jpg")));
+    core::Material material;
+    material.name = "skin";
+    material.diffuseTexture = dir + "/diffuse.png";
+    material.normalMap = dir + "/normal.jpg";
+    m.materials = {material};
+    m.faceMaterial = Eigen::VectorXi::Zero(m.faceCount());
+    for (const char* name : {"/ball.glb", "/ball.gltf"}) {
+      core::saveMesh(m, dir + name);
+      Assimp::Importer importer;
+      const aiScene* scene = importer.ReadFile(dir + name, 0);
+      QVERIFY2(scene, importer.GetErrorString());
+      QCOMPARE(scene->mNumTextures, 2u);
+      for (const auto& [index, file] : {std::pair{0, "/diffuse.png"}, std::pair{1, "/normal.jpg"}}) {
+        QFile f(QString::fromStdString(dir + file));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytes = f.readAll();
+        const aiTexture* t = scene->mTextures[index];
+        QCOMPARE(t->mHeight, 0u);  // compressed: the file as it was
+        QCOMPARE(static_cast<qsizetype>(t->mWidth), bytes.size());
+        QVERIFY(std::memcmp(t->pcData, bytes.constData(), static_cast<std::size_t>(bytes.size())) == 0);
+      }
+      QCOMPARE(scene->mNumMeshes, 1u);
+      const aiMaterial* used = scene->mMaterials[scene->mMeshes[0]->mMaterialIndex];
+      aiString path;
+      QCOMPARE(used->GetTexture(aiTextureType_DIFFUSE, 0, &path), AI_SUCCESS);
+      QCOMPARE(std::string(path.C_Str()), std::string("*0"));
+      QCOMPARE(used->GetTexture(aiTextureType_NORMALS, 0, &path), AI_SUCCESS);
+      QCOMPARE(std::string(path.C_Str()), std::string("*1"));
+      QVERIFY(scene->mMeshes[0]->mTangents != nullptr);
     }
   }
   void objAndOffRoundTripExactly() {

@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
 
 namespace spheremorph::core {
 
@@ -93,6 +97,13 @@ public:
     accessors_.push(acc);
     return static_cast<int>(accessors_.asArray().size()) - 1;
   }
+  // Appends raw bytes (an image file) as a buffer view without a target; returns the view's index.
+  int addBytes(const std::string& bytes) {
+    align();
+    const std::size_t offset = buffer_.size();
+    buffer_ += bytes;
+    return addView(offset, bytes.size(), 0);
+  }
   std::string& buffer() { return buffer_; }
   Json& views() { return views_; }
   Json& accessors() { return accessors_; }
@@ -135,6 +146,73 @@ Json sequenceAnimation(Builder& b, int targets, double seconds) {
   return animation;
 }
 
+// An image file's bytes and glTF MIME type, or nullopt when it is missing or neither PNG nor JPEG
+// (the only formats glTF 2.0 allows without extensions).
+std::optional<std::pair<std::string, std::string>> readImage(const std::string& path) {
+  if (path.empty()) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0) return std::pair{std::move(bytes), std::string("image/png")};
+  if (bytes.rfind("\xFF\xD8\xFF", 0) == 0) return std::pair{std::move(bytes), std::string("image/jpeg")};
+  return std::nullopt;
+}
+
+// The document's materials, images, textures and sampler: one material per entry of `materials`
+// (a grey default when there is none); base-colour and normal textures embedded in the buffer.
+struct MaterialTables {
+  Json materials = Json::array(), images = Json::array(), textures = Json::array();
+};
+
+MaterialTables materialTables(Builder& b, const std::vector<Material>& materials) {
+  MaterialTables t;
+  std::map<std::string, int> textureOf;  // image file -> texture index (a file used twice is embedded once)
+  const auto texture = [&](const std::string& path) -> std::optional<int> {
+    if (const auto found = textureOf.find(path); found != textureOf.end()) return found->second;
+    auto image = readImage(path);
+    if (!image) return std::nullopt;
+    t.images.push(Json::object().set("bufferView", b.addBytes(image->first)).set("mimeType", image->second));
+    const int index = static_cast<int>(t.textures.asArray().size());
+    t.textures.push(Json::object().set("source", static_cast<int>(t.images.asArray().size()) - 1).set("sampler", 0));
+    textureOf.emplace(path, index);
+    return index;
+  };
+  const std::vector<Material> list = materials.empty() ? std::vector<Material>{Material{}} : materials;
+  for (const Material& m : list) {
+    const auto base = texture(m.diffuseTexture), normal = texture(m.normalMap);
+    // A textured OBJ material's colour is its texture's: the factor is white then.
+    const Eigen::Vector3d factor = base ? Eigen::Vector3d(1, 1, 1) : m.diffuse;
+    Json pbr = Json::object();
+    pbr.set("baseColorFactor", Json::array().push(factor.x()).push(factor.y()).push(factor.z()).push(1.0))
+        .set("metallicFactor", 0.0)
+        .set("roughnessFactor", 0.8);
+    if (base) pbr.set("baseColorTexture", Json::object().set("index", *base));
+    Json material = Json::object();
+    if (!m.name.empty()) material.set("name", m.name);
+    material.set("pbrMetallicRoughness", pbr);
+    if (normal) material.set("normalTexture", Json::object().set("index", *normal));
+    t.materials.push(material);
+  }
+  return t;
+}
+
+// The faces of each material (one group of all faces when the mesh has no per-face materials).
+std::vector<std::pair<int, MatX3i>> facesByMaterial(const Mesh& mesh) {
+  const int count = static_cast<int>(mesh.materials.size());
+  if (count == 0 || mesh.faceMaterial.size() != mesh.F.rows()) return {{0, mesh.F}};
+  std::vector<std::vector<int>> lists(static_cast<std::size_t>(count));
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    lists[static_cast<std::size_t>(std::clamp(mesh.faceMaterial(f), 0, count - 1))].push_back(static_cast<int>(f));
+  std::vector<std::pair<int, MatX3i>> groups;
+  for (int m = 0; m < count; ++m) {
+    const std::vector<int>& list = lists[static_cast<std::size_t>(m)];
+    if (list.empty()) continue;
+    MatX3i F(static_cast<Eigen::Index>(list.size()), 3);
+    for (std::size_t i = 0; i < list.size(); ++i) F.row(static_cast<Eigen::Index>(i)) = mesh.F.row(list[i]);
+    groups.emplace_back(m, std::move(F));
+  }
+  return groups;
+}
+
 } // namespace
 
 std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& targets, bool binary,
@@ -149,8 +227,9 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
     uv.col(1) = (1.0 - uv.col(1).array()).matrix();  // glTF's v axis points down
     attributes.set("TEXCOORD_0", b.addFloats(uv, 2, "VEC2", false));
   }
+  if (mesh.hasTangents()) attributes.set("TANGENT", b.addFloats(mesh.T, 4, "VEC4", false));
   Json primitive = Json::object();
-  primitive.set("attributes", attributes).set("indices", b.addIndices(mesh.F)).set("mode", 4);
+  primitive.set("attributes", attributes).set("mode", 4);
   Json meshJson = Json::object();
   if (!targets.empty()) {
     Json targetList = Json::array(), weights = Json::array(), names = Json::array();
@@ -171,14 +250,15 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
   const bool animate = sequenceSeconds > 0 && !targets.empty();
   const Json animation = animate ? sequenceAnimation(b, static_cast<int>(targets.size()), sequenceSeconds) : Json();
 
-  Json material = Json::object();
-  const Eigen::Vector3d diffuse = mesh.materials.empty() ? Eigen::Vector3d(0.8, 0.8, 0.8) : mesh.materials.front().diffuse;
-  material.set("pbrMetallicRoughness", Json::object()
-                                           .set("baseColorFactor", Json::array().push(diffuse.x()).push(diffuse.y()).push(diffuse.z()).push(1.0))
-                                           .set("metallicFactor", 0.0)
-                                           .set("roughnessFactor", 0.8));
-  primitive.set("material", 0);
-  meshJson.set("primitives", Json::array().push(primitive));
+  // One primitive per material, sharing the attributes and the morph targets.
+  Json primitives = Json::array();
+  for (const auto& [material, F] : facesByMaterial(mesh)) {
+    Json p = primitive;
+    p.set("indices", b.addIndices(F)).set("material", material);
+    primitives.push(p);
+  }
+  meshJson.set("primitives", primitives);
+  MaterialTables tables = materialTables(b, mesh.materials);
 
   while (b.buffer().size() % 4) b.buffer() += '\0';
   Json bufferJson = Json::object();
@@ -194,11 +274,15 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
       .set("scenes", Json::array().push(Json::object().set("nodes", Json::array().push(0))))
       .set("nodes", Json::array().push(Json::object().set("mesh", 0)))
       .set("meshes", Json::array().push(meshJson))
-      .set("materials", Json::array().push(material))
+      .set("materials", tables.materials)
       .set("buffers", Json::array().push(bufferJson))
       .set("bufferViews", b.views())
       .set("accessors", b.accessors());
   if (animate) doc.set("animations", Json::array().push(animation));
+  if (!tables.images.asArray().empty()) {
+    const Json sampler = Json::object().set("magFilter", 9729).set("minFilter", 9987).set("wrapS", 10497).set("wrapT", 10497);
+    doc.set("images", tables.images).set("textures", tables.textures).set("samplers", Json::array().push(sampler));
+  }
   std::string json = doc.dump(binary ? 0 : 2);
   if (!binary) {
     // The last occurrence: "buffers" is written after "meshes", where a name could hold the same text.

@@ -15,8 +15,11 @@ struct GltfMorphTarget {
   MatX3d normalDelta;    // #V x 3 or empty
 };
 
-// Serialises `mesh` (positions, normals, UVs when present, indices) with `targets` as a glTF 2.0
-// document. binary=false gives .gltf JSON with an embedded base64 buffer, true gives .glb bytes.
+// Serialises `mesh` (positions, normals, UVs and tangents when present, one primitive per material)
+// with `targets` as a glTF 2.0 document; every material's diffuse texture and normal map is embedded
+// in the buffer as its base-colour and normal texture when the file is a PNG or a JPEG (the formats
+// glTF allows; others are left out). binary=false gives .gltf JSON with an embedded base64 buffer,
+// true gives .glb bytes.
 // With sequenceSeconds > 0 it also writes an animation of the weights that plays the base mesh,
 // then target 1, 2, ... in turn (one weight 1 and the others 0 at evenly spaced key times, blended
 // linearly in between) over that many seconds. Throws Error(Cancelled) when `progress` is
