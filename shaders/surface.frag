@@ -4,8 +4,11 @@
 in vec3 vPositionView;
 in vec3 vNormalView;
 in vec3 vColor;
+in vec2 vUV;
 
 uniform bool uFlat;
+uniform bool uTextured;      // the diffuse texture replaces the vertex colour on front faces
+uniform sampler2D uDiffuse;
 uniform vec3 uBackColor;
 
 out vec4 fragColor;
@@ -22,6 +25,7 @@ vec3 shade(vec3 base, vec3 n, vec3 p) {
 
 void main() {
   vec3 n = uFlat ? normalize(cross(dFdx(vPositionView), dFdy(vPositionView))) : normalize(vNormalView);
-  vec3 base = gl_FrontFacing ? vColor : uBackColor;
+  vec3 front = uTextured ? texture(uDiffuse, vUV).rgb : vColor;
+  vec3 base = gl_FrontFacing ? front : uBackColor;
   fragColor = vec4(shade(base, n, vPositionView), 1.0);
 }

@@ -21,14 +21,14 @@ namespace {
 
 // An icosphere OBJ with spherical texture coordinates and normals, a grey diffuse PNG and, when
 // `normalMap`, a normal PNG tilting every normal towards the tangent (u direction).
-QString writeModel(const QString& dir, const QString& name, bool normalMap) {
+QString writeModel(const QString& dir, const QString& name, bool normalMap, QColor texture = QColor(180, 180, 180)) {
   QImage diffuse(16, 16, QImage::Format_RGB32), normal(16, 16, QImage::Format_RGB32);
-  diffuse.fill(QColor(180, 180, 180));
+  diffuse.fill(texture);
   normal.fill(QColor(230, 128, 170));  // tangent-space (0.8, 0, 0.33): tilted about 67° along u
-  diffuse.save(dir + QStringLiteral("/diffuse.png"));
+  diffuse.save(dir + QLatin1Char('/') + name + QStringLiteral("_diffuse.png"));
   normal.save(dir + QStringLiteral("/normal.png"));
   std::ofstream mtl((dir + QLatin1Char('/') + name + QStringLiteral(".mtl")).toStdString());
-  mtl << "newmtl skin\nKd 1 1 1\nmap_Kd diffuse.png\n" << (normalMap ? "map_Bump normal.png\n" : "");
+  mtl << "newmtl skin\nKd 1 1 1\nmap_Kd " << name.toStdString() << "_diffuse.png\n" << (normalMap ? "map_Bump normal.png\n" : "");
   const core::Mesh m = core::makeIcosphere(3);
   const QString path = dir + QLatin1Char('/') + name + QStringLiteral(".obj");
   std::ofstream obj(path.toStdString());
@@ -88,6 +88,29 @@ private slots:
           100.0 * changed / std::max(foreground, 1), sm.meanLuma, sp.meanLuma);
     QVERIFY(foreground > 10000);
     QVERIFY(changed > foreground / 4);
+  }
+  // Issue 15 item 3: the single-model view shows the model's diffuse texture (a red one here).
+  void modelViewShowsTheTexture() {
+    QTemporaryDir dir;
+    ui::MainWindow w;
+    QVERIFY(test::showQuietly(w));
+    w.openModels({writeModel(dir.path(), QStringLiteral("red"), false, QColor(220, 30, 30))});
+    QTRY_VERIFY_WITH_TIMEOUT(w.controller()->model(0) != nullptr, 60000);
+    QVERIFY(!w.controller()->model(0)->diffuse.isNull());
+    w.setView(ui::View::ModelA);
+    const QImage image = w.viewer()->grabFramebuffer();
+    test::keepImage(image, QStringLiteral("textured-model.png"));
+    int foreground = 0, red = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const QColor c = image.pixelColor(x, y);
+        if (test::colorDistance(c, ui::MeshViewer::backgroundColor()) <= 6) continue;
+        ++foreground;
+        if (c.red() > 2 * c.green() + 20 && c.red() > 2 * c.blue() + 20) ++red;  // shaded red, not the model colour
+      }
+    qInfo("foreground %d px, %d red", foreground, red);
+    QVERIFY(foreground > 10000);
+    QVERIFY(red > foreground * 8 / 10);
   }
   void cleanupTestCase() { spheremorph::test::keepGlDriverForLeakReport(); }
 };

@@ -11,18 +11,30 @@ QOpenGLExtraFunctions& gl() { return *QOpenGLContext::currentContext()->extraFun
 
 } // namespace
 
+std::unique_ptr<QOpenGLTexture> makeTexture(const QImage& image) {
+  if (image.isNull()) return nullptr;
+  auto tex = std::make_unique<QOpenGLTexture>(image.convertToFormat(QImage::Format_RGBA8888).mirrored());
+  tex->setMinificationFilter(QOpenGLTexture::LinearMipMapLinear);
+  tex->setMagnificationFilter(QOpenGLTexture::Linear);
+  tex->setWrapMode(QOpenGLTexture::Repeat);
+  return tex;
+}
+
 GpuSurface::GpuSurface(const SurfaceData& data) {
   transform_ = data.transform;
   flat_ = data.flat;
   const std::size_t n = data.positions.size() / 3;
-  // Interleave position, normal, colour (9 floats per vertex).
-  std::vector<float> interleaved(9 * n, 0.0f);
+  if (data.uvs.size() == 2 * n) texture_ = makeTexture(data.texture);
+  // Interleave position, normal, colour, UV (11 floats per vertex).
+  constexpr std::size_t kStride = 11;
+  std::vector<float> interleaved(kStride * n, 0.0f);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      interleaved[9 * i + k] = data.positions[3 * i + k];
-      interleaved[9 * i + 3 + k] = i * 3 + k < data.normals.size() ? data.normals[3 * i + k] : 0.0f;
-      interleaved[9 * i + 6 + k] = i * 3 + k < data.colors.size() ? data.colors[3 * i + k] : 0.8f;
+    for (std::size_t k = 0; k < 3; ++k) {
+      interleaved[kStride * i + k] = data.positions[3 * i + k];
+      interleaved[kStride * i + 3 + k] = i * 3 + k < data.normals.size() ? data.normals[3 * i + k] : 0.0f;
+      interleaved[kStride * i + 6 + k] = i * 3 + k < data.colors.size() ? data.colors[3 * i + k] : 0.8f;
     }
+    for (std::size_t k = 0; k < 2 && texture_; ++k) interleaved[kStride * i + 9 + k] = data.uvs[2 * i + k];
   }
   vao_.create();
   vao_.bind();
@@ -31,10 +43,11 @@ GpuSurface::GpuSurface(const SurfaceData& data) {
   vertices_.setUsagePattern(QOpenGLBuffer::StaticDraw);
   vertices_.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
   auto& f = gl();
-  const GLsizei stride = 9 * sizeof(float);
-  for (GLuint a = 0; a < 3; ++a) {
+  const GLsizei stride = kStride * sizeof(float);
+  for (GLuint a = 0; a < 4; ++a) {
     f.glEnableVertexAttribArray(a);
-    f.glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(3 * a * sizeof(float))));
+    f.glVertexAttribPointer(a, a < 3 ? 3 : 2, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<const void*>(static_cast<std::uintptr_t>(3 * a * sizeof(float))));
   }
   indices_.create();
   indices_.bind();
@@ -50,9 +63,13 @@ void GpuSurface::draw(QOpenGLShaderProgram& program, const DrawContext& ctx) {
   program.setUniformValue("uProjection", ctx.projection);
   program.setUniformValue("uNormalMatrix", modelView.normalMatrix());
   program.setUniformValue("uFlat", flat_);
+  program.setUniformValue("uTextured", texture_ != nullptr);
+  program.setUniformValue("uDiffuse", 0);
+  if (texture_) texture_->bind(0);
   vao_.bind();
   gl().glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
   vao_.release();
+  if (texture_) texture_->release(0);
 }
 
 GpuPrimitives::GpuPrimitives(const std::vector<float>& positions, const std::vector<float>& colors, bool lines,

@@ -5,6 +5,7 @@
 
 #include <QOpenGLBuffer>
 #include <QOpenGLShaderProgram>
+#include <QOpenGLTexture>
 #include <QOpenGLVertexArrayObject>
 #include <memory>
 
@@ -43,7 +44,11 @@ private:
   QOpenGLBuffer indices_{QOpenGLBuffer::IndexBuffer};
   int indexCount_ = 0;
   bool flat_ = false;
+  std::unique_ptr<QOpenGLTexture> texture_;  // the diffuse texture, or null
 };
+
+// A texture of `image` for sampling with GL's bottom-up v (null for a null image).
+std::unique_ptr<QOpenGLTexture> makeTexture(const QImage& image);
 
 // Line segments or points (position + colour per vertex) in GPU buffers.
 class GpuPrimitives : public GpuLayer {

@@ -17,15 +17,6 @@ constexpr int kComponents[10] = {3, 3, 3, 3, 2, 2, 4, 4, 3, 3};
 constexpr int kStride = 30;  // floats per vertex
 constexpr GLuint kKeyLocation = 10;  // the key frames' four attributes follow
 
-std::unique_ptr<QOpenGLTexture> makeTexture(const QImage& image) {
-  if (image.isNull()) return nullptr;
-  auto tex = std::make_unique<QOpenGLTexture>(image.convertToFormat(QImage::Format_RGBA8888).mirrored());
-  tex->setMinificationFilter(QOpenGLTexture::LinearMipMapLinear);
-  tex->setMagnificationFilter(QOpenGLTexture::Linear);
-  tex->setWrapMode(QOpenGLTexture::Repeat);
-  return tex;
-}
-
 void copyRows(std::vector<float>& out, std::size_t v, int offset, const std::vector<float>& src, int comps) {
   for (int k = 0; k < comps; ++k) {
     const std::size_t i = v * static_cast<std::size_t>(comps) + static_cast<std::size_t>(k);

@@ -2,8 +2,6 @@
 
 #include "ui/render_data.h"
 
-#include <QImageReader>
-
 namespace spheremorph::ui {
 
 namespace {
@@ -15,18 +13,6 @@ std::vector<float> toFloats(const M& X, int rows, int cols) {
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) out[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c)] = static_cast<float>(X(r, c));
   return out;
-}
-
-// The first material's texture of the given kind that can be read, as an image.
-QImage firstTexture(const std::vector<core::Material>& materials, bool normalMap) {
-  for (const auto& m : materials) {
-    const std::string& path = normalMap ? m.normalMap : m.diffuseTexture;
-    if (path.empty()) continue;
-    QImageReader reader(QString::fromStdString(path));
-    QImage image = reader.read();
-    if (!image.isNull()) return image;
-  }
-  return {};
 }
 
 } // namespace

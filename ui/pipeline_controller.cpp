@@ -2,6 +2,7 @@
 
 #include "core/common/status.h"
 #include "core/io/load_mesh.h"
+#include "ui/render_data.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -237,6 +238,7 @@ void PipelineController::loadModel(int slot, const QString& path) {
     state->loadNotes = loaded.notes;
     state->mesh = std::move(loaded.mesh);
     if (state->mesh.name.empty()) state->mesh.name = QFileInfo(path).fileName().toStdString();
+    if (state->mesh.hasUV()) state->diffuse = firstTexture(state->mesh.materials, false);  // here, not on the GUI thread
     state->report = core::validateMesh(state->mesh);
     progress.report(1.0, "validating");
     return [this, slot, state, ticket] {

@@ -12,6 +12,7 @@
 #include "ui/pipeline_results.h"
 
 #include <QFutureWatcher>
+#include <QImage>
 #include <QObject>
 #include <QString>
 #include <deque>
@@ -30,6 +31,7 @@ struct ModelState {
   QString path;
   QString format;
   core::Mesh mesh;
+  QImage diffuse;  // the mesh's diffuse texture as read when it was loaded, or null
   core::ValidationReport report;
   std::vector<std::string> loadNotes;  // what the loader did (triangulated, welded, ...)
   std::vector<std::string> repairs;    // what repair changed; empty when not repaired

@@ -1,5 +1,7 @@
 #include "ui/render_data.h"
 
+#include <QImageReader>
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,6 +41,28 @@ SurfaceData surfaceFromMesh(const core::Mesh& mesh, const QColor& color) {
   for (int f = 0; f < mesh.faceCount(); ++f)
     for (int k = 0; k < 3; ++k) s.indices.push_back(static_cast<quint32>(mesh.F(f, k)));
   return s;
+}
+
+QImage firstTexture(const std::vector<core::Material>& materials, bool normalMap) {
+  for (const auto& m : materials) {
+    const std::string& path = normalMap ? m.normalMap : m.diffuseTexture;
+    if (path.empty()) continue;
+    QImageReader reader(QString::fromStdString(path));
+    QImage image = reader.read();
+    if (!image.isNull()) return image;
+  }
+  return {};
+}
+
+void addTexture(SurfaceData& s, const core::Mesh& mesh, const QImage& texture) {
+  if (!mesh.hasUV() || texture.isNull()) return;
+  s.uvs.clear();
+  s.uvs.reserve(2 * static_cast<std::size_t>(mesh.vertexCount()));
+  for (int i = 0; i < mesh.vertexCount(); ++i) {
+    s.uvs.push_back(static_cast<float>(mesh.UV(i, 0)));
+    s.uvs.push_back(static_cast<float>(mesh.UV(i, 1)));
+  }
+  s.texture = texture;
 }
 
 SurfaceData surfaceWithFaceColors(const core::MatX3d& V, const core::MatX3i& F,

@@ -5,6 +5,7 @@
 #include "core/mesh/mesh.h"
 
 #include <QColor>
+#include <QImage>
 #include <QMatrix4x4>
 #include <QString>
 #include <QVector3D>
@@ -18,6 +19,8 @@ struct SurfaceData {
   std::vector<float> normals;    // #n*3 unit normals (ignored when `flat`)
   std::vector<float> colors;     // #n*3 RGB in 0..1
   std::vector<quint32> indices;  // #t*3 counter-clockwise triangles
+  std::vector<float> uvs;        // #n*2 texture coordinates, or empty
+  QImage texture;                // diffuse texture (shown where `uvs` is set), or null: the colours
   bool flat = false;             // flat shading (per-triangle normals from screen derivatives)
   QMatrix4x4 transform;          // display placement (e.g. side by side), not a geometry change
 };
@@ -54,6 +57,13 @@ QColor modelColor(int slot);
 // A smooth-shaded surface of `mesh` in one colour (uses mesh.N when present, else area-weighted
 // vertex normals from core).
 SurfaceData surfaceFromMesh(const core::Mesh& mesh, const QColor& color);
+
+// The first diffuse texture (or normal map) of `materials` that can be read, or a null image.
+QImage firstTexture(const std::vector<core::Material>& materials, bool normalMap);
+
+// `s` (made by surfaceFromMesh from `mesh`) drawn with `texture` over the mesh's UVs; unchanged when
+// the mesh has no UVs or the texture is null.
+void addTexture(SurfaceData& s, const core::Mesh& mesh, const QImage& texture);
 
 // A surface of (V, F) with one colour per face (`faceColors` #F×3 RGB 0..1), drawn flat.
 // V: #V x 3, F: #F x 3.
