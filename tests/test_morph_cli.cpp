@@ -1,6 +1,8 @@
 // `spheremorph-cli morph` end to end: exit codes, frames, and the JSON report's correspondence.
 #include "core/common/json.h"
 #include "core/io/load_mesh.h"
+#include "core/io/save_mesh.h"
+#include "core/mesh/primitives.h"
 #include "core/mesh/surface_distance.h"
 #include "support/test_support.h"
 
@@ -167,6 +169,24 @@ private slots:
     // The bound must be a fraction below 0.1.
     QCOMPARE(runCli({"morph", a, b, "--frames", "2", "--out", out, "--max-error", "-1"}, &err), 1);
     QVERIFY2(err.contains("--max-error must be in [0, 0.1)"), qPrintable(err));
+  }
+
+  // Issue 17: a model too large for the memory the process may use (ulimit -v in a child shell)
+  // gets a clear error, exit code 3 and a report, not a crash or a hang.
+  void outOfMemoryIsAClearError() {
+    if (spheremorph::test::kAddressSanitizer) QSKIP("ASan reserves far more address space than any ulimit -v here");
+    const std::string dir = spheremorph::test::makeTempDir("morph-cli-memory");
+    const QString big = QString::fromStdString(dir + "/ball.off"), json = QString::fromStdString(dir + "/report.json");
+    saveMesh(makeIcosphere(6), big.toStdString());  // 81,920 faces: a merged mesh of ~0.6 GB
+    QProcess p;
+    p.start("/bin/sh", {"-c", "ulimit -v 300000 && exec \"$0\" morph \"$1\" \"$1\" --frames 2 --features none --out \"$2\" --json \"$3\"",
+                        cliPath(), big, QString::fromStdString(dir + "/frames"), json});
+    QVERIFY(p.waitForFinished(120000));
+    const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 3);
+    QVERIFY2(err.contains("out of memory") && err.contains("simplify them"), qPrintable(err));
+    QCOMPARE(reportStatus(json), std::string("failed"));
   }
 
   // Issue 15 item 2: morph --repair repairs both models first (an open cube gets its hole filled)

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QPromise>
 #include <QtConcurrent>
+#include <new>
 #include <algorithm>
 #include <atomic>
 
@@ -140,6 +141,8 @@ void PipelineController::startNext() {
         out.cancelled = true;
       else
         out.error = QString::fromStdString(e.what());
+    } catch (const std::bad_alloc&) {
+      out.error = QString::fromStdString(core::outOfMemoryMessage("this step"));
     } catch (const std::exception& e) {
       out.error = QString::fromStdString(e.what());
     }

@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <new>
 
 namespace spheremorph::cli {
 
@@ -118,6 +119,9 @@ int runMorph(const std::vector<std::string>& argv) {
     inputs = readInputs(*request, report);
   } catch (const core::Error& e) {
     return finish(e.status(), e.what());
+  } catch (const std::bad_alloc&) {
+    markOutOfMemory();
+    return finish(core::Status::Failed, core::outOfMemoryMessage("loading the models"));
   }
   timings.set("load", since(t));
 
@@ -127,6 +131,7 @@ int runMorph(const std::vector<std::string>& argv) {
   for (const auto& [name, seconds] : pipeline.timings()) timings.set(name, seconds);
   core::addPipelineReport(report, pipeline);
   warnUnreachable(pipeline);
+  if (outcome.outOfMemory) markOutOfMemory();
   if (outcome.status != core::Status::Ok) {
     const bool invalid = outcome.stage == core::StageId::Validate && outcome.status == core::Status::BadInput;
     return finish(outcome.status, outcome.message + (invalid ? repairHint(*request, pipeline) : std::string()));
@@ -138,7 +143,10 @@ int runMorph(const std::vector<std::string>& argv) {
   core::SubProgress exportProgress(progress, 0.9, 1.0);
   const core::ExportResult written =
       core::exportMorph(merged, request->output, exportProgress, path ? path->path.get() : nullptr);
-  if (written.status != core::Status::Ok) return finish(written.status, written.message);
+  if (written.status != core::Status::Ok) {
+    if (written.outOfMemory) markOutOfMemory();
+    return finish(written.status, written.message);
+  }
   timings.set("export", since(t)).set("path_frames", written.pathSeconds);
   core::addExportReport(report, written);
   core::Json files = core::Json::array();

@@ -8,6 +8,12 @@ namespace spheremorph::cli {
 // Exit codes shared by every subcommand (stable contract, see README).
 enum ExitCode : int { kOk = 0, kUsage = 1, kBadInput = 2, kFailed = 3, kCancelled = 4 };
 
+// Marks that an allocation failed: main() then ends the process without running library
+// destructors (OpenBLAS's waits forever for a thread that could not get its buffer).
+void markOutOfMemory();
+// Whether markOutOfMemory() was called.
+bool outOfMemoryMarked();
+
 // A subcommand: name, one-line summary, entry point taking the arguments after the name.
 struct Command {
   const char* name;

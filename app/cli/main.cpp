@@ -4,11 +4,20 @@
 #include "core/common/status.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iterator>
+#include <new>
 
 using namespace spheremorph::cli;
+
+namespace {
+bool gOutOfMemory = false;
+} // namespace
+
+void spheremorph::cli::markOutOfMemory() { gOutOfMemory = true; }
+bool spheremorph::cli::outOfMemoryMarked() { return gOutOfMemory; }
 
 namespace {
 
@@ -41,15 +50,23 @@ int main(int argc, char** argv) {
   for (const auto& c : kCommands) {
     if (std::strcmp(argv[1], c.name) != 0) continue;
     std::vector<std::string> args(argv + 2, argv + argc);
+    int code = kFailed;
     try {
-      return c.run(args);
+      code = c.run(args);
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "spheremorph-cli %s: %s\n", c.name, spheremorph::core::outOfMemoryMessage("the command").c_str());
+      spheremorph::cli::markOutOfMemory();
     } catch (const spheremorph::core::Error& e) {
       std::fprintf(stderr, "spheremorph-cli %s: %s\n", c.name, e.what());
-      return static_cast<int>(e.status());
+      code = static_cast<int>(e.status());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "spheremorph-cli %s: internal error: %s\n", c.name, e.what());
-      return kFailed;
     }
+    if (spheremorph::cli::outOfMemoryMarked()) {
+      std::fflush(nullptr);
+      std::_Exit(code);
+    }
+    return code;
   }
   std::fprintf(stderr, "spheremorph-cli: unknown command '%s'\n\n", argv[1]);
   printUsage(stderr);

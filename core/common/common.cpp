@@ -8,6 +8,11 @@ Progress& nullProgress() {
   return instance;
 }
 
+std::string outOfMemoryMessage(const std::string& doing) {
+  return doing + ": out of memory: the models need more memory than this process may use; simplify them "
+                 "(fewer faces) or free memory (a limit set with ulimit -v also counts)";
+}
+
 const char* statusName(Status status) {
   switch (status) {
   case Status::Ok: return "ok";

@@ -16,6 +16,10 @@ enum class Status : int {
 // Short English name of a status ("ok", "bad input", "failed", "cancelled").
 const char* statusName(Status status);
 
+// What to tell a user when an allocation failed while `doing` (e.g. "the sphere map"): the models
+// need more memory than the process may use, and what to try.
+std::string outOfMemoryMessage(const std::string& doing);
+
 // Thrown for I/O failures and broken preconditions; caught by the CLI and the UI controller.
 class Error : public std::runtime_error {
 public:

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <exception>
+#include <new>
 #include <filesystem>
 
 namespace spheremorph::core {
@@ -313,6 +314,8 @@ PipelineOutcome Pipeline::run(StageId last, Progress& progress) {
       if (PipelineOutcome o = runStep(stage, sub); o.status != Status::Ok) return o;
     } catch (const Error& e) {
       return PipelineOutcome{e.status(), e.what(), stage};
+    } catch (const std::bad_alloc&) {
+      return PipelineOutcome{Status::Failed, outOfMemoryMessage(stageName(stage)), stage, true};
     }
   }
   return {};
@@ -342,6 +345,10 @@ ExportResult exportMorph(const MergedMesh& merged, const ExportOptions& options,
   } catch (const Error& e) {
     r.status = e.status();
     r.message = e.what();
+  } catch (const std::bad_alloc&) {
+    r.status = Status::Failed;
+    r.message = outOfMemoryMessage("export");
+    r.outOfMemory = true;
   }
   return r;
 }

@@ -95,6 +95,7 @@ struct PipelineOutcome {
   Status status = Status::Ok;
   std::string message;  // names the model or stage ("cow.off: ...", "features: ...")
   StageId stage = StageId::Load;
+  bool outOfMemory = false;  // an allocation failed (the message says what to try)
 };
 
 // Computes stage results for one snapshot of the inputs, reusing every stored result whose key
@@ -168,6 +169,7 @@ struct ExportResult {
   std::vector<FrameQuality> quality;  // one entry per written frame (glTF: per key frame)
   double pathSeconds = 0;             // time spent evaluating the path's frames
   double keyDeviation = 0;            // glTF along a path: the key frames' blend against the path
+  bool outOfMemory = false;           // an allocation failed (the message says what to try)
 };
 
 // The export stage: writes the morph of `merged` as frames or a glTF morph (every file atomically),

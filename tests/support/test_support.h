@@ -24,10 +24,11 @@ std::string makeTempDir(const std::string& prefix);
 // measures the instrumentation, not the poll gaps: the latency is printed and everything else
 // (Cancelled, exit code, whole files only) is asserted.
 #if defined(__SANITIZE_ADDRESS__)
-constexpr bool kCancelLatencyAsserted = false;
+constexpr bool kAddressSanitizer = true;
 #else
-constexpr bool kCancelLatencyAsserted = true;
+constexpr bool kAddressSanitizer = false;
 #endif
+constexpr bool kCancelLatencyAsserted = !kAddressSanitizer;
 
 // The same policy for every other timing bound a test asserts (event-loop gaps, frame times).
 constexpr bool kTimingBoundsAsserted = kCancelLatencyAsserted;
