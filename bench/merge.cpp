@@ -4,6 +4,7 @@
 // Sphere maps come from computeSphereMap (cached in DIR, default /tmp/spheremorph-bench-cache).
 // Wall times are the fastest of N runs; cpu_s is the process CPU time of the fastest run (both
 // walk threads), which is what to read when other work shares the machine.
+#include "core/common/memory.h"
 #include "core/io/load_mesh.h"
 #include "core/merge/merge_maps.h"
 #include "core/merge/sphere_samples.h"
@@ -14,7 +15,6 @@
 #include <ctime>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -22,13 +22,6 @@ using namespace spheremorph::core;
 
 namespace {
 
-long peakRssKb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
-}
 
 int edgeCount(const Mesh& m) { return static_cast<int>(m.F.rows()) * 3 / 2; }
 
@@ -112,6 +105,6 @@ int main(int argc, char** argv) {
       row(("hull" + std::to_string(n) + "+hull" + std::to_string(n + n / 3)).c_str(), a, a.V, b, b.V, repeat);
     }
   }
-  std::printf("\npeak resident memory %.1f MB\n", peakRssKb() / 1024.0);
+  std::printf("\npeak resident memory %.1f MB\n", peakResidentMegabytes());
   return 0;
 }

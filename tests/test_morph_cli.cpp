@@ -79,6 +79,14 @@ private slots:
       QVERIFY2(r.find(key) != nullptr, key);
     for (const char* key : {"load", "spheremap_a", "spheremap_b", "merge", "export"})
       QVERIFY2(r.at("timings").find(key) != nullptr, key);
+    // The process's peak memory after each stage: positive, never falling.
+    double previous = 0;
+    for (const char* key : {"load", "validate", "sphere map", "inter-surface map", "merge", "export"}) {
+      QVERIFY2(r.at("peak_memory_mb").find(key) != nullptr, key);
+      const double mb = r.at("peak_memory_mb").at(key).asNumber();
+      QVERIFY(mb > 0 && mb >= previous);
+      previous = mb;
+    }
     const Mesh A = spheremorph::test::loadSample("hand.off"), B = spheremorph::test::loadSample("cactus.off");
     const auto& aMap = r.at("a_vertex_to_merged").asArray();
     const auto& bMap = r.at("b_vertex_to_merged").asArray();

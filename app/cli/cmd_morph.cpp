@@ -5,6 +5,7 @@
 #include "app/cli/terminal_progress.h"
 
 #include "core/common/json.h"
+#include "core/common/memory.h"
 #include "core/features/feature_pairs.h"
 #include "core/io/save_mesh.h"
 #include "core/mesh/repair.h"
@@ -124,11 +125,14 @@ int runMorph(const std::vector<std::string>& argv) {
     return finish(core::Status::Failed, core::outOfMemoryMessage("loading the models"));
   }
   timings.set("load", since(t));
+  const double loadPeak = core::peakResidentMegabytes();
 
   core::Pipeline pipeline(std::move(inputs), std::make_shared<core::PipelineStore>(request->cacheDir));
   core::SubProgress computeProgress(progress, 0.0, 0.9);
   const core::PipelineOutcome outcome = pipeline.run(core::StageId::MorphPath, computeProgress);
   for (const auto& [name, seconds] : pipeline.timings()) timings.set(name, seconds);
+  core::Json memory = core::Json::object().set("load", loadPeak);
+  for (const auto& [name, mb] : pipeline.peakMemory()) memory.set(name, mb);
   core::addPipelineReport(report, pipeline);
   warnUnreachable(pipeline);
   if (outcome.outOfMemory) markOutOfMemory();
@@ -148,6 +152,7 @@ int runMorph(const std::vector<std::string>& argv) {
     return finish(written.status, written.message);
   }
   timings.set("export", since(t)).set("path_frames", written.pathSeconds);
+  report.set("peak_memory_mb", memory.set("export", core::peakResidentMegabytes()));
   core::addExportReport(report, written);
   core::Json files = core::Json::array();
   for (const auto& f : written.files) files.push(f);

@@ -47,7 +47,7 @@ const char* kHelp =
     "  --json      write the report (features, merged_vertices, merged_faces, intersections,\n"
     "              timings, spheremap_a, spheremap_b, features_report, map, low_distortion_map,\n"
     "              feature_map, b_transform,\n"
-    "              compaction (with --max-error), map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
+    "              compaction (with --max-error), peak_memory_mb, map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
     "              b_vertex_to_merged)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
 

@@ -1,6 +1,7 @@
 #include "core/pipeline/pipeline.h"
 
 #include "core/common/hash.h"
+#include "core/common/memory.h"
 #include "core/common/parallel_for.h"
 #include "core/common/parallel_progress.h"
 #include "core/export/morph_export.h"
@@ -312,6 +313,7 @@ PipelineOutcome Pipeline::run(StageId last, Progress& progress) {
     begin += weight;
     try {
       if (PipelineOutcome o = runStep(stage, sub); o.status != Status::Ok) return o;
+      peakMemory_.emplace_back(stageName(stage), peakResidentMegabytes());
     } catch (const Error& e) {
       return PipelineOutcome{e.status(), e.what(), stage};
     } catch (const std::bad_alloc&) {

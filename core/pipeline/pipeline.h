@@ -144,6 +144,9 @@ public:
   // Seconds per stage computed by run(), in order ("features", "spheremap_a", "spheremap_b",
   // "feature_map", "merge", "path_setup"); a result taken from the store counts as computed in ~0 s.
   [[nodiscard]] const std::vector<std::pair<std::string, double>>& timings() const { return timings_; }
+  // The process's peak resident memory in MB after each stage run() completed, in order (by
+  // stageName); the peak is the process's, so it never falls from one stage to the next.
+  [[nodiscard]] const std::vector<std::pair<std::string, double>>& peakMemory() const { return peakMemory_; }
 
 private:
   PipelineOutcome runStep(StageId stage, Progress& progress);
@@ -152,6 +155,7 @@ private:
   StageKeys keys_;
   std::shared_ptr<PipelineStore> store_;
   std::vector<std::pair<std::string, double>> timings_;
+  std::vector<std::pair<std::string, double>> peakMemory_;
 };
 
 // Options of the export stage.
