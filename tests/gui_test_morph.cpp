@@ -76,6 +76,7 @@ private slots:
   void scrubbingTheRigidPathStaysLive();
   void gpuMorphMatchesCpuReference();
   void texturedModelsBlendTheirTextures();
+  void sphereMapsPersistAcrossWindows();
   void cleanupTestCase() {
     spheremorph::test::keepGlDriverForLeakReport();
     window_.reset();
@@ -93,6 +94,21 @@ void GuiMorphTest::initTestCase() {
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(*window_), 600000);
   QVERIFY2(window_->controller()->lastError().isEmpty(), qPrintable(window_->controller()->lastError()));
   QCOMPARE(window_->currentView(), ui::View::Morph);  // the window shows the morph once it exists
+}
+
+// Issue 16: the window's pipeline store keeps sphere maps on disk, so a second window (a later
+// session) opening the same models takes them from there, bit for bit.
+void GuiMorphTest::sphereMapsPersistAcrossWindows() {
+  const QDir cache(ui::PipelineController::sphereCacheFolder());
+  QVERIFY2(cache.entryList(QDir::Files).size() >= 2, qPrintable(cache.path()));
+  ui::MainWindow fresh;
+  QVERIFY(test::showQuietly(fresh));
+  fresh.openModels({sample("cactus.off"), sample("hand.off")});
+  QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(fresh), 600000);
+  for (int slot = 0; slot < 2; ++slot) {
+    QVERIFY(fresh.controller()->sphere(slot)->map.fromCache);
+    QVERIFY(fresh.controller()->sphere(slot)->map.sphere == window_->controller()->sphere(slot)->map.sphere);
+  }
 }
 
 void GuiMorphTest::everyViewDrawsItsLayers() {

@@ -8,6 +8,7 @@
 
 #include <QApplication>
 #include <QColor>
+#include <QDir>
 #include <QImage>
 #include <QSettings>
 #include <QStandardPaths>
@@ -146,6 +147,7 @@ inline void keepImage(const QImage& image, const QString& name) {
     QCoreApplication::setOrganizationName(QStringLiteral("SpheremorphTest")); \
     QCoreApplication::setApplicationName(QStringLiteral(#TestClass)); \
     QSettings().clear(); /* every run starts from the defaults */      \
+    QDir(spheremorph::ui::PipelineController::sphereCacheFolder()).removeRecursively(); /* and cold */ \
     TestClass test;                                                  \
     return QTest::qExec(&test, argc, argv);                          \
   }

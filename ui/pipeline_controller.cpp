@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QPromise>
+#include <QStandardPaths>
 #include <QtConcurrent>
 #include <new>
 #include <algorithm>
@@ -71,7 +72,13 @@ bool repairMayHelp(const core::ValidationReport& r) {
   return true;
 }
 
-PipelineController::PipelineController(QObject* parent) : QObject(parent) {}
+QString PipelineController::sphereCacheFolder() {
+  const QString base = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+  return base.isEmpty() ? QString() : base + QStringLiteral("/sphere-maps");
+}
+
+PipelineController::PipelineController(QObject* parent)
+    : QObject(parent), store_(std::make_shared<core::PipelineStore>(sphereCacheFolder().toStdString(), 6)) {}
 
 PipelineController::~PipelineController() {
   queue_.clear();

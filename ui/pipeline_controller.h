@@ -71,6 +71,9 @@ public:
   [[nodiscard]] std::shared_ptr<const ModelState> model(int slot) const;
   // Stage results (nullptr until computed). A result stays available while it is recomputed
   // after an upstream edit; isCurrent() tells whether it matches the present inputs.
+  // The folder where the window keeps sphere maps across sessions (the pipeline store's
+  // persistent folder, the user's cache location + "/sphere-maps"); "" when there is none.
+  static QString sphereCacheFolder();
   [[nodiscard]] std::shared_ptr<const SphereState> sphere(int slot) const { return spheres_[slot & 1]; }
   [[nodiscard]] std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence() const { return correspondence_; }
   [[nodiscard]] std::shared_ptr<const core::FeaturePairs> pairs() const { return pairs_; }
@@ -193,7 +196,7 @@ private:
   int requests_[2] = {0, 0};    // load/repair requests per slot; only the latest one commits
   // Every result computed this session (the sphere cache's role in memory): two generations of
   // inputs per stage, so undoing an edit or switching an option back reuses the earlier results.
-  std::shared_ptr<core::PipelineStore> store_ = std::make_shared<core::PipelineStore>(std::string(), 6);
+  std::shared_ptr<core::PipelineStore> store_;  // results by stage key; sphere maps also on disk
   std::shared_ptr<const SphereState> spheres_[2];
   std::shared_ptr<const core::FeatureCorrespondenceResult> correspondence_;
   std::shared_ptr<const core::FeaturePairs> pairs_;
