@@ -69,7 +69,7 @@ struct Context {
   Decision last;                        // the decision of the latest placement
   Progress* progress = nullptr;
   bool cancelled = false;
-  long long selected = 0, initialEdges = 1;
+  long long selected = 0;               // edges popped so far (for the progress)
 
   [[nodiscard]] bool removable(VertexIndex v) const {
     return merged.origin[static_cast<std::size_t>(identity[v.idx()])] == MergedVertexOrigin::Intersection;
@@ -92,6 +92,7 @@ struct Context {
     return true;
   }
 
+  // The cheaper of the two half-edge collapses of edge (v0, v1) whose removed vertex may go, or none.
   [[nodiscard]] std::optional<Decision> decide(VertexIndex v0, VertexIndex v1) const {
     std::optional<Decision> best;
     for (const auto& [removed, kept] : {std::pair{v0, v1}, std::pair{v1, v0}}) {
