@@ -1,0 +1,22 @@
+#pragma once
+// What `spheremorph-cli morph` reads before the pipeline runs and tells the user around it.
+#include "app/cli/morph_args.h"
+
+#include "core/common/json.h"
+#include "core/pipeline/pipeline.h"
+
+#include <string>
+
+namespace spheremorph::cli {
+
+// The pipeline's inputs: both models (repaired with --repair, the changes printed and listed in
+// report["repairs"]["a" / "b"]) and the pairs given by file. Throws core::Error (I/O).
+core::PipelineInputs readInputs(const MorphRequest& request, core::Json& report);
+
+// Tells the user (stderr) which given pairs the inter-surface map could not make meet.
+void warnUnreachable(core::Pipeline& pipeline);
+
+// What to try after a model failed validation: --repair, or the repair's own advice after it.
+std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline);
+
+} // namespace spheremorph::cli
