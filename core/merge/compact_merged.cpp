@@ -1,7 +1,6 @@
 #include "core/merge/compact_merged.h"
 
 #include "core/merge/merged_check.h"
-#include "core/merge/sphere_predicates.h"
 #include "core/mesh/cgal_surface_mesh.h"
 
 #include <CGAL/Polyhedral_envelope.h>
@@ -142,13 +141,10 @@ struct Context {
 
   // True when the face with corners c is neither degenerate nor turned at either end or on the sphere.
   [[nodiscard]] bool faceSound(const std::array<VertexIndex, 3>& c, std::size_t face) const {
-    const std::array<Vec3, 3> pa{posA(c[0]), posA(c[1]), posA(c[2])}, pb{posB(c[0]), posB(c[1]), posB(c[2])};
-    const auto point = [](const Vec3& p) { return Point(p.x(), p.y(), p.z()); };
-    if (CGAL::collinear(point(pa[0]), point(pa[1]), point(pa[2])) || CGAL::collinear(point(pb[0]), point(pb[1]), point(pb[2])))
-      return false;
-    if (sphereOrientation(onSphere(c[0]), onSphere(c[1]), onSphere(c[2])) <= 0) return false;
-    const int fa = merged.faceA(static_cast<Eigen::Index>(face)), fb = merged.faceB(static_cast<Eigen::Index>(face));
-    return normalAgreementSign(pa, referenceTriangle(a, fa)) > 0 && normalAgreementSign(pb, referenceTriangle(b, fb)) > 0;
+    const auto f = static_cast<Eigen::Index>(face);
+    return mergedFaceSound({posA(c[0]), posA(c[1]), posA(c[2])}, {posB(c[0]), posB(c[1]), posB(c[2])},
+                           {onSphere(c[0]), onSphere(c[1]), onSphere(c[2])}, faceCorners(a.V, a.F, merged.faceA(f)),
+                           faceCorners(b.V, b.F, merged.faceB(f)));
   }
 
   // True when the face with corners c lies in the envelopes of A and of B.
@@ -173,10 +169,6 @@ struct Context {
       if (!inside) return false;
     }
     return true;
-  }
-
-  static std::array<Vec3, 3> referenceTriangle(const Mesh& m, int f) {
-    return {Vec3(m.V.row(m.F(f, 0))), Vec3(m.V.row(m.F(f, 1))), Vec3(m.V.row(m.F(f, 2)))};
   }
 };
 

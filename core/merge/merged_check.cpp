@@ -115,17 +115,12 @@ NT normalAgreement(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eig
   return m[0] * n[0] + m[1] * n[1] + m[2] * n[2];
 }
 
-std::array<Eigen::Vector3d, 3> corners(const MatX3d& V, const MatX3i& F, Eigen::Index f) {
-  return {Eigen::Vector3d(V.row(F(f, 0))), Eigen::Vector3d(V.row(F(f, 1))), Eigen::Vector3d(V.row(F(f, 2)))};
-}
-
 bool collinear(const std::array<Eigen::Vector3d, 3>& t) {
   using P = CGAL::Epick::Point_3;
   return CGAL::collinear(P(t[0].x(), t[0].y(), t[0].z()), P(t[1].x(), t[1].y(), t[1].z()), P(t[2].x(), t[2].y(), t[2].z()));
 }
 
-} // namespace
-
+// Exact sign of normalAgreement: interval arithmetic first, rationals where the interval holds 0.
 int normalAgreementSign(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eigen::Vector3d, 3>& q) {
   {
     CGAL::Protect_FPU_rounding<true> upward;
@@ -136,15 +131,28 @@ int normalAgreementSign(const std::array<Eigen::Vector3d, 3>& p, const std::arra
   return CGAL::sign(normalAgreement<CGAL::Exact_rational>(p, q));
 }
 
+} // namespace
+
+Corners faceCorners(const MatX3d& V, const MatX3i& F, Eigen::Index f) {
+  return {Eigen::Vector3d(V.row(F(f, 0))), Eigen::Vector3d(V.row(F(f, 1))), Eigen::Vector3d(V.row(F(f, 2)))};
+}
+
+bool mergedFaceSound(const Corners& pa, const Corners& pb, const Corners& s, const Corners& qa, const Corners& qb) {
+  return !collinear(pa) && !collinear(pb) && sphereOrientation(s[0], s[1], s[2]) > 0 && normalAgreementSign(pa, qa) > 0 &&
+         normalAgreementSign(pb, qb) > 0;
+}
+
 std::string mergedFoldProblem(const MergedMesh& m, const Mesh& a, const Mesh& b) {
   int degenerate = 0, turnedA = 0, turnedB = 0, sphere = 0;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    const auto pa = corners(m.VA, m.F, f), pb = corners(m.VB, m.F, f);
-    const bool flat = collinear(pa) || collinear(pb);
+    const Corners pa = faceCorners(m.VA, m.F, f), pb = faceCorners(m.VB, m.F, f), s = faceCorners(m.sphere, m.F, f);
+    const Corners qa = faceCorners(a.V, a.F, m.faceA(f)), qb = faceCorners(b.V, b.F, m.faceB(f));
+    if (mergedFaceSound(pa, pb, s, qa, qb)) continue;
+    const bool flat = collinear(pa) || collinear(pb);  // which tests failed, for the message
     degenerate += flat ? 1 : 0;
-    turnedA += !flat && normalAgreementSign(pa, corners(a.V, a.F, m.faceA(f))) <= 0 ? 1 : 0;
-    turnedB += !flat && normalAgreementSign(pb, corners(b.V, b.F, m.faceB(f))) <= 0 ? 1 : 0;
-    sphere += sphereOrientation(m.sphere.row(m.F(f, 0)), m.sphere.row(m.F(f, 1)), m.sphere.row(m.F(f, 2))) <= 0 ? 1 : 0;
+    turnedA += !flat && normalAgreementSign(pa, qa) <= 0 ? 1 : 0;
+    turnedB += !flat && normalAgreementSign(pb, qb) <= 0 ? 1 : 0;
+    sphere += sphereOrientation(s[0], s[1], s[2]) <= 0 ? 1 : 0;
   }
   std::string why;
   const auto add = [&](int n, const char* what) {

@@ -4,7 +4,6 @@
 #include "core/mesh/mesh.h"
 
 #include <array>
-
 #include <string>
 
 namespace spheremorph::core {
@@ -13,9 +12,17 @@ namespace spheremorph::core {
 // characteristic 2 without degenerate faces or unused vertices; "" when they are.
 std::string mergedMeshProblem(const MatX3i& F, int vertexCount);
 
-// Exact sign (-1, 0, +1) of ((p1 − p0) × (p2 − p0)) · ((q1 − q0) × (q2 − q0)): whether triangle p
-// faces the way triangle q does (interval arithmetic, rationals where the interval holds 0).
-int normalAgreementSign(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eigen::Vector3d, 3>& q);
+// A triangle's three corners.
+using Corners = std::array<Eigen::Vector3d, 3>;
+
+// The corners of face f of (V, F).
+Corners faceCorners(const MatX3d& V, const MatX3i& F, Eigen::Index f);
+
+// True when a merged face is fold-free: its corners pa on A and pb on B are not collinear, it faces
+// the way the face qa of A (qb of B) it lies over faces, and its sphere corners s are positively
+// oriented. Every test is exact (the normal agreement by interval arithmetic, rationals where the
+// interval holds 0).
+bool mergedFaceSound(const Corners& pa, const Corners& pb, const Corners& s, const Corners& qa, const Corners& qb);
 
 // Why the merged mesh `m` of models `a` and `b` (b as merged) is not fold-free at both ends and on
 // the sphere; "" when it is. Every face must be non-degenerate at A's and at B's positions, face
