@@ -1,6 +1,7 @@
 // Validation and repair on the real CGAL sample meshes and on exact synthetic cases.
 #include "test_support.h"
 
+#include "core/common/status.h"
 #include "core/mesh/connectivity.h"
 #include "core/mesh/primitives.h"
 #include "core/mesh/repair.h"
@@ -129,6 +130,24 @@ private slots:
     const auto r = core::validateMesh(repaired.mesh);
     QVERIFY(r.closed);
     QCOMPARE(r.genus, 3);
+  }
+  void connectivityRejectsEdgesUsedTwiceInOneDirection() {
+    // Twins pair opposite half-edges; one flipped face (each of its edges then runs the same way
+    // as its neighbour's) and a third face on one edge are errors, not silent pairings.
+    const core::Mesh sphere = core::makeIcosphere(1);
+    const auto c = core::buildConnectivity(sphere.F, sphere.vertexCount());
+    for (int h = 0; h < static_cast<int>(c.twin.size()); ++h) {
+      QVERIFY(c.twin[h] >= 0 && c.twin[c.twin[h]] == h);
+      QCOMPARE(c.from(c.twin[h]), c.to(h));
+      QCOMPARE(c.to(c.twin[h]), c.from(h));
+    }
+    core::MatX3i flipped = sphere.F;
+    std::swap(flipped(3, 1), flipped(3, 2));
+    QVERIFY_THROWS_EXCEPTION(core::Error, core::buildConnectivity(flipped, sphere.vertexCount()));
+    core::MatX3i fin = sphere.F;
+    fin.conservativeResize(fin.rows() + 1, 3);
+    fin.row(fin.rows() - 1) << sphere.F(0, 1), sphere.F(0, 0), sphere.F(5, 2);
+    QVERIFY_THROWS_EXCEPTION(core::Error, core::buildConnectivity(fin, sphere.vertexCount()));
   }
   void openFansHaveTheirWholeRing() {
     // An icosphere without one face: the hole's three vertices have an open fan, whose ccw walk

@@ -5,7 +5,8 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace spheremorph::core {
 
@@ -18,19 +19,29 @@ Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
   c.edgeOf.assign(nh, -1);
   c.outgoing.assign(vertexCount, -1);
 
-  std::unordered_map<std::uint64_t, int> directed;
-  directed.reserve(static_cast<std::size_t>(nh) * 2);
+  // Twins by sorting the half-edges by their undirected edge (a hash map took 1.6 s of the 4.5 s
+  // that validating a 1.2M-face mesh cost). An edge must have one half-edge (a boundary) or two
+  // of opposite directions.
+  std::vector<std::pair<std::uint64_t, int>> byEdge(nh);
   for (int h = 0; h < nh; ++h) {
     const int a = c.from(h), b = c.to(h);
     if (a < 0 || b < 0 || a >= vertexCount || b >= vertexCount)
       throw Error(Status::BadInput, "a face refers to a vertex that does not exist");
-    if (!directed.emplace(directedEdgeKey(a, b), h).second)
+    byEdge[h] = {undirectedEdgeKey(a, b), h};
+  }
+  std::sort(byEdge.begin(), byEdge.end());
+  for (int i = 0; i < nh;) {
+    int j = i + 1;
+    while (j < nh && byEdge[j].first == byEdge[i].first) ++j;
+    const int h = byEdge[i].second;
+    if (j - i > 2 || (j - i == 2 && c.from(h) == c.from(byEdge[i + 1].second)))
       throw Error(Status::BadInput,
                   "an edge is used twice in the same direction (non-manifold edge or inconsistent orientation)");
-  }
-  for (int h = 0; h < nh; ++h) {
-    auto it = directed.find(directedEdgeKey(c.to(h), c.from(h)));
-    if (it != directed.end()) c.twin[h] = it->second;
+    if (j - i == 2) {
+      c.twin[h] = byEdge[i + 1].second;
+      c.twin[byEdge[i + 1].second] = h;
+    }
+    i = j;
   }
   for (int h = 0; h < nh; ++h) {
     if (c.edgeOf[h] >= 0) continue;
