@@ -4,10 +4,16 @@
 // area-ratio percentiles and their quotient p99/p1 (issue 3's target: at most 100 on every mesh).
 // Usage: bench_spheremap [--init laplace|thermal|progressive] [--solver tailored|ipopt|brechbuhler|none]
 //                        [--threads N] [--json FILE] [MESH ...]   (names like cow, or paths)
+// A mesh written NAME@N is first refined by N steps of Loop subdivision (4^N times the faces), as
+// issue 17 asks for its large test meshes (bunny00@2: 1.2M faces). peak_mb is the process's peak
+// resident memory so far: run one large mesh per process (scripts/bench-spheremap-sizes).
 #include "core/common/json.h"
+#include "core/common/memory.h"
 #include "core/io/load_mesh.h"
+#include "core/mesh/subdivision.h"
 #include "core/sphere/sphere_map.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -48,13 +54,16 @@ int main(int argc, char** argv) {
   if (meshes.empty())
     meshes = {"cactus", "hand", "blobby", "triceratops", "cow", "dino", "homer", "bull", "camel", "bear", "man",
               "diplodocus", "armadillo", "bunny00"};
-  std::printf("%-12s %7s %-12s %8s %6s %4s %8s %8s %8s %7s %4s %4s %9s %8s %8s %7s %10s\n", "mesh", "faces", "init",
-              "init_s", "sweeps", "conv", "opt_s", "total_s", "cpu_s", "flipped", "deg", "fb", "min_det", "ratio_p1",
-              "ratio_p99", "p99/p1", "objective");
+  std::printf("%-12s %7s %-12s %8s %6s %4s %8s %8s %8s %6s %7s %4s %4s %9s %8s %8s %7s %10s %7s\n", "mesh", "faces",
+              "init", "init_s", "sweeps", "conv", "opt_s", "total_s", "cpu_s", "us/f", "flipped", "deg", "fb", "min_det",
+              "ratio_p1", "ratio_p99", "p99/p1", "objective", "peak_mb");
   double total = 0, totalCpu = 0;
   int valid = 0;
   Json all = Json::array();
-  for (const auto& m : meshes) {
+  for (const auto& spec : meshes) {
+    const auto at = spec.rfind('@');
+    const std::string m = at == std::string::npos ? spec : spec.substr(0, at);
+    const int subdivisions = at == std::string::npos ? 0 : std::stoi(spec.substr(at + 1));
     std::string path = m;
     if (path.find('/') == std::string::npos) path = std::string(SPHEREMORPH_DATA_DIR) + "/" + m + (m.find('.') == std::string::npos ? ".off" : "");
     Mesh mesh;
@@ -65,6 +74,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (mesh.name.empty()) mesh.name = m;
+    if (subdivisions > 0) mesh = loopSubdivision(mesh, subdivisions);
     const std::clock_t c0 = std::clock();
     const SphereMapResult r = computeSphereMap(mesh, options);
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -73,15 +83,18 @@ int main(int argc, char** argv) {
     const bool ok = r.status == Status::Ok && r.flipped == 0 && r.degenerate == 0;
     valid += ok ? 1 : 0;
     const double spread = r.areaRatioP01 > 0 ? r.areaRatioP99 / r.areaRatioP01 : 0.0;
-    std::printf("%-12s %7d %-12s %8.2f %6d %4s %8.2f %8.2f %8.2f %7d %4d %4s %9.2e %8.3f %8.3f %7.1f %10.3f%s\n", m.c_str(),
-                mesh.faceCount(), initialMapName(r.initUsed), r.initSeconds, r.iterations, r.converged ? "yes" : "no",
-                r.optimizeSeconds,
-                r.totalSeconds, cpu, r.flipped, r.degenerate, r.fallbackUsed ? "yes" : "no", r.minDet, r.areaRatioP01,
-                r.areaRatioP99, spread, r.objective, ok ? "" : ("  FAILED: " + r.message).c_str());
+    const double peak = peakResidentMegabytes();
+    std::printf("%-12s %7d %-12s %8.2f %6d %4s %8.2f %8.2f %8.2f %6.1f %7d %4d %4s %9.2e %8.3f %8.3f %7.1f %10.3f %7.0f%s\n",
+                spec.c_str(), mesh.faceCount(), initialMapName(r.initUsed), r.initSeconds, r.iterations,
+                r.converged ? "yes" : "no", r.optimizeSeconds, r.totalSeconds, cpu,
+                1e6 * r.totalSeconds / std::max(1, mesh.faceCount()), r.flipped, r.degenerate,
+                r.fallbackUsed ? "yes" : "no", r.minDet, r.areaRatioP01, r.areaRatioP99, spread, r.objective, peak,
+                ok ? "" : ("  FAILED: " + r.message).c_str());
     std::fflush(stdout);
     Json j = sphereMapReportJson(r, mesh);
-    j.set("mesh", m);
+    j.set("mesh", spec);
     j.set("cpu_seconds", cpu);
+    j.set("peak_memory_mb", peak);
     all.push(j);
   }
   std::printf("total %.2f s wall (%.2f s CPU), %d of %zu certified fold-free\n", total, totalCpu, valid, meshes.size());

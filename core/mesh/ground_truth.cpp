@@ -51,7 +51,6 @@ GroundTruthPair makeGroundTruthPair(const Mesh& a, const GroundTruthOptions& opt
   PMP::build_AABB_tree(original, tree);
   GroundTruthPair r;
   r.b.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
-  r.b.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
   r.sourceFace.resize(sm.number_of_vertices());
   r.sourceBary.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
   for (auto v : sm.vertices()) {
@@ -68,10 +67,7 @@ GroundTruthPair makeGroundTruthPair(const Mesh& a, const GroundTruthOptions& opt
         if (a.F(r.sourceFace[i], c) == corners[k]) r.sourceBary(i, c) = loc.second[k];
     r.b.V.row(i) = r.source(a, i).transpose();
   }
-  for (auto f : sm.faces()) {
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) r.b.F(static_cast<int>(f.idx()), k++) = static_cast<int>(v.idx());
-  }
+  r.b.F = facesOfCgalSurfaceMesh(sm);
   // The bend and the twist: angles growing linearly along the longest axis, about the centre.
   const Eigen::Vector3d lo = a.V.colwise().minCoeff(), hi = a.V.colwise().maxCoeff(), centre = 0.5 * (lo + hi);
   Eigen::Index longest, shortest;
