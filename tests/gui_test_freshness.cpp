@@ -136,5 +136,5 @@ void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
   }
 }
 
-QTEST_MAIN(GuiFreshnessTest)
+SPHEREMORPH_GUI_TEST_MAIN(GuiFreshnessTest)
 #include "gui_test_freshness.moc"

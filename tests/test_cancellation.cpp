@@ -127,6 +127,21 @@ private slots:
     qInfo("sphere map of man.off: cancelled after %.3f s", latency);
     QVERIFY(test::withinCancelBound(latency));
   }
+  void sphereMapPollsAtEveryLevel() {
+    // Issue 17: the multi-resolution map polls for a cancel at most 0.5 s apart through all its
+    // levels (simplification, every level's sweeps, the fine level), and a cancel at any point of
+    // it, early, half-way or late, ends the stage as Cancelled.
+    const core::Mesh mesh = test::loadSample("cow.off");
+    PollCounter all;
+    QCOMPARE(core::computeSphereMap(mesh, {}, all).status, core::Status::Ok);
+    qInfo("sphere map of cow: %d polls, longest gap %.3f s", all.polls(), all.longestGap());
+    QVERIFY(all.polls() > 100);
+    QVERIFY(test::withinCancelBound(all.longestGap()));
+    for (double at : {0.02, 0.3, 0.6, 0.95}) {
+      PollCounter partial(std::max(1, static_cast<int>(at * all.polls())));
+      QCOMPARE(core::computeSphereMap(mesh, {}, partial).status, core::Status::Cancelled);
+    }
+  }
   void featureCorrespondence() {
     const core::Mesh a = test::loadSample("bunny00.off");
     const core::Mesh b = test::loadSample("armadillo.off");

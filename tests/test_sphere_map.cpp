@@ -2,6 +2,7 @@
 // optimised maps on real CGAL meshes, known answers on convex meshes, fallbacks, cancel, cache.
 #include "core/common/progress.h"
 #include "core/mesh/primitives.h"
+#include "core/mesh/subdivision.h"
 #include "core/sphere/certify.h"
 #include "core/sphere/initial_maps.h"
 #include "core/sphere/progressive_embedding.h"
@@ -83,6 +84,7 @@ private slots:
     // The projection of a sphere mesh is already fold-free: the thesis smoothing stops at once.
     const Mesh m = makeIcosphere(2);
     SphereMapOptions o;
+    o.init = InitialMapMethod::Laplace;
     o.solver = SphereSolver::None;
     const SphereMapResult r = computeSphereMap(m, o);
     requireValid(r, "laplace icosphere");
@@ -120,7 +122,7 @@ private slots:
   void optimisedMapsAreCertifiedOnRealMeshes() {
     for (const char* name : {"cactus.off", "hand.off", "dino.off", "camel.off", "armadillo.off"}) {
       const Mesh m = test::loadSample(name);
-      SphereMapOptions o;  // defaults: Laplace start (with fallback), tailored solver
+      SphereMapOptions o;  // defaults: multi-resolution start, tailored solver
       const SphereMapResult r = computeSphereMap(m, o);
       requireValid(r, name);
       QVERIFY2(r.objective >= r.initialObjective - 1e-9, name);
@@ -189,6 +191,44 @@ private slots:
     QCOMPARE(r.status, Status::BadInput);
     QVERIFY2(r.message.find("boundary") != std::string::npos, r.message.c_str());
     QCOMPARE(r.sphere.rows(), 0);
+  }
+
+  void multiResolutionMatchesTheSingleLevelStart() {
+    // Issue 17: the multi-resolution map (the default start) keeps the quality of the single-level
+    // one, here the thesis's Laplacian start on the meshes where it works: fold-free, an objective
+    // at least as high (measured 0.6–1.1 % higher), area ratios as tight.
+    for (const char* name : {"hand.off", "cow.off", "homer.off"}) {
+      const Mesh m = test::loadSample(name);
+      SphereMapOptions single;
+      single.init = InitialMapMethod::Laplace;
+      const SphereMapResult s = computeSphereMap(m, single);
+      const SphereMapResult r = computeSphereMap(m, SphereMapOptions{});
+      requireValid(s, name);
+      requireValid(r, name);
+      QCOMPARE(s.initUsed, InitialMapMethod::Laplace);
+      QCOMPARE(r.initUsed, InitialMapMethod::Progressive);
+      QVERIFY(!r.fallbackUsed);
+      const double spreadS = s.areaRatioP99 / s.areaRatioP01, spreadR = r.areaRatioP99 / r.areaRatioP01;
+      qInfo("%s: objective %.2f (single level %.2f), p99/p1 %.1f (%.1f)", name, r.objective, s.objective, spreadR, spreadS);
+      QVERIFY2(r.objective >= s.objective * (1 - 1e-3), name);
+      QVERIFY2(spreadR <= 100 && spreadR <= 1.15 * spreadS, name);
+      QVERIFY2(r.areaRatioP01 >= 0.95 * s.areaRatioP01, name);
+    }
+  }
+
+  void multiResolutionMapOfARefinedMesh() {
+    // cow refined by Loop subdivision (23k faces), where the Laplacian start fails: certified
+    // fold-free in the caller's vertex order (the solver works in a Hilbert-curve order), with
+    // the same area-ratio bound.
+    const Mesh m = loopSubdivision(test::loadSample("cow.off"), 1);
+    QCOMPARE(m.faceCount(), 4 * 5804);
+    const SphereMapResult r = computeSphereMap(m, SphereMapOptions{});
+    requireValid(r, "cow x4");
+    QVERIFY(certifySphereMap(r.sphere, m.F).valid());
+    QVERIFY(r.areaRatioP99 <= 100 * r.areaRatioP01);
+    // The report's objective is the one of the returned rows: each sphere point belongs to its
+    // own vertex, not to the vertex of the same index in the solver's order.
+    QVERIFY(std::abs(sphereObjective(r.sphere, normalisedTargets(m.V, m.F)) - r.objective) < 1e-9 * r.objective);
   }
 
   void cancelStopsPromptly() {

@@ -644,8 +644,8 @@
         <translation>Θερμικό γεωγρ. πλάτος/μήκος Brechbühler</translation>
     </message>
     <message>
-        <source>Progressive embedding (always valid)</source>
-        <translation>Προοδευτική εμβάπτιση (πάντα έγκυρη)</translation>
+        <source>Multi-resolution embedding (default, always valid)</source>
+        <translation>Εμβάπτιση πολλαπλής ανάλυσης (προεπιλογή, πάντα έγκυρη)</translation>
     </message>
     <message>
         <source>Start of the sphere map; a start that folds falls back to the progressive embedding</source>

@@ -633,7 +633,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Progressive embedding (always valid)</source>
+        <source>Multi-resolution embedding (default, always valid)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -55,7 +55,7 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   init_->setObjectName(QStringLiteral("initialMap"));
   init_->addItem(tr("Laplacian smoothing (thesis §2.2.1)"));
   init_->addItem(tr("Brechbühler thermal latitude/longitude"));
-  init_->addItem(tr("Progressive embedding (always valid)"));
+  init_->addItem(tr("Multi-resolution embedding (default, always valid)"));
   init_->setToolTip(tr("Start of the sphere map; a start that folds falls back to the progressive embedding"));
   autoEpsilon_ = new QCheckBox(tr("automatic"), this);
   epsilon_ = new QDoubleSpinBox(this);

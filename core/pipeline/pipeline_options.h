@@ -23,7 +23,7 @@ bool parseInterSurfaceMethod(const std::string& name, InterSurfaceMethod& out);
 
 // Parameters of the whole pipeline that users set (the GUI's side panel, project files, CLI flags).
 struct PipelineOptions {
-  InitialMapMethod initialMap = InitialMapMethod::Laplace;  // --init; thesis §2.2.1
+  InitialMapMethod initialMap = InitialMapMethod::Progressive;  // multi-resolution start (sphere_map.h)
   double orientationEpsilon = -1;  // eq. 2.5 margin; < 0: automatic
   double featureEpsilonDeg = 0.5;  // eq. 3.3 arc freedom in degrees (--epsilon-deg)
   bool features = true;            // automatic analysis and alignment (--features auto; off: none)

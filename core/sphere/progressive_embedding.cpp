@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <vector>
 
@@ -39,6 +40,11 @@ public:
     for (int v = 0; v < nV; ++v) aliveCount_ += vf_[v].empty() ? 0 : 1;
     for (int v = 0; v < nV; ++v)
       if (vf_[v].empty()) alive_[v] = 0;
+    mass_.assign(nV, 0.0);
+    for (int f = 0; f < F.rows(); ++f) {
+      const double a = (P.row(F(f, 1)) - P.row(F(f, 0))).cross(P.row(F(f, 2)) - P.row(F(f, 0))).norm() / 6.0;
+      for (int k = 0; k < 3; ++k) mass_[F(f, k)] += a;
+    }
   }
 
   MatX3i F_;
@@ -50,6 +56,9 @@ public:
   unsigned markStamp_ = 0;
   int aliveCount_ = 0;
   std::vector<CollapseRecord> records_;
+  // Model area each vertex stands for: a third of its faces' areas, plus the mass of every vertex
+  // collapsed into it while it is kept (undone in reverse during the refinement).
+  std::vector<double> mass_;
   std::vector<std::pair<int, int>> mods_;
 
   void neighbours(int v, std::vector<int>& out) {
@@ -123,6 +132,7 @@ public:
       }
     }
     vf_[v].clear();
+    mass_[u] += mass_[v];
     alive_[v] = 0;
     --aliveCount_;
     ++version_[u];
@@ -197,6 +207,58 @@ Eigen::Matrix3d bestRotation(const Eigen::Matrix<double, 4, 3>& A, const Eigen::
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
   return svd.matrixV() * D * svd.matrixU().transpose();
+}
+
+// The fallback placement of a re-inserted vertex, for a star too thin for the step along the
+// new faces' normals (cow refined to 1.5M faces: a neighbour 2.7e-8 away and an old face of
+// det 7e-13 left no admissible distance on that line). Searches 32 directions around xu and
+// distances from half the longest edge down, and keeps the point whose smallest triple product
+// over the star (normals n_k) is largest; false when none is above kMinSafeDet.
+bool placeInKernel(const Eigen::Vector3d& xu, const std::vector<Eigen::Vector3d>& normals, double maxEdge,
+                   MatX3d& X, int v) {
+  Eigen::Vector3d t1 = std::abs(xu.x()) < 0.9 ? Eigen::Vector3d::UnitX().cross(xu) : Eigen::Vector3d::UnitY().cross(xu);
+  t1.normalize();
+  const Eigen::Vector3d t2 = xu.cross(t1);
+  double best = kMinSafeDet;
+  Eigen::Vector3d bestX;
+  for (int j = 0; j < 32; ++j) {
+    const double theta = 2 * M_PI * j / 32;
+    const Eigen::Vector3d d = std::cos(theta) * t1 + std::sin(theta) * t2;
+    double delta = 0.5 * maxEdge;
+    for (int i = 0; i < 60; ++i, delta *= 0.5) {
+      const Eigen::Vector3d x = (xu + delta * d).normalized();
+      double worst = std::numeric_limits<double>::infinity();
+      for (const auto& nk : normals) worst = std::min(worst, nk.dot(x));
+      if (worst > best) {
+        best = worst;
+        bestX = x;
+      }
+    }
+  }
+  if (!(best > kMinSafeDet)) return false;
+  X.row(v) = bestX.transpose();
+  return true;
+}
+
+// A level's margins, as faceMargins() gives the fine mesh's but from the model area the level's
+// faces stand for: face f gets Σ_corners mass / valence, so that the coarse map already gives each
+// part of the model its share of the sphere and the fine level only refines it. With margins
+// uniform across a level instead, the fine level's first 30 sweeps left 6.7 % of camel's and
+// man's faces below their margins (against at most 1.9 % now) and bull refined to 198k faces
+// ended with p99/p1 115 (now 66).
+Eigen::VectorXd levelFaceMargins(const MatX3i& levelF, const std::vector<std::vector<int>>& vf,
+                                 const std::vector<double>& mass, double eps) {
+  const int nf = static_cast<int>(levelF.rows());
+  Eigen::VectorXd m(nf);
+  for (int f = 0; f < nf; ++f) {
+    double w = 0;
+    for (int k = 0; k < 3; ++k) w += mass[levelF(f, k)] / static_cast<double>(vf[levelF(f, k)].size());
+    m[f] = w;
+  }
+  const double total = m.sum();
+  if (total > 0) m *= eps * nf / total;
+  else m.setConstant(eps);
+  return m.cwiseMax(kMinSafeDet);
 }
 
 } // namespace
@@ -277,6 +339,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       lu.erase(std::find(lu.begin(), lu.end(), f));
       vf[v].push_back(f);
     }
+    s.mass_[u] -= s.mass_[v];
     for (int i = 0; i < 2; ++i) {
       const int f = rec.removed[i];
       s.faceAlive_[f] = 1;
@@ -286,13 +349,16 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
     // the others were u's faces, positive at u, so they stay positive nearby.
     const Eigen::Vector3d xu = rowOf(X, u);
     Eigen::Vector3d dir = Eigen::Vector3d::Zero();
-    double minEdge = 2.0;
+    double minEdge = 2.0, maxEdge = 0.0;
     for (int f : vf[v]) {
       int k = 0;
       while (F(f, k) != v) ++k;
       const int b = F(f, (k + 1) % 3), c = F(f, (k + 2) % 3);
       for (int w : {b, c})
-        if (w != u) minEdge = std::min(minEdge, (rowOf(X, w) - xu).norm());
+        if (w != u) {
+          minEdge = std::min(minEdge, (rowOf(X, w) - xu).norm());
+          maxEdge = std::max(maxEdge, (rowOf(X, w) - xu).norm());
+        }
       if (b == u || c == u) {
         Eigen::Vector3d nrm = rowOf(X, b).cross(rowOf(X, c));
         nrm -= nrm.dot(xu) * xu;
@@ -315,6 +381,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
         if (placed) X.row(v) = x.transpose();
       }
     }
+    if (!placed) placed = placeInKernel(xu, normals, maxEdge, X, v);
     if (!placed) {
       out.message = "could not re-insert vertex " + std::to_string(v) + " inside its star";
       return out;
@@ -333,19 +400,20 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       // Smoothing sweeps over all vertices present, at this level's barrier weight and margin.
       nextLevel = alive * 1.8;
       ++out.levels;
-      // The level's faces, its uniform margin, and the barrier method of the fine level with a
-      // short schedule: phase one (every face up to the margin) and a few sweeps at this level's
+      // The level's faces, its area margins, and the barrier method of the fine level with a
+      // short schedule: phase one (20 sweeps; with 15, bull and man refined to 198k and 560k
+      // faces ended at p99/p1 90 and 270, against 66 and 174) and a few sweeps at this level's
       // weight, so that the next insertions start from well-shaped triangles.
       MatX3i levelF(2 * alive - 4, 3);
       int nf = 0;
       for (int f = 0; f < nF; ++f)
         if (s.faceAlive_[f]) levelF.row(nf++) = F.row(f);
       levelF.conservativeResize(nf, 3);
-      const Eigen::VectorXd levelMargins = Eigen::VectorXd::Constant(nf, std::max(kMinSafeDet, levelEps(alive)));
+      const Eigen::VectorXd levelMargins = levelFaceMargins(levelF, vf, s.mass_, levelEps(alive));
       BarrierSettings bs;
       bs.muStart = bs.muEnd = 0.05;
       bs.sweepsPerStage = bs.maxSweeps = 3;
-      bs.phaseOneSweeps = 15;
+      bs.phaseOneSweeps = 20;
       bs.newtonPhaseOneSteps = 0;  // the levels' faces below margin are lifted by the next levels' sweeps
       bs.threads = alive > 4000 ? 2 : 1;
       CancelOnly quiet(progress);

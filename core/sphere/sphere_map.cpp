@@ -2,6 +2,7 @@
 
 #include "core/mesh/connectivity.h"
 #include "core/mesh/edge_key.h"
+#include "core/mesh/vertex_order.h"
 #include "core/sphere/certify.h"
 #include "core/sphere/initial_maps.h"
 #include "core/sphere/ipopt_sphere.h"
@@ -10,10 +11,10 @@
 #include "core/sphere/sphere_geometry.h"
 #include "core/sphere/vertex_barrier.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
-#include <unordered_set>
 
 namespace spheremorph::core {
 
@@ -32,13 +33,14 @@ std::string meshProblem(const Mesh& mesh) {
   if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= nV) return name + ": a face refers to a vertex that does not exist";
   {
     // Boundary edges first: a directed edge whose reverse is missing.
-    std::unordered_set<std::uint64_t> directed;
+    std::vector<std::uint64_t> directed;
     directed.reserve(3 * static_cast<std::size_t>(nF));
     for (int f = 0; f < nF; ++f)
-      for (int k = 0; k < 3; ++k) directed.insert(directedEdgeKey(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
+      for (int k = 0; k < 3; ++k) directed.push_back(directedEdgeKey(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
+    std::sort(directed.begin(), directed.end());
     for (int f = 0; f < nF; ++f)
       for (int k = 0; k < 3; ++k)
-        if (!directed.count(directedEdgeKey(mesh.F(f, (k + 1) % 3), mesh.F(f, k))))
+        if (!std::binary_search(directed.begin(), directed.end(), directedEdgeKey(mesh.F(f, (k + 1) % 3), mesh.F(f, k))))
           return name + ": the surface has a boundary (it is not closed) or inconsistent orientation; repair it first";
   }
   Connectivity c;
@@ -67,7 +69,7 @@ std::string meshProblem(const Mesh& mesh) {
 std::string cacheSalt(const SphereMapOptions& o) {
   std::ostringstream os;
   os.precision(17);
-  os << "spheremap-v3|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
+  os << "spheremap-v5|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
      << o.maxIterations << '|' << o.initIterations << '|' << o.areaMargin;
   if (o.solver == SphereSolver::Brechbuhler) os << '|' << o.brechbuhlerAreaTolerance;
   return os.str();
@@ -90,41 +92,13 @@ void fillCertificate(SphereMapResult& r, const Mesh& mesh, const MatX3d& P) {
   }
 }
 
-} // namespace
-
-SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& options, Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  SphereMapResult r;
-  r.initRequested = r.initUsed = options.init;
-  r.solver = options.solver;
+// Steps 1–3 of computeSphereMap() on a validated mesh; false when it stopped early (cancelled or
+// failed, with r's status and message set).
+bool mapValidated(const Mesh& mesh, const SphereMapOptions& options, const std::string& name, SphereMapResult& r,
+                  Progress& progress) {
   const int nF = mesh.faceCount();
-  r.epsilon = options.epsilon >= 0 ? options.epsilon : automaticEpsilon(nF);
-  if (const std::string problem = meshProblem(mesh); !problem.empty()) {
-    r.status = Status::BadInput;
-    r.message = problem;
-    return r;
-  }
   const MatX3d P = normalisedTargets(mesh.V, mesh.F);
-  r.areaMargin = options.areaMargin;
   const Eigen::VectorXd faceEps = faceMargins(mesh.V, mesh.F, r.epsilon, options.areaMargin);
-  const std::string name = mesh.name.empty() ? "mesh" : mesh.name;
-
-  std::string cachePath;
-  if (!options.cacheDir.empty()) {
-    cachePath = sphereCachePath(options.cacheDir, sphereCacheKey(mesh.V, mesh.F, cacheSalt(options)));
-    MatX3d cached;
-    if (loadCachedSphere(cachePath, mesh.vertexCount(), nF, cached) && certifySphereMap(cached, mesh.F).valid()) {
-      r.sphere = std::move(cached);
-      r.fromCache = true;
-      fillCertificate(r, mesh, P);
-      r.initialObjective = r.objective;
-      r.message = name + ": spherical map read from the cache";
-      logTo(options.log, LogLevel::Info, r.message + " (" + cachePath + ")");
-      r.totalSeconds = secondsSince(t0);
-      return r;
-    }
-  }
-
   // 1. Initial map (thesis §2.2.1), with detection of its failures and a constructed fallback.
   SubProgress initProgress(progress, 0.0, 0.3);
   MatX3d X;
@@ -137,7 +111,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     if (m.cancelled) {
       r.status = Status::Cancelled;
       r.message = "cancelled";
-      return r;
+      return false;
     }
     if (m.ok && certifySphereMap(m.X, mesh.F).valid()) {
       X = std::move(m.X);
@@ -154,12 +128,12 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     if (pe.cancelled) {
       r.status = Status::Cancelled;
       r.message = "cancelled";
-      return r;
+      return false;
     }
     if (!pe.ok) {
       r.status = Status::Failed;
       r.message = name + ": " + pe.message;
-      return r;
+      return false;
     }
     r.initUsed = InitialMapMethod::Progressive;
     r.initIterations = pe.levels;
@@ -171,7 +145,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   if (!certifySphereMap(X, mesh.F).valid()) {
     r.status = Status::Failed;
     r.message = name + ": the aligned initial map failed certification";
-    return r;
+    return false;
   }
   r.initSeconds = secondsSince(tInit);
   r.initialObjective = sphereObjective(X, P);
@@ -189,7 +163,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     if (st.cancelled) {
       r.status = Status::Cancelled;
       r.message = "cancelled";
-      return r;
+      return false;
     }
     break;
   }
@@ -207,7 +181,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     if (ir.cancelled) {
       r.status = Status::Cancelled;
       r.message = "cancelled";
-      return r;
+      return false;
     }
     r.solverMessage = ir.message;
     if (!ir.converged) logTo(options.log, LogLevel::Warning, name + ": Ipopt: " + ir.message);
@@ -228,6 +202,55 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
       ratio = std::min(ratio, tripleProduct(rowOf(r.sphere, mesh.F(f, 0)), rowOf(r.sphere, mesh.F(f, 1)),
                                             rowOf(r.sphere, mesh.F(f, 2))) / faceEps[f]);
     r.marginReached = ratio;
+  }
+  return true;
+}
+
+} // namespace
+
+SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& options, Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SphereMapResult r;
+  r.initRequested = r.initUsed = options.init;
+  r.solver = options.solver;
+  const int nF = mesh.faceCount();
+  r.epsilon = options.epsilon >= 0 ? options.epsilon : automaticEpsilon(nF);
+  if (const std::string problem = meshProblem(mesh); !problem.empty()) {
+    r.status = Status::BadInput;
+    r.message = problem;
+    return r;
+  }
+  r.areaMargin = options.areaMargin;
+  const std::string name = mesh.name.empty() ? "mesh" : mesh.name;
+
+  std::string cachePath;
+  if (!options.cacheDir.empty()) {
+    cachePath = sphereCachePath(options.cacheDir, sphereCacheKey(mesh.V, mesh.F, cacheSalt(options)));
+    MatX3d cached;
+    if (loadCachedSphere(cachePath, mesh.vertexCount(), nF, cached) && certifySphereMap(cached, mesh.F).valid()) {
+      r.sphere = std::move(cached);
+      r.fromCache = true;
+      fillCertificate(r, mesh, normalisedTargets(mesh.V, mesh.F));
+      r.initialObjective = r.objective;
+      r.message = name + ": spherical map read from the cache";
+      logTo(options.log, LogLevel::Info, r.message + " (" + cachePath + ")");
+      r.totalSeconds = secondsSince(t0);
+      return r;
+    }
+  }
+
+  // The solver sweeps over vertices and reads their neighbours: in the order of a Hilbert curve
+  // those are mostly in cache (bunny00 subdivided to 300k faces: 11.0–11.4 s in all against
+  // 13.0–14.2 s in the file's order, run back to back).
+  const std::vector<int> order = spatialVertexOrder(mesh.V);
+  if (!mapValidated(reorderedMesh(mesh, order), options, name, r, progress)) {
+    r.totalSeconds = secondsSince(t0);
+    return r;
+  }
+  if (r.sphere.rows() > 0) {
+    MatX3d sphere(r.sphere.rows(), 3);
+    for (std::size_t i = 0; i < order.size(); ++i) sphere.row(order[i]) = r.sphere.row(static_cast<Eigen::Index>(i));
+    r.sphere = std::move(sphere);
   }
   r.totalSeconds = secondsSince(t0);
   if (r.status != Status::Ok) {

@@ -11,9 +11,12 @@
 
 namespace spheremorph::core {
 
-// The initial map the optimisation starts from (thesis §2.2.1). Laplace and Thermal are the
-// thesis's methods; both detect their failures and then fall back to Progressive, which is
-// fold-free by construction.
+// The initial map the optimisation starts from. Laplace and Thermal are the thesis's methods
+// (§2.2.1); both detect their failures and then fall back to Progressive. Progressive, the
+// default, is the multi-resolution map of progressive_embedding.h: fold-free by construction,
+// optimised level by level from a tetrahedron up. On the 14 CGAL meshes it reached a higher
+// objective than the Laplacian start wherever that start worked, and the Laplacian start fails
+// (after up to 2,000 smoothing iterations) on most meshes over 10k faces.
 enum class InitialMapMethod { Laplace, Thermal, Progressive };
 
 // The optimiser of the map (thesis §2.2.2).
@@ -27,7 +30,7 @@ enum class SphereSolver {
 
 // Settings of computeSphereMap().
 struct SphereMapOptions {
-  InitialMapMethod init = InitialMapMethod::Laplace;
+  InitialMapMethod init = InitialMapMethod::Progressive;
   SphereSolver solver = SphereSolver::Tailored;
   double epsilon = -1;       // orientation margin of eq. 2.5 on det[a b c]; < 0: 0.25·4π/#F
   bool areaMargin = true;    // margin of face f = ε·#F·(area_f / model area) (same mean, bounds the
@@ -46,8 +49,8 @@ struct SphereMapResult {
   std::string message;       // what went wrong, or a short summary
   MatX3d sphere;             // #V x 3 unit vectors, same vertex order as the mesh
 
-  InitialMapMethod initRequested = InitialMapMethod::Laplace;
-  InitialMapMethod initUsed = InitialMapMethod::Laplace;  // Progressive after a fallback
+  InitialMapMethod initRequested = InitialMapMethod::Progressive;
+  InitialMapMethod initUsed = InitialMapMethod::Progressive;  // Progressive after a fallback
   bool fallbackUsed = false;
   std::string fallbackReason;  // why the requested initial map was rejected
   double initSeconds = 0;

@@ -10,13 +10,14 @@
 
 namespace spheremorph::core {
 
-// Maximises p·x + mu Σ_k log(n_k·x − eps_k) over unit vectors x, starting from a strictly
-// feasible x (n_k·x > eps_k for all k), with at most maxNewton Riemannian Newton steps (each with a
-// backtracking, feasibility-keeping line search). With the neighbours fixed, n_k = X_b × X_c, so
-// n_k·x is the face's triple product: this is one vertex's block of the barrier problem.
+// Maximises p·x + mu Σ_k w_k log(n_k·x − eps_k) (w_k = 1 when w is null) over unit vectors x,
+// starting from a strictly feasible x (n_k·x > eps_k for all k), with at most maxNewton Riemannian
+// Newton steps (each with a backtracking, feasibility-keeping line search). With the neighbours
+// fixed, n_k = X_b × X_c, so n_k·x is the face's triple product: this is one vertex's block of the
+// barrier problem.
 // Returns the increase of the local objective (0 when x did not move).
 double improveVertex(Eigen::Vector3d& x, const Eigen::Vector3d& p, const Eigen::Vector3d* n, const double* eps,
-                     int count, double mu, int maxNewton);
+                     int count, double mu, int maxNewton, const double* w = nullptr);
 
 // Settings of the fine-level barrier optimisation.
 struct BarrierSettings {
@@ -25,8 +26,20 @@ struct BarrierSettings {
   double muFactor = 0.25;    // barrier reduction per stage
   int maxSweeps = 400;       // Gauss–Seidel sweeps over all vertices after phase one
   int sweepsPerStage = 20;   // at most this many sweeps per barrier weight
-  int phaseOneSweeps = 100;  // sweeps allowed for bringing every face up to its margin (camel at
-                             // ε = 0.25·4π/#F: area ratio p99/p1 98 after 70 sweeps, 87 after 100)
+  // Phase one: sweeps that bring every face up to its margin, at most phaseOneSweeps. After
+  // phaseOneMinSweeps it also ends once at most phaseOneBelowFraction of the faces are below their
+  // margins: those few are lifted by the Newton steps and by belowWeightGrowth. After 30 sweeps,
+  // camel and man had 6.7 % of their faces below (and needed the 100 sweeps: man p99/p1 89 against
+  // 114 after 30), the other 12 CGAL meshes and bunny00 subdivided to 300k faces at most 1.9 %
+  // (and the sweeps after the 30th changed no percentile there).
+  int phaseOneSweeps = 100;
+  int phaseOneMinSweeps = 30;
+  double phaseOneBelowFraction = 0.03;
+  // Through the continuation, the barrier weight of a face below its margin grows by this factor
+  // per sweep (up to belowWeightMax), so that the objective cannot hold it compressed: without it
+  // man kept 842 faces below their margins (p99/p1 234), with 1.1 it kept 57 (p99/p1 93).
+  double belowWeightGrowth = 1.1;
+  double belowWeightMax = 1e4;
   double tolerance = 2e-6;   // a stage ends when a sweep gains less than this × #V
   int threads = 2;           // worker threads for colour-parallel sweeps
   // Phase one: at most this many Newton steps (barrierNewton, at weight muStart) when the sweeps
@@ -59,9 +72,10 @@ BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const 
                              const BarrierSettings& settings, Progress& progress);
 
 // One Gauss–Seidel sweep (colour-parallel) over the vertices grouped by colour, with barrier mu
-// and margins scale·faceEps; returns the total gain of the local objectives.
+// and margins scale·faceEps, each face's barrier weighted by weights (all 1 when null); returns
+// the total gain of the local objectives.
 double barrierSweep(MatX3d& X, const VertexStars& stars, const std::vector<std::vector<int>>& colours,
                     const MatX3d& P, double mu, const Eigen::VectorXd& faceEps, double scale, int threads,
-                    const Progress& progress);
+                    const Progress& progress, const Eigen::VectorXd* weights = nullptr);
 
 } // namespace spheremorph::core
