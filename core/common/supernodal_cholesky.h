@@ -4,6 +4,13 @@
 // approximate minimum degree, grouped into relaxed supernodes, and each supernode is factorised as a
 // dense block with Eigen's blocked kernels, which run several times faster than the column-by-column
 // updates of Eigen's simplicial factorisations on the same fill.
+// Kept rather than CHOLMOD because it is faster where it counts, the repeated factorisation
+// (bench_cholesky, 2026-12-17, 2 threads, median of 5; seconds for analysis / factorisation):
+//   bunny00, 2 x 2-block map system (n = 75,412): ours 0.22 / 0.022, CHOLMOD supernodal LLᵀ (Eigen's
+//   CholmodSupernodalLLT over OpenBLAS, 1 or 2 BLAS threads alike) 0.05 / 0.19, Eigen
+//   SimplicialLDLT 0.05 / 0.075; path Laplacian (n = 37,705): 0.06 / 0.011, 0.03 / 0.10, 0.03 / 0.036;
+//   armadillo and camel in the same ratios. Solves take the same time in all three (8 ms on
+//   the map system). Our analysis is 3–4 times slower, but runs once per pattern.
 #include <Eigen/SparseCore>
 
 #include <cstdint>
