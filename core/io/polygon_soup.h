@@ -18,6 +18,14 @@ struct PolygonSoup {
   std::vector<std::string> notes;
 };
 
+// Our own readers for OFF, PLY, VRML and OBJ, instead of Assimp for all of them: Assimp renumbers
+// the vertices. Read through readWithAssimp, no vertex of cow.off, bunny00.off or man.off keeps
+// its index (and on cow two vertices at one position become one). Pair files, landmarks, the
+// sphere-map cache and a_vertex_to_merged all name vertices by the index they have in the file,
+// so these formats keep it. Their messages also say what is wrong where ("the
+// file is truncated in the face list (header says 5804 faces, found 12)", "vertex 7 does not have
+// three numeric coordinates", OBJ: "line 12: ...").
+
 // Reads an OFF/COFF/NOFF file. Throws Error(BadInput) with a message naming the problem.
 PolygonSoup readOff(const std::string& path);
 // Reads an ASCII or binary (little/big endian) PLY file with vertex and face elements.
