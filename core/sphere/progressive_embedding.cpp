@@ -244,8 +244,8 @@ bool placeInKernel(const Eigen::Vector3d& xu, const std::vector<Eigen::Vector3d>
 // faces stand for: face f gets Σ_corners mass / valence, so that the coarse map already gives each
 // part of the model its share of the sphere and the fine level only refines it. With margins
 // uniform across a level instead, the fine level's first 30 sweeps left 6.7 % of camel's and
-// man's faces below their margins (against at most 1.9 % now) and bull refined to 198k faces
-// ended with p99/p1 115 (now 66).
+// man's faces below their margins (now under 3 %: both end phase one there) and bull refined to
+// 198k faces ended with p99/p1 115 (now 66).
 Eigen::VectorXd levelFaceMargins(const MatX3i& levelF, const std::vector<std::vector<int>>& vf,
                                  const std::vector<double>& mass, double eps) {
   const int nf = static_cast<int>(levelF.rows());

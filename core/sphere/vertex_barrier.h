@@ -28,10 +28,12 @@ struct BarrierSettings {
   int sweepsPerStage = 20;   // at most this many sweeps per barrier weight
   // Phase one: sweeps that bring every face up to its margin, at most phaseOneSweeps. After
   // phaseOneMinSweeps it also ends once at most phaseOneBelowFraction of the faces are below their
-  // margins: those few are lifted by the Newton steps and by belowWeightGrowth. After 30 sweeps,
-  // camel and man had 6.7 % of their faces below (and needed the 100 sweeps: man p99/p1 89 against
-  // 114 after 30), the other 12 CGAL meshes and bunny00 subdivided to 300k faces at most 1.9 %
-  // (and the sweeps after the 30th changed no percentile there).
+  // margins: those few are lifted by the Newton steps and by belowWeightGrowth. Measured from the
+  // start of uniform level margins: after 30 sweeps camel and man had 6.7 % of their faces below
+  // (man then needed the 100 sweeps: p99/p1 89 against 114), the other 12 CGAL meshes and bunny00
+  // refined to 300k faces at most 1.9 % (the sweeps after the 30th changed no percentile there).
+  // From the multi-resolution start's area margins all 14 end phase one after 30 sweeps; man
+  // refined to 560k faces still needs the 100.
   int phaseOneSweeps = 100;
   int phaseOneMinSweeps = 30;
   double phaseOneBelowFraction = 0.03;
