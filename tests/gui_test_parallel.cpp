@@ -42,12 +42,15 @@ struct Report {
 
 // Per thread of this process: CPU clock ticks used so far (user + system) and nice value, from
 // /proc/self/task/*/stat.
+// Per thread: CPU ticks and nice, for the threads other than Mesa's llvmpipe rasterisers (the GL
+// driver's, at nice 0, busier while the instrumented GUI repaints).
 std::map<int, std::pair<long long, int>> threadTicksAndNice() {
   std::map<int, std::pair<long long, int>> out;
   for (const QString& tid : QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
     QFile f(QStringLiteral("/proc/self/task/%1/stat").arg(tid));
     if (!f.open(QIODevice::ReadOnly)) continue;
     const QString line = QString::fromLatin1(f.readAll());
+    if (line.contains(QStringLiteral("(llvmpipe"))) continue;
     // Fields after the command name in parentheses: state is field 3, utime 14, stime 15, nice 19.
     const QStringList fields = line.mid(line.lastIndexOf(QLatin1Char(')')) + 2).split(QLatin1Char(' '));
     if (fields.size() < 17) continue;
@@ -301,7 +304,8 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
         static_cast<long long>(worst), static_cast<long long>(worstAt), ticks, 1000.0 * (test::cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - guiCpu0), busyCpu);
   QVERIFY2(c->isBusy() && c->currentStage() == kBoth, "the maps finished before the cancel: nothing was measured");
   QVERIFY(ticks > 30);
-  QVERIFY2(worst < 100, qPrintable(QString::number(worst)));
+  // (A timing bound: asserted in the release build, printed under ASan, test_support.h.)
+  QVERIFY2(!test::kTimingBoundsAsserted || worst < 100, qPrintable(QString::number(worst)));
   // Cancel from the status bar: the stage ends (both threads joined) within 0.5 s.
   QVERIFY(cancel->isVisible());
   QElapsedTimer clock;
