@@ -71,30 +71,20 @@ void run(const std::string& mesh, const std::string& system, const SpMat& A, int
     std::printf("%-10s %-5s %8lld %-22s %9.3f %9.3f %9.4f %9.1e\n", mesh.c_str(), system.c_str(),
                 static_cast<long long>(A.rows()), solver, analyse, factor, solve, res);
   };
-  {
-    SupernodalCholesky c;
+  // Analysis once, then the median of 5 factorisations and of 5 solves, for any of the three.
+  auto measure = [&](const std::string& solver, auto& c, auto&& factorize) {
     const double a = seconds([&] { c.analyzePattern(lower); });
-    const double f = median5([&] { c.factorize(lower, threads); });
+    const double f = median5([&] { factorize(c); });
     Eigen::VectorXd x;
     const double s = median5([&] { x = c.solve(b); });
-    row(("supernodal x" + std::to_string(threads)).c_str(), a, f, s, residual(x));
-  }
-  {
-    Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> c;
-    const double a = seconds([&] { c.analyzePattern(lower); });
-    const double f = median5([&] { c.factorize(lower); });
-    Eigen::VectorXd x;
-    const double s = median5([&] { x = c.solve(b); });
-    row("cholmod supernodal", a, f, s, residual(x));
-  }
-  {
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower> c;
-    const double a = seconds([&] { c.analyzePattern(lower); });
-    const double f = median5([&] { c.factorize(lower); });
-    Eigen::VectorXd x;
-    const double s = median5([&] { x = c.solve(b); });
-    row("eigen simplicial ldlt", a, f, s, residual(x));
-  }
+    row(solver.c_str(), a, f, s, residual(x));
+  };
+  SupernodalCholesky ours;
+  measure("supernodal x" + std::to_string(threads), ours, [&](SupernodalCholesky& c) { c.factorize(lower, threads); });
+  Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> cholmod;
+  measure("cholmod supernodal", cholmod, [&](auto& c) { c.factorize(lower); });
+  Eigen::SimplicialLDLT<SpMat, Eigen::Lower> simplicial;
+  measure("eigen simplicial ldlt", simplicial, [&](auto& c) { c.factorize(lower); });
   std::fflush(stdout);
 }
 
