@@ -44,189 +44,221 @@ double shapeQuality(const Eigen::Vector3d& e0, const Eigen::Vector3d& e1, const 
   return sum > 0 ? 2.0 * std::sqrt(3.0) * e0.cross(e1).norm() / sum : 0.0;
 }
 
-// The rotation of the polar decomposition of the affine map taking triangle (a0, a1) (edge vectors)
-// with its unit normal onto (b0, b1) with its own; `stretch` gets the map's σ_max / σ_min.
-Eigen::Matrix3d polarRotation(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
-                              const Eigen::Vector3d& b1, double& stretch) {
+// The polar decomposition J = R·V·diag(s)·Vᵀ of the affine map taking triangle (a0, a1) (edge
+// vectors) with its unit normal onto (b0, b1) with its own.
+struct Polar {
+  Eigen::Quaterniond rotation;
+  Eigen::Matrix3d frame;  // V
+  Eigen::Vector3d scale;  // s
+};
+
+Polar polarDecomposition(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
+                         const Eigen::Vector3d& b1) {
   Eigen::Matrix3d MA, MB;
   MA << a0, a1, a0.cross(a1).normalized();
   MB << b0, b1, b0.cross(b1).normalized();
   const Eigen::Matrix3d J = MB * MA.inverse();
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  stretch = svd.singularValues()(0) / svd.singularValues()(2);
-  Eigen::Matrix3d U = svd.matrixU();
-  if ((U * svd.matrixV().transpose()).determinant() < 0) U.col(2) *= -1.0;
-  return U * svd.matrixV().transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // Both triangles are non-degenerate and J maps n_A onto n_B, so det J > 0 and U·Vᵀ is a rotation.
+  return {Eigen::Quaterniond(Eigen::Matrix3d(svd.matrixU() * svd.matrixV().transpose())), svd.matrixV(),
+          svd.singularValues()};
 }
 
-// Per-face rotation logarithms (angle in [0, π]) and whether each face is reliable enough to use its own.
-struct FaceRotations {
-  MatX3d log;                 // #M x 3
-  std::vector<char> own;      // #M: the face has a rotation of its own (not degenerate at either end)
-  std::vector<char> reliable; // #M: ... and is well shaped and not stretched too far (leads the unwrapping)
-  Eigen::VectorXd area;       // #M: area on A of the reliable faces (else 0)
+// Per-face polar decompositions; faces degenerate at either end (or whose decomposition is not a
+// rotation and a positive stretch) have none. Stops early, with a partial result, on a cancel.
+struct FacePolars {
+  std::vector<Polar> polar;  // #M
+  std::vector<char> own;     // #M: the face has a decomposition of its own
+  std::vector<char> leads;   // #M: ... and is large enough at both ends for it to guide the lift
+  Eigen::VectorXd area;      // #M: area on A
 };
 
-FaceRotations faceRotations(const MergedMesh& m, const MorphPathOptions& options, int threads) {
+FacePolars facePolars(const MergedMesh& m, double minQuality, int threads, Progress& progress) {
   const int nf = m.faceCount();
-  FaceRotations r;
-  r.log = MatX3d::Zero(nf, 3);
+  FacePolars r;
+  r.polar.resize(static_cast<std::size_t>(nf));
   r.own.assign(static_cast<std::size_t>(nf), 0);
-  r.reliable.assign(static_cast<std::size_t>(nf), 0);
+  r.leads.assign(static_cast<std::size_t>(nf), 0);
   r.area = Eigen::VectorXd::Zero(nf);
+  // A face leads when its area is at least 1e-4 of the mean at both ends (its edges at least about
+  // a hundredth of a typical edge): the maps' rounding and the ends' small differences move the
+  // corners of tinier faces by as much as their size, which turns them every which way.
+  const double minA = 1e-4 * faceAreas(m.VA, m.F).mean(), minB = 1e-4 * faceAreas(m.VB, m.F).mean();
   const int chunk = 4096, chunks = (nf + chunk - 1) / chunk;
   parallelFor(chunks, threads, [&](int c, int) {
+    if (progress.cancelled()) return;  // the caller polls again and discards the result
     for (int f = c * chunk; f < std::min(nf, (c + 1) * chunk); ++f) {
       const Eigen::Vector3d a0 = m.VA.row(m.F(f, 1)) - m.VA.row(m.F(f, 0)), a1 = m.VA.row(m.F(f, 2)) - m.VA.row(m.F(f, 0));
       const Eigen::Vector3d b0 = m.VB.row(m.F(f, 1)) - m.VB.row(m.F(f, 0)), b1 = m.VB.row(m.F(f, 2)) - m.VB.row(m.F(f, 0));
-      const double qa = shapeQuality(a0, a1, a1 - a0), qb = shapeQuality(b0, b1, b1 - b0);
-      if (!(qa > 1e-9 && qb > 1e-9)) continue;
-      double stretch = 0;
-      const Eigen::AngleAxisd aa(polarRotation(a0, a1, b0, b1, stretch));
-      if (!std::isfinite(aa.angle())) continue;
-      r.log.row(f) = aa.angle() * aa.axis().transpose();
-      r.own[static_cast<std::size_t>(f)] = 1;
-      const bool agree = a0.cross(a1).dot(b0.cross(b1)) > 0;  // the face's normal does not turn over
-      if (qa < options.minShapeQuality || qb < options.minShapeQuality || !(stretch <= options.maxStretchRatio) || !agree)
-        continue;
-      r.reliable[static_cast<std::size_t>(f)] = 1;
       r.area(f) = 0.5 * a0.cross(a1).norm();
+      if (!(shapeQuality(a0, a1, a1 - a0) >= minQuality && shapeQuality(b0, b1, b1 - b0) >= minQuality)) continue;
+      const Polar p = polarDecomposition(a0, a1, b0, b1);
+      const double det = p.rotation.toRotationMatrix().determinant();
+      if (!(std::abs(det - 1.0) < 1e-6 && p.scale.minCoeff() > 0 && p.scale.allFinite())) continue;
+      r.polar[static_cast<std::size_t>(f)] = p;
+      r.own[static_cast<std::size_t>(f)] = 1;
+      r.leads[static_cast<std::size_t>(f)] = r.area(f) >= minA && 0.5 * b0.cross(b1).norm() >= minB;
     }
   });
   return r;
 }
 
-// The rotation vector of the best rigid fit of VA onto VB (Kabsch, vertices weighted equally).
-Eigen::Vector3d globalRotationLog(const MatX3d& VA, const MatX3d& VB) {
+// The rotation of the best rigid fit of VA onto VB (Kabsch, vertices weighted equally).
+Eigen::Quaterniond globalRotation(const MatX3d& VA, const MatX3d& VB) {
   const MatX3d a = VA.rowwise() - VA.colwise().mean(), b = VB.rowwise() - VB.colwise().mean();
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(a.transpose() * b, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
-  const Eigen::AngleAxisd aa(Eigen::Matrix3d(svd.matrixV() * D * svd.matrixU().transpose()));
-  return aa.angle() * aa.axis();
+  return Eigen::Quaterniond(Eigen::Matrix3d(svd.matrixV() * D * svd.matrixU().transpose()));
 }
 
-// The representative (θ + 2πk)·axis of face rotation `log` closest to `target` (k in -2..2).
-Eigen::Vector3d closestBranch(const Eigen::Vector3d& log, const Eigen::Vector3d& target) {
-  double angle = log.norm();
-  Eigen::Vector3d axis;
-  if (angle > 1e-9) axis = log / angle;
-  else if (target.norm() > 1e-9) axis = target.normalized(), angle = 0;  // identity: any axis works
-  else return log;
-  Eigen::Vector3d best = log;
-  for (int k = -2; k <= 2; ++k) {
-    const Eigen::Vector3d candidate = (angle + 2.0 * kPi * k) * axis;
-    if ((candidate - target).squaredNorm() < (best - target).squaredNorm()) best = candidate;
-  }
-  return best;
+// The rotation vector θ·axis of unit quaternion q, with θ in [0, 2π]: q and −q are the same
+// rotation taken the short and the long way round.
+Eigen::Vector3d rotationVector(const Eigen::Quaterniond& q) {
+  const double s = q.vec().norm();
+  return s > 1e-300 ? Eigen::Vector3d(2.0 * std::atan2(s, q.w()) / s * q.vec()) : Eigen::Vector3d::Zero();
 }
 
-// Unwraps the rotation logarithms across neighbouring faces in Prim's order on the face graph
-// (the smallest rotation difference first, reliable faces before the others), from the reliable
-// face nearest the global rotation ω0. A face takes the branch nearest the face it is reached from
-// when the two are coherent, else the branch nearest ω0; degenerate faces copy that neighbour's.
-MatX3d unwrapRotations(const FaceRotations& r, const Connectivity& conn, const Eigen::Vector3d& omega0,
-                       double coherence) {
-  const int nf = static_cast<int>(r.log.rows());
+// Lifts the face rotations to quaternions whose signs agree between neighbours: grown in Prim's
+// order on the face graph (the closest rotations first, leading faces before the others) from the
+// largest leading face nearest the global rotation q0, whose sign is q0's. Each face takes the sign
+// nearest the last leading face on its way (its guide), so that small faces turned every which way
+// cannot pass a wrong sign on; a face without a rotation of its own takes its guide's. Returns the
+// rotation vectors (#M x 3).
+MatX3d liftRotations(const FacePolars& r, const Connectivity& conn, const Eigen::Quaterniond& q0) {
+  const int nf = static_cast<int>(r.polar.size());
   MatX3d out = MatX3d::Zero(nf, 3);
   if (nf == 0) return out;
+  std::vector<Eigen::Quaterniond> q(static_cast<std::size_t>(nf), q0), guide(static_cast<std::size_t>(nf), q0);
   int seed = 0;
-  double bestScore = -1;
+  double best = -1;
   for (int f = 0; f < nf; ++f) {
-    if (!r.reliable[static_cast<std::size_t>(f)]) continue;
-    const double gap = (closestBranch(r.log.row(f).transpose(), omega0) - omega0).norm();
-    const double score = r.area(f) / (1.0 + 10.0 * gap);
-    if (score > bestScore) bestScore = score, seed = f;
+    const auto fi = static_cast<std::size_t>(f);
+    if (!r.own[fi]) continue;
+    q[fi] = r.polar[fi].rotation;
+    const double score = (r.leads[fi] ? 1.0 : 1e-300) * r.area(f) * std::abs(q[fi].dot(q0));
+    if (score > best) best = score, seed = f;
   }
-  std::vector<char> done(static_cast<std::size_t>(nf), 0);
   struct Item {
     double cost;
     int face, from;
     bool operator<(const Item& o) const { return cost > o.cost; }  // min-heap
   };
+  std::vector<char> done(static_cast<std::size_t>(nf), 0);
   std::priority_queue<Item> queue;
   queue.push({0.0, seed, -1});
-  const double laterCost = 8.0 * kPi;  // above any difference between two faces' rotations
   while (!queue.empty()) {
     const Item it = queue.top();
     queue.pop();
-    if (done[static_cast<std::size_t>(it.face)]) continue;
-    done[static_cast<std::size_t>(it.face)] = 1;
-    const Eigen::Vector3d own = r.log.row(it.face).transpose();
-    // The cost past the reliable/own offsets is the rotation difference to the face it came from.
-    const bool coherent = it.from >= 0 && std::fmod(it.cost, laterCost) <= coherence;
-    if (!r.own[static_cast<std::size_t>(it.face)])
-      out.row(it.face) = it.from < 0 ? Eigen::RowVector3d(omega0.transpose()) : Eigen::RowVector3d(out.row(it.from));
-    else if (coherent)
-      out.row(it.face) = closestBranch(own, out.row(it.from).transpose()).transpose();
-    else
-      out.row(it.face) = closestBranch(own, omega0).transpose();
-    const Eigen::Vector3d here = out.row(it.face).transpose();
+    const auto fi = static_cast<std::size_t>(it.face);
+    if (done[fi]) continue;
+    done[fi] = 1;
+    const Eigen::Quaterniond& way = it.from < 0 ? q0 : guide[static_cast<std::size_t>(it.from)];
+    if (!r.own[fi]) q[fi] = way;
+    else if (q[fi].dot(way) < 0) q[fi].coeffs() *= -1.0;
+    guide[fi] = r.leads[fi] ? q[fi] : way;
     for (int k = 0; k < 3; ++k) {
-      const int twin = conn.twin[static_cast<std::size_t>(3 * it.face + k)];
-      if (twin < 0 || done[static_cast<std::size_t>(Connectivity::face(twin))]) continue;
-      const int g = Connectivity::face(twin);
+      const int g = Connectivity::face(conn.twin[static_cast<std::size_t>(3 * it.face + k)]);
       const auto gi = static_cast<std::size_t>(g);
-      const double diff = r.own[gi] ? (closestBranch(r.log.row(g).transpose(), here) - here).norm() : 0.0;
-      const double cost = (r.reliable[gi] ? 0.0 : r.own[gi] ? laterCost : 2.0 * laterCost) + diff;
-      queue.push({cost, g, it.face});
+      if (done[gi]) continue;
+      const double turn = r.own[gi] ? 1.0 - std::abs(q[gi].dot(guide[fi])) : 1.0;
+      queue.push({(r.leads[gi] ? 0.0 : 2.0) + turn, g, it.face});
     }
   }
+  for (int f = 0; f < nf; ++f) out.row(f) = rotationVector(q[static_cast<std::size_t>(f)]).transpose();
   return out;
 }
 
-// The unwrapped rotation vectors averaged over growing face neighbourhoods (`passes` rounds of
-// each face with its three neighbours).
-MatX3d smoothRotations(const MatX3d& log, const Connectivity& conn, int passes) {
-  MatX3d smooth = log;
-  for (int it = 0; it < passes; ++it) {
-    MatX3d next(smooth.rows(), 3);
-    for (Eigen::Index f = 0; f < smooth.rows(); ++f) {
-      Eigen::RowVector3d sum = smooth.row(f);
-      for (int k = 0; k < 3; ++k) sum += smooth.row(Connectivity::face(conn.twin[static_cast<std::size_t>(3 * f + k)]));
-      next.row(f) = sum / 4.0;
+// Weight of every half-edge: (ℓ_ref / max(ℓ, floor·ℓ_ref))², ℓ the mean of its lengths on A and
+// on B, ℓ_ref the edge of an equilateral triangle of the mean face area (the two ends averaged).
+// Twin half-edges get the same weight; the weights span at most 1/floor² over the edges up to
+// ℓ_ref, whatever the overlay's slivers (a model merged with itself makes mostly tiny faces).
+Eigen::VectorXd edgeWeights(const MergedMesh& m, double floor) {
+  const Eigen::Index nh = 3 * m.F.rows();
+  const double meanArea = 0.5 * (faceAreas(m.VA, m.F).mean() + faceAreas(m.VB, m.F).mean());
+  const double reference = std::sqrt(4.0 * meanArea / std::sqrt(3.0));
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(nh);
+  if (!(reference > 0)) return w;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int i = m.F(f, k), j = m.F(f, (k + 1) % 3);
+      const double length = 0.5 * ((m.VA.row(j) - m.VA.row(i)).norm() + (m.VB.row(j) - m.VB.row(i)).norm());
+      const double ratio = reference / std::max(length, floor * reference);
+      w(3 * f + k) = ratio * ratio;
     }
-    smooth = std::move(next);
-  }
-  return smooth;
+  return w;
 }
 
-// Keeps the rotation of every reliable face that agrees with its neighbourhood's (within the
-// coherence angle of the smoothed field); every other face follows the global rotation ω0. In a
-// turbulent map (neighbouring faces turned every which way) per-face rotations contradict each
-// other and the least-squares solve folds the surface between them; following ω0 there gives those
-// faces the straight-line stretch in the frame of the whole model's turn. Returns the rigid faces.
-int keepCoherentRotations(MatX3d& log, const FaceRotations& r, const Connectivity& conn, const Eigen::Vector3d& omega0,
-                          const MorphPathOptions& options) {
-  const MatX3d smooth = smoothRotations(log, conn, options.coherencePasses);
-  const double limit = options.coherenceDeg * kPi / 180.0;
-  int rigid = 0;
-  for (Eigen::Index f = 0; f < log.rows(); ++f) {
-    if (r.reliable[static_cast<std::size_t>(f)] && (log.row(f) - smooth.row(f)).norm() <= limit) {
-      ++rigid;
-      continue;
-    }
-    log.row(f) = closestBranch(omega0, smooth.row(f).transpose()).transpose();
-  }
-  return rigid;
-}
-
-// Lower triangle of the normal equations Σ_h (x_to − x_from − g_h)² over the half-edges, with
+// Lower triangle of the normal equations Σ_h w_h (x_to − x_from − g_h)² over the half-edges, with
 // vertex 0 pinned (unknown i is vertex i + 1).
-SupernodalCholesky::SpMat pinnedLaplacian(const MatX3i& F, int n) {
+SupernodalCholesky::SpMat pinnedLaplacian(const MatX3i& F, const Eigen::VectorXd& w, int n) {
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(static_cast<std::size_t>(F.rows()) * 9);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int i = F(f, k) - 1, j = F(f, (k + 1) % 3) - 1;
-      if (i >= 0) trip.emplace_back(i, i, 1.0);
-      if (j >= 0) trip.emplace_back(j, j, 1.0);
-      if (i >= 0 && j >= 0) trip.emplace_back(std::max(i, j), std::min(i, j), -1.0);
+      const double wh = w(3 * f + k);
+      if (i >= 0) trip.emplace_back(i, i, wh);
+      if (j >= 0) trip.emplace_back(j, j, wh);
+      if (i >= 0 && j >= 0) trip.emplace_back(std::max(i, j), std::min(i, j), -wh);
     }
   SupernodalCholesky::SpMat L(n - 1, n - 1);
   L.setFromTriplets(trip.begin(), trip.end());
   L.makeCompressed();
   return L;
+}
+
+// What a face aims at, apart from its rotation: its stretch, or for a face degenerate at an end
+// its B edges rotated back.
+struct FaceStretches {
+  MatX3d halfEdgeA;                    // 3#M x 3
+  std::vector<Eigen::Matrix3d> frame;  // #M: V (identity for a degenerate face)
+  MatX3d scale;                        // #M x 3: s (ones for a degenerate face)
+  std::vector<int> degenerateSlot;     // #M: row block in degenerateEdgeB, or -1
+  MatX3d degenerateEdgeB;              // 3 rows per degenerate face
+};
+
+FaceStretches faceStretches(const MergedMesh& m, const FacePolars& polars, const MatX3d& rotationLog) {
+  const int nf = m.faceCount();
+  FaceStretches r;
+  r.halfEdgeA.resize(3 * nf, 3);
+  r.frame.assign(static_cast<std::size_t>(nf), Eigen::Matrix3d::Identity());
+  r.scale = MatX3d::Ones(nf, 3);
+  r.degenerateSlot.assign(static_cast<std::size_t>(nf), -1);
+  int degenerate = 0;
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) r.halfEdgeA.row(3 * f + k) = m.VA.row(m.F(f, (k + 1) % 3)) - m.VA.row(m.F(f, k));
+    const auto fi = static_cast<std::size_t>(f);
+    if (!polars.own[fi]) {
+      r.degenerateSlot[fi] = degenerate++;
+      continue;
+    }
+    r.frame[fi] = polars.polar[fi].frame;
+    r.scale.row(f) = polars.polar[fi].scale.transpose();
+  }
+  r.degenerateEdgeB.resize(3 * degenerate, 3);
+  for (int f = 0; f < nf; ++f) {
+    const int slot = r.degenerateSlot[static_cast<std::size_t>(f)];
+    if (slot < 0) continue;
+    const Eigen::Matrix3d Rt = rotationOf(rotationLog.row(f).transpose()).transpose();
+    for (int k = 0; k < 3; ++k)
+      r.degenerateEdgeB.row(3 * slot + k) = (Rt * (m.VB.row(m.F(f, (k + 1) % 3)) - m.VB.row(m.F(f, k))).transpose()).transpose();
+  }
+  return r;
+}
+
+// The mean rotation vector of each vertex's faces (#Mv x 3), which carries the normals.
+MatX3d vertexRotations(const MatX3i& F, const MatX3d& rotationLog, int n) {
+  MatX3d out = MatX3d::Zero(n, 3);
+  Eigen::VectorXd count = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      out.row(F(f, k)) += rotationLog.row(f);
+      count(F(f, k)) += 1.0;
+    }
+  for (int v = 0; v < n; ++v)
+    if (count(v) > 0) out.row(v) /= count(v);
+  return out;
 }
 
 // λ_max / λ_min of the factorised SPD matrix (lower triangle `L`) from a few power and inverse
@@ -252,32 +284,44 @@ double estimateCondition(const SupernodalCholesky::SpMat& L, const SupernodalCho
   return lmax * lminInv;
 }
 
-double maxRowDistance(const MatX3d& X, const MatX3d& Y) {
-  return X.rows() ? (X - Y).rowwise().norm().maxCoeff() : 0.0;
+} // namespace
+
+namespace {
+
+void checkT(double t) {
+  if (!(t >= 0.0 && t <= 1.0)) throw Error(Status::BadInput, "the morph parameter t must lie in [0, 1], got " + std::to_string(t));
 }
 
 } // namespace
 
-MatX3d MorphPath::positions(double t) const {
-  if (!(t >= 0.0 && t <= 1.0)) throw Error(Status::BadInput, "the morph parameter t must lie in [0, 1], got " + std::to_string(t));
+MatX3d MorphPath::solve(double t) const {
   const Eigen::Index nf = F_.rows();
   MatX3d target(3 * nf, 3);
   const int chunk = 8192, chunks = static_cast<int>((nf + chunk - 1) / chunk);
   parallelFor(chunks, threads_, [&](int c, int) {
     for (Eigen::Index f = static_cast<Eigen::Index>(c) * chunk; f < std::min<Eigen::Index>(nf, (c + 1) * chunk); ++f) {
       const Eigen::Matrix3d R = rotationOf(t * rotationLog_.row(f).transpose());
-      for (int k = 0; k < 3; ++k) {
-        const Eigen::Index h = 3 * f + k;
-        target.row(h) = (R * ((1.0 - t) * halfEdgeA_.row(h) + t * halfEdgeB_.row(h)).transpose()).transpose();
+      const int slot = degenerateSlot_[static_cast<std::size_t>(f)];
+      if (slot >= 0) {
+        for (int k = 0; k < 3; ++k)
+          target.row(3 * f + k) = (R * ((1.0 - t) * halfEdgeA_.row(3 * f + k) + t * degenerateEdgeB_.row(3 * slot + k)).transpose()).transpose();
+        continue;
       }
+      const Eigen::Matrix3d& V = stretchFrame_[static_cast<std::size_t>(f)];
+      // The stretch goes geometrically, s^t: on the real pairs of the benchmark (distortion means
+      // 3–6) the linear (1 − t) + t·s swelled the in-betweens by up to 27 % in volume.
+      const Eigen::Vector3d s = stretchScale_.row(f).transpose().array().pow(t);
+      const Eigen::Matrix3d M = R * V * s.asDiagonal() * V.transpose();
+      for (int k = 0; k < 3; ++k) target.row(3 * f + k) = (M * halfEdgeA_.row(3 * f + k).transpose()).transpose();
     }
   });
   MatX3d rhs = MatX3d::Zero(n_ - 1, 3);
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int i = F_(f, k) - 1, j = F_(f, (k + 1) % 3) - 1;
-      if (j >= 0) rhs.row(j) += target.row(3 * f + k);
-      if (i >= 0) rhs.row(i) -= target.row(3 * f + k);
+      const Eigen::RowVector3d g = weight_(3 * f + k) * target.row(3 * f + k);
+      if (j >= 0) rhs.row(j) += g;
+      if (i >= 0) rhs.row(i) -= g;
     }
   MatX3d X = MatX3d::Zero(n_, 3);
   parallelFor(3, std::min(3, threads_), [&](int c, int) {
@@ -288,8 +332,13 @@ MatX3d MorphPath::positions(double t) const {
   return X;
 }
 
+MatX3d MorphPath::positions(double t) const {
+  checkT(t);
+  return solve(t) + (1.0 - t) * endCorrection_[0] + t * endCorrection_[1];
+}
+
 MatX3d MorphPath::normals(double t) const {
-  if (!(t >= 0.0 && t <= 1.0)) throw Error(Status::BadInput, "the morph parameter t must lie in [0, 1], got " + std::to_string(t));
+  checkT(t);
   MatX3d N(n_, 3);
   for (int v = 0; v < n_; ++v) {
     const Eigen::Vector3d log = vertexLog_.row(v).transpose();
@@ -317,64 +366,56 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   progress.report(0.0, "morph path: rotations");
   const Connectivity conn = buildConnectivity(merged.F, n);
-  const FaceRotations rotations = faceRotations(merged, options, threads);
+  if (cancelled()) return result;
+  const FacePolars polars = facePolars(merged, options.minShapeQuality, threads, progress);
   if (cancelled()) return result;
   auto path = std::make_shared<MorphPath>();
-  const Eigen::Vector3d omega0 = globalRotationLog(merged.VA, merged.VB);
-  path->rotationLog_ = unwrapRotations(rotations, conn, omega0, options.coherenceDeg * kPi / 180.0);
-  const int coherent = keepCoherentRotations(path->rotationLog_, rotations, conn, omega0, options);
+  path->threads_ = threads;
+  path->rotationLog_ = liftRotations(polars, conn, globalRotation(merged.VA, merged.VB));
+  if (cancelled()) return result;
+  FaceStretches stretches = faceStretches(merged, polars, path->rotationLog_);
+  path->F_ = merged.F;
+  path->halfEdgeA_ = std::move(stretches.halfEdgeA);
+  path->stretchFrame_ = std::move(stretches.frame);
+  path->stretchScale_ = std::move(stretches.scale);
+  path->degenerateSlot_ = std::move(stretches.degenerateSlot);
+  path->degenerateEdgeB_ = std::move(stretches.degenerateEdgeB);
+  path->n_ = n;
+  path->vertexLog_ = vertexRotations(merged.F, path->rotationLog_, n);
+  const bool hasNormals = merged.NA.rows() == n && merged.NB.rows() == n;
+  path->NA_ = hasNormals ? merged.NA : vertexNormals(merged.VA, merged.F);
+  path->NB_ = hasNormals ? merged.NB : vertexNormals(merged.VB, merged.F);
+  path->centroidA_ = merged.VA.colwise().mean();
+  path->centroidB_ = merged.VB.colwise().mean();
+  path->endCorrection_[0] = path->endCorrection_[1] = MatX3d::Zero(n, 3);
   if (cancelled()) return result;
   result.stats.rotationSeconds = seconds();
   progress.report(0.3, "morph path: factorisation");
   auto solver = std::make_shared<MorphPath::Solver>();
-  const SupernodalCholesky::SpMat L = pinnedLaplacian(merged.F, n);
+  path->weight_ = edgeWeights(merged, options.edgeWeightFloor);
+  const SupernodalCholesky::SpMat L = pinnedLaplacian(merged.F, path->weight_, n);
   solver->chol.analyzePattern(L);
   if (cancelled()) return result;
   if (!solver->chol.factorize(L, threads))
     return {Status::Failed, "the morph path's Laplacian is not positive definite (is the merged mesh connected?)", nullptr, {}};
-  if (cancelled()) return result;
-  result.stats.factorSeconds = seconds() - result.stats.rotationSeconds;
-  progress.report(0.7, "morph path: edges");
-  const int nf = merged.faceCount();
-  path->halfEdgeA_.resize(3 * nf, 3);
-  path->halfEdgeB_.resize(3 * nf, 3);
-  for (int f = 0; f < nf; ++f) {
-    const Eigen::Matrix3d Rt = rotationOf(path->rotationLog_.row(f).transpose()).transpose();
-    for (int k = 0; k < 3; ++k) {
-      const int i = merged.F(f, k), j = merged.F(f, (k + 1) % 3);
-      path->halfEdgeA_.row(3 * f + k) = merged.VA.row(j) - merged.VA.row(i);
-      path->halfEdgeB_.row(3 * f + k) = (Rt * (merged.VB.row(j) - merged.VB.row(i)).transpose()).transpose();
-    }
-  }
-  path->vertexLog_ = MatX3d::Zero(n, 3);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) path->vertexLog_.row(merged.F(f, k)) += path->rotationLog_.row(f);
-  Eigen::VectorXd count = Eigen::VectorXd::Zero(n);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) count(merged.F(f, k)) += 1.0;
-  for (int v = 0; v < n; ++v)
-    if (count(v) > 0) path->vertexLog_.row(v) /= count(v);
-  const bool hasNormals = merged.NA.rows() == n && merged.NB.rows() == n;
-  path->NA_ = hasNormals ? merged.NA : vertexNormals(merged.VA, merged.F);
-  path->NB_ = hasNormals ? merged.NB : vertexNormals(merged.VB, merged.F);
-  path->F_ = merged.F;
-  path->centroidA_ = merged.VA.colwise().mean();
-  path->centroidB_ = merged.VB.colwise().mean();
-  path->n_ = n;
-  path->threads_ = threads;
   path->solver_ = solver;
   if (cancelled()) return result;
+  result.stats.factorSeconds = seconds() - result.stats.rotationSeconds;
 
   const double built = seconds();
   progress.report(0.8, "morph path: checks");
-  result.stats.rigidFaces = coherent;
-  result.stats.followingFaces = nf - coherent;
+  const int nf = merged.faceCount();
+  result.stats.followingFaces = static_cast<int>(path->degenerateEdgeB_.rows() / 3);
+  result.stats.rigidFaces = nf - result.stats.followingFaces;
   result.stats.maxTurnDeg = path->rotationLog_.rowwise().norm().maxCoeff() * 180.0 / kPi;
   result.stats.conditionEstimate = estimateCondition(L, solver->chol);
+  if (cancelled()) return result;
+  path->endCorrection_[0] = merged.VA - path->solve(0.0);
+  path->endCorrection_[1] = merged.VB - path->solve(1.0);
   const double diag = std::max(boundingBoxDiagonal(merged.VA), boundingBoxDiagonal(merged.VB));
-  result.stats.endResidual =
-      std::max(maxRowDistance(path->positions(0.0), merged.VA), maxRowDistance(path->positions(1.0), merged.VB)) /
-      (diag > 0 ? diag : 1.0);
+  result.stats.endResidual = std::max(path->endCorrection_[0].rowwise().norm().maxCoeff(),
+                                      path->endCorrection_[1].rowwise().norm().maxCoeff()) /
+                             (diag > 0 ? diag : 1.0);
   result.path = std::move(path);
   result.stats.checkSeconds = seconds() - built;
   progress.report(1.0, "morph path");

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace spheremorph::core {
 
@@ -25,31 +26,27 @@ bool parsePathMethod(const std::string& text, PathMethod& method);
 
 // Settings of the rigid path.
 struct MorphPathOptions {
-  // A face's own rotation is reliable only when its shape quality 4√3·area/Σ|e|² (1 for an
-  // equilateral triangle, 0 for a degenerate one) is at least this at both ends (the overlay's
-  // slivers are not), ...
-  double minShapeQuality = 0.02;
-  // ... its map stretches by at most this ratio between its largest and smallest singular value,
-  // and its normal does not turn over (n_A·n_B > 0).
-  double maxStretchRatio = 10.0;
-  // Two neighbours' rotations are unwrapped together (the second takes the branch nearest the
-  // first) only when they differ by at most this angle; farther, the branch nearest the global
-  // rotation is taken, so noise cannot wind the field up. A reliable face keeps its own rotation
-  // when it is within this angle of its neighbourhood's mean (coherencePasses rounds of
-  // averaging); every other face follows the best-fit rotation of the whole model.
-  double coherenceDeg = 15.0;
-  int coherencePasses = 10;
+  // A face turns and stretches by its own polar decomposition only when its shape quality
+  // 4√3·area/Σ|e|² (1 equilateral, 0 degenerate) is at least this at both ends; a flatter one
+  // takes the rotation of the face the lift reaches it from and blends its edges linearly in that
+  // frame. Below 1e-6 the rotation is rounding noise (a model morphed into itself folded half its
+  // faces with 1e-9); 0.02 made 9–15 % of the benchmark's faces blend and swelled its in-betweens.
+  double minShapeQuality = 1e-6;
+  // Each half-edge weighs 1/ℓ² in the least-squares solve (ℓ: its mean length at the two ends), so
+  // that the overlay's small faces keep their shape as well as the large ones; ℓ is taken as at
+  // least this fraction of the median, which bounds the system's condition.
+  double edgeWeightFloor = 0.01;
   int threads = 0;  // threads for the factorisation and the per-frame work; 0: all cores
 };
 
 // What building the path found, for reports and benchmarks.
 struct MorphPathStats {
-  int rigidFaces = 0;              // faces that turn with their own (coherent) rotation
-  int followingFaces = 0;          // faces that follow the whole model's rotation
-  double maxTurnDeg = 0;           // the largest rotation angle of a face, after unwrapping
+  int rigidFaces = 0;              // faces that turn and stretch by their own polar decomposition
+  int followingFaces = 0;          // faces degenerate at an end: a neighbour's rotation, linear stretch
+  double maxTurnDeg = 0;           // the largest rotation angle of a face, as lifted (up to 360°)
   double conditionEstimate = 0;    // λ_max/λ_min estimate of the pinned Laplacian (power iterations)
-  double endResidual = 0;          // max |frame(t) − end| / bounding-box diagonal at t = 0 and 1, measured
-  double rotationSeconds = 0;      // polar decompositions and unwrapping
+  double endResidual = 0;          // max |solve(t) − end| / diagonal at t = 0 and 1, before the end correction
+  double rotationSeconds = 0;      // polar decompositions and the lift
   double factorSeconds = 0;        // the Laplacian's analysis and factorisation
   double checkSeconds = 0;         // the condition estimate and the end residuals
 };
@@ -65,16 +62,18 @@ struct MorphPathResult {
 };
 
 // The as-rigid-as-possible path of one merged mesh. Each face's affine map A → B is split by polar
-// decomposition into a rotation R and a stretch; the rotation logarithms are unwrapped across
-// neighbouring faces (grown from the face nearest the global best-fit rotation along the smallest
-// rotation differences, as in Prim's algorithm), so a part that turns 200° takes the long way round
-// together with its neighbours, while incoherent faces fall back to the branch nearest the global
-// rotation. At t every edge of
-// a face aims at R(t)·((1−t)·e_A + t·Rᵀ·e_B), and one sparse least-squares solve, with a
-// factorisation made once, recovers the positions; the centroid moves on a straight line. The
-// normal equations are a combinatorial (uniform-weight) edge Laplacian, so slivers of the overlay
-// do not enter its conditioning. At t = 0 and t = 1 the targets are exactly A's and B's edges, so
-// the solve reproduces the ends (to rounding).
+// decomposition into a rotation R and a symmetric stretch P = V·diag(s)·Vᵀ. The rotations are lifted
+// to unit quaternions with signs that agree between neighbours (grown from the face nearest the
+// global best-fit rotation along the smallest rotation differences, as in Prim's algorithm), so a
+// part that turns 200° takes the long way round together with its neighbours. At t every edge of a
+// face aims at R(t)·V·diag(s^t)·Vᵀ·e_A: the rotation along its geodesic, the stretch geometrically
+// (its determinant never passes through zero, and an area-preserving stretch keeps the area on the
+// way). A face degenerate at an end takes a neighbour's rotation and aims at
+// R(t)·((1−t)·e_A + t·Rᵀ·e_B). One sparse least-squares solve, with a factorisation made once,
+// recovers the positions; the centroid moves on a straight line. Edge weights 1/ℓ² keep small
+// faces of the overlay from being folded by the errors of large ones. The solve reproduces the
+// ends to its rounding (reported as endResidual); that residual is then blended out linearly in t,
+// so frame 0 is A and the last frame B exactly.
 class MorphPath {
 public:
   // Positions at t (#Mv x 3). Throws Error(BadInput) when t is outside [0, 1].
@@ -87,10 +86,18 @@ public:
 private:
   friend MorphPathResult buildMorphPath(const MergedMesh&, const MorphPathOptions&, Progress&);
   struct Solver;
+  // The least-squares solve at t, before the end correction.
+  [[nodiscard]] MatX3d solve(double t) const;
   std::shared_ptr<const Solver> solver_;
   MatX3i F_;
-  MatX3d halfEdgeA_, halfEdgeB_;   // 3#M x 3: edge vectors on A, and B's rotated back by the face's R
-  MatX3d rotationLog_;             // #M x 3: unwrapped rotation vectors (angle · axis)
+  MatX3d halfEdgeA_;               // 3#M x 3: edge vectors on A
+  MatX3d rotationLog_;             // #M x 3: lifted rotation vectors (angle · axis, angle in [0, 2π])
+  std::vector<Eigen::Matrix3d> stretchFrame_;  // #M: V of the face's stretch
+  MatX3d stretchScale_;            // #M x 3: s of the face's stretch
+  std::vector<int> degenerateSlot_;  // #M: for a face degenerate at an end, its row block in ...
+  MatX3d degenerateEdgeB_;           // ... these B edges rotated back by its R (3 rows each); else -1
+  Eigen::VectorXd weight_;         // 3#M: half-edge weights of the solve
+  MatX3d endCorrection_[2];        // #Mv x 3: A − solve(0), B − solve(1)
   MatX3d vertexLog_;               // #Mv x 3: mean rotation vector of each vertex's faces
   MatX3d NA_, NB_;                 // #Mv x 3: normals at the ends
   Eigen::RowVector3d centroidA_, centroidB_;
