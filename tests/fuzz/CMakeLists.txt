@@ -19,7 +19,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/core/sphere/sphere_map.cpp PRO
 add_library(spheremorph_fuzz_core STATIC EXCLUDE_FROM_ALL ${SPHEREMORPH_FUZZ_SOURCES})
 target_include_directories(spheremorph_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spheremorph_fuzz_core
-  PUBLIC Eigen3::Eigen Threads::Threads
+  PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL Boost::graph assimp::assimp)
 target_compile_definitions(spheremorph_fuzz_core PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK CGAL_EIGEN3_ENABLED)
 set_target_properties(spheremorph_fuzz_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
