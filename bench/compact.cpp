@@ -22,9 +22,9 @@ namespace {
 // B moved by the report's b_transform (a 4x4 row-major array), as the last frame holds it.
 Mesh alignedB(const Mesh& b, const Json& report) {
   Eigen::Matrix4d T;
-  const auto& rows = report.at("b_transform").asArray();
+  const Json& rows = report.at("b_transform");
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) T(i, j) = rows[i].asArray()[j].asNumber();
+    for (int j = 0; j < 4; ++j) T(i, j) = rows.at(i).at(j).get<double>();
   return transformedMesh(b, T);
 }
 
@@ -35,12 +35,11 @@ void row(const std::string& label, double E, const Mesh& a, const Mesh& b, const
   const Mesh bAligned = alignedB(b, r);
   const TwoSidedDistance da = twoSidedDistance(first.V, first.F, a.V, a.F, boundingBoxDiagonal(a.V));
   const TwoSidedDistance db = twoSidedDistance(last.V, last.F, bAligned.V, bAligned.F, boundingBoxDiagonal(bAligned.V));
-  const Json* c = r.find("compaction");
-  const double faces = r.at("merged_faces").asNumber(), budget = 2.0 * (a.faceCount() + b.faceCount());
+  const double faces = r.at("merged_faces").get<double>(), budget = 2.0 * (a.faceCount() + b.faceCount());
   std::printf("%-20s %7.4f %8.0f %8.0f %5.2f %9.5f %9.5f %9.5f %9.5f %7.2f %7.3f %7.3f %7.1f\n", label.c_str(), E, faces,
               budget, faces / budget, da.toModel.max, da.fromModel.max, db.toModel.max, db.fromModel.max,
-              c ? c->at("seconds").asNumber() : 0.0, r.at("map_distortion").at("mean").asNumber(),
-              100 * r.at("frames_quality").asArray()[2].at("flipped").asNumber(), wall);
+              r.contains("compaction") ? r.at("compaction").at("seconds").get<double>() : 0.0,
+              r.at("map_distortion").at("mean").get<double>(), 100 * r.at("frames_quality").at(2).at("flipped").get<double>(), wall);
   std::fflush(stdout);
 }
 
@@ -80,7 +79,7 @@ int main(int argc, char** argv) {
       char flags[256];
       std::snprintf(flags, sizeof flags, "--max-error %.6g --cache '%s'", E, cache.c_str());
       const Json r = runCliMorph(names[i], names[i + 1], flags, out, wall);
-      if (!r.isNull()) row(label, E, a, b, r, out, wall);
+      if (!r.is_null()) row(label, E, a, b, r, out, wall);
     }
   }
   return 0;

@@ -19,16 +19,16 @@ using spheremorph::bench::runCliMorph;
 namespace {
 
 void row(const std::string& label, const std::string& path, const Json& r, double wall, const std::string& out) {
-  const double faces = r.at("merged_faces").asNumber();
+  const double faces = r.at("merged_faces").get<double>();
   const Json& timings = r.at("timings");
-  const double setup = timings.find("path_setup") ? timings.at("path_setup").asNumber() : 0.0;
-  const double perFrame = timings.at("path_frames").asNumber() / 5.0;
+  const double setup = timings.value("path_setup", 0.0);
+  const double perFrame = timings.at("path_frames").get<double>() / 5.0;
   std::printf("%-22s %-6s %8.0f %7.3f %9.4f", label.c_str(), path.c_str(), faces, setup, perFrame / (faces / 1e5));
-  const auto& q = r.at("frames_quality").asArray();
-  for (int k = 1; k <= 3; ++k) std::printf(" %7.3f", 100 * q[k].at("flipped").asNumber());
-  for (int k = 1; k <= 3; ++k) std::printf(" %6.3f", q[k].at("volume_ratio").asNumber());
-  std::printf(" %7.3f", 100 * q[2].at("collapsed").asNumber());
-  std::printf(" %6.3f", q[2].at("edge_stretch_p99").asNumber());
+  const Json& q = r.at("frames_quality");
+  for (int k = 1; k <= 3; ++k) std::printf(" %7.3f", 100 * q.at(k).at("flipped").get<double>());
+  for (int k = 1; k <= 3; ++k) std::printf(" %6.3f", q.at(k).at("volume_ratio").get<double>());
+  std::printf(" %7.3f", 100 * q.at(2).at("collapsed").get<double>());
+  std::printf(" %6.3f", q.at(2).at("edge_stretch_p99").get<double>());
   const Mesh mid = loadMesh(out + "/frame_0002.obj").mesh;
   std::printf(" %8lld %7.1f\n", static_cast<long long>(countSelfIntersections(mid.V, mid.F)), wall);
   std::fflush(stdout);
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     for (const char* path : {"linear", "rigid"}) {
       double wall = 0;
       const Json r = runCliMorph(names[i], names[i + 1], "--features " + features + " --path " + path + " --cache '" + cache + "'", out, wall);
-      if (!r.isNull()) row(label, path, r, wall, out);
+      if (!r.is_null()) row(label, path, r, wall, out);
     }
   }
   return 0;

@@ -92,12 +92,12 @@ int main(int argc, char** argv) {
                 ok ? "" : ("  FAILED: " + r.message).c_str());
     std::fflush(stdout);
     Json j = sphereMapReportJson(r, mesh);
-    j.set("mesh", spec);
-    j.set("cpu_seconds", cpu);
-    j.set("peak_memory_mb", peak);
-    all.push(j);
+    j["mesh"] = spec;
+    j["cpu_seconds"] = cpu;
+    j["peak_memory_mb"] = peak;
+    all.push_back(std::move(j));
   }
   std::printf("total %.2f s wall (%.2f s CPU), %d of %zu certified fold-free\n", total, totalCpu, valid, meshes.size());
-  if (!jsonPath.empty()) std::ofstream(jsonPath) << all.dump(2) << "\n";
+  if (!jsonPath.empty()) std::ofstream(jsonPath) << jsonText(all);
   return valid == static_cast<int>(meshes.size()) ? 0 : 3;
 }

@@ -60,10 +60,10 @@ std::string readFile(const std::string& path) {
 
 // Reads a float accessor of a glTF document into a #count x cols matrix.
 Eigen::MatrixXd floatAccessor(const Json& doc, const std::string& buffer, int index, int cols) {
-  const Json& acc = doc.at("accessors").asArray()[index];
-  const Json& view = doc.at("bufferViews").asArray()[static_cast<int>(acc.at("bufferView").asNumber())];
-  const int count = static_cast<int>(acc.at("count").asNumber());
-  const std::size_t offset = static_cast<std::size_t>(view.at("byteOffset").asNumber());
+  const Json& acc = doc.at("accessors").at(index);
+  const Json& view = doc.at("bufferViews").at(acc.at("bufferView").get<int>());
+  const int count = acc.at("count").get<int>();
+  const std::size_t offset = view.at("byteOffset").get<std::size_t>();
   Eigen::MatrixXd out(count, cols);
   for (int i = 0; i < count; ++i)
     for (int c = 0; c < cols; ++c) {
@@ -106,19 +106,19 @@ private slots:
     std::memcpy(&jsonLength, glb.data() + 12, 4);
     const Json doc = Json::parse(glb.substr(20, jsonLength));
     const std::string buffer = glb.substr(20 + jsonLength + 8);
-    const Json& prim = doc.at("meshes").asArray()[0].at("primitives").asArray()[0];
-    QCOMPARE(static_cast<int>(prim.at("targets").asArray().size()), K);
-    const Eigen::MatrixXd base = floatAccessor(doc, buffer, static_cast<int>(prim.at("attributes").at("POSITION").asNumber()), 3);
+    const Json& prim = doc.at("meshes").at(0).at("primitives").at(0);
+    QCOMPARE(static_cast<int>(prim.at("targets").size()), K);
+    const Eigen::MatrixXd base = floatAccessor(doc, buffer, prim.at("attributes").at("POSITION").get<int>(), 3);
     const double tol = 1e-6 * boundingBoxDiagonal(m.VB);
     for (int k : {1, K / 2, K}) {
-      const int index = static_cast<int>(prim.at("targets").asArray()[k - 1].at("POSITION").asNumber());
+      const int index = prim.at("targets").at(k - 1).at("POSITION").get<int>();
       const Eigen::MatrixXd key = base + floatAccessor(doc, buffer, index, 3);
       QVERIFY((key - Eigen::MatrixXd(built.path->positions(static_cast<double>(k) / K))).cwiseAbs().maxCoeff() < tol);
     }
-    const Json& sampler = doc.at("animations").asArray()[0].at("samplers").asArray()[0];
-    QCOMPARE(sampler.at("interpolation").asString(), std::string("LINEAR"));
-    const Eigen::MatrixXd times = floatAccessor(doc, buffer, static_cast<int>(sampler.at("input").asNumber()), 1);
-    const Eigen::MatrixXd weights = floatAccessor(doc, buffer, static_cast<int>(sampler.at("output").asNumber()), 1);
+    const Json& sampler = doc.at("animations").at(0).at("samplers").at(0);
+    QCOMPARE(sampler.at("interpolation").get<std::string>(), std::string("LINEAR"));
+    const Eigen::MatrixXd times = floatAccessor(doc, buffer, sampler.at("input").get<int>(), 1);
+    const Eigen::MatrixXd weights = floatAccessor(doc, buffer, sampler.at("output").get<int>(), 1);
     QCOMPARE(times.rows(), Eigen::Index(K + 1));
     QCOMPARE(weights.rows(), Eigen::Index((K + 1) * K));
     for (int key = 0; key <= K; ++key)
@@ -135,15 +135,15 @@ private slots:
     writeGltfMorph(m, path);
     QVERIFY(noTemporaries(dir));
     const Json doc = Json::parse(readFile(path));
-    QCOMPARE(doc.at("asset").at("version").asString(), std::string("2.0"));
-    const std::string uri = doc.at("buffers").asArray()[0].at("uri").asString();
+    QCOMPARE(doc.at("asset").at("version").get<std::string>(), std::string("2.0"));
+    const std::string uri = doc.at("buffers").at(0).at("uri").get<std::string>();
     const std::string prefix = "data:application/octet-stream;base64,";
     QVERIFY(uri.rfind(prefix, 0) == 0);
     const std::string buffer = decodeBase64(uri.substr(prefix.size()));
-    QCOMPARE(double(buffer.size()), doc.at("buffers").asArray()[0].at("byteLength").asNumber());
-    const Json& prim = doc.at("meshes").asArray()[0].at("primitives").asArray()[0];
-    const int posIndex = static_cast<int>(prim.at("attributes").at("POSITION").asNumber());
-    const int targetIndex = static_cast<int>(prim.at("targets").asArray()[0].at("POSITION").asNumber());
+    QCOMPARE(double(buffer.size()), doc.at("buffers").at(0).at("byteLength").get<double>());
+    const Json& prim = doc.at("meshes").at(0).at("primitives").at(0);
+    const int posIndex = prim.at("attributes").at("POSITION").get<int>();
+    const int targetIndex = prim.at("targets").at(0).at("POSITION").get<int>();
     const Eigen::MatrixXd base = floatAccessor(doc, buffer, posIndex, 3);
     const Eigen::MatrixXd delta = floatAccessor(doc, buffer, targetIndex, 3);
     QCOMPARE(base.rows(), Eigen::Index(m.vertexCount()));
@@ -151,9 +151,9 @@ private slots:
     QVERIFY((base - Eigen::MatrixXd(m.VA)).cwiseAbs().maxCoeff() < tol);
     QVERIFY((base + delta - Eigen::MatrixXd(m.VB)).cwiseAbs().maxCoeff() < tol);
     // POSITION accessors need min/max.
-    QVERIFY(doc.at("accessors").asArray()[targetIndex].find("min") != nullptr);
-    const Json& idx = doc.at("accessors").asArray()[static_cast<int>(prim.at("indices").asNumber())];
-    QCOMPARE(idx.at("count").asNumber(), double(3 * m.faceCount()));
+    QVERIFY(doc.at("accessors").at(targetIndex).contains("min"));
+    const Json& idx = doc.at("accessors").at(prim.at("indices").get<int>());
+    QCOMPARE(idx.at("count").get<double>(), double(3 * m.faceCount()));
   }
 
   void rejectsTooFewFramesAndBadFolders() {

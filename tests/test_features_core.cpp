@@ -104,8 +104,8 @@ private slots:
       QCOMPARE(p.a, p.b);
       QCOMPARE(p.origin, PairOrigin::Auto);
     }
-    QCOMPARE(r.report.at("unmatched_regions_b").asNumber(), 0.0);
-    QCOMPARE(r.report.at("unmatched_regions_a").asNumber(), 0.0);
+    QCOMPARE(r.report.at("unmatched_regions_b").get<double>(), 0.0);
+    QCOMPARE(r.report.at("unmatched_regions_a").get<double>(), 0.0);
   }
 
   void upsideDownInputAlignsTheSame() {
@@ -141,7 +141,7 @@ private slots:
         QVERIFY(usedA.insert(p.a).second && usedB.insert(p.b).second);  // one to one
         QCOMPARE(r.alignment.matching.matchOfB[rb.label[p.b]], ra.label[p.a]);  // inside matched regions
       }
-      QVERIFY(r.report.at("matched_regions").asNumber() >= 2);
+      QVERIFY(r.report.at("matched_regions").get<double>() >= 2);
     }
   }
 

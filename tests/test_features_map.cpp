@@ -205,8 +205,8 @@ private slots:
     const std::string problem = mergedMeshProblem(merged.merged.F, merged.merged.vertexCount());
     QVERIFY2(problem.empty(), problem.c_str());
     const Json report = featureMapReportJson(r, corr.pairs, o.epsilonDeg);
-    QCOMPARE(report.at("flipped").asNumber(), 0.0);
-    QCOMPARE(report.at("mean_angle_rotated_deg").asNumber(), r.meanStartDeg);
+    QCOMPARE(report.at("flipped").get<double>(), 0.0);
+    QCOMPARE(report.at("mean_angle_rotated_deg").get<double>(), r.meanStartDeg);
   }
 
   void manualPairsEndWithinHalfADegreeOrAreReported() {

@@ -50,7 +50,7 @@ int interruptCli(const QStringList& args, const std::function<bool()>& ready, do
 std::string reportStatus(const QString& path) {
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly)) return "no report";
-  return Json::parse(f.readAll().toStdString()).at("status").asString();
+  return Json::parse(f.readAll().toStdString()).at("status").get<std::string>();
 }
 
 } // namespace
@@ -76,35 +76,35 @@ private slots:
     const Json r = Json::parse(f.readAll().toStdString());
     for (const char* key : {"merged_vertices", "merged_faces", "intersections", "timings", "spheremap_a", "spheremap_b",
                             "b_transform", "a_vertex_to_merged", "b_vertex_to_merged"})
-      QVERIFY2(r.find(key) != nullptr, key);
+      QVERIFY2(r.contains(key), key);
     for (const char* key : {"load", "spheremap_a", "spheremap_b", "merge", "export"})
-      QVERIFY2(r.at("timings").find(key) != nullptr, key);
+      QVERIFY2(r.at("timings").contains(key), key);
     // The process's peak memory after each stage: positive, never falling.
     double previous = 0;
     for (const char* key : {"load", "validate", "sphere map", "inter-surface map", "merge", "export"}) {
-      QVERIFY2(r.at("peak_memory_mb").find(key) != nullptr, key);
-      const double mb = r.at("peak_memory_mb").at(key).asNumber();
+      QVERIFY2(r.at("peak_memory_mb").contains(key), key);
+      const double mb = r.at("peak_memory_mb").at(key).get<double>();
       QVERIFY(mb > 0 && mb >= previous);
       previous = mb;
     }
     const Mesh A = spheremorph::test::loadSample("hand.off"), B = spheremorph::test::loadSample("cactus.off");
-    const auto& aMap = r.at("a_vertex_to_merged").asArray();
-    const auto& bMap = r.at("b_vertex_to_merged").asArray();
+    const Json& aMap = r.at("a_vertex_to_merged");
+    const Json& bMap = r.at("b_vertex_to_merged");
     QCOMPARE(int(aMap.size()), A.vertexCount());
     QCOMPARE(int(bMap.size()), B.vertexCount());
     LoadOptions lo;
     lo.weldSeams = false;
     const Mesh first = loadMesh(dir + "/frames/frame_0000.obj", lo).mesh;
     const Mesh last = loadMesh(dir + "/frames/frame_0002.obj", lo).mesh;
-    QCOMPARE(first.vertexCount(), int(r.at("merged_vertices").asNumber()));
-    QCOMPARE(first.faceCount(), int(r.at("merged_faces").asNumber()));
+    QCOMPARE(first.vertexCount(), r.at("merged_vertices").get<int>());
+    QCOMPARE(first.faceCount(), r.at("merged_faces").get<int>());
     QVERIFY(first.F == last.F);
     // Frame 0 holds A's vertices at their own positions, the last frame B's.
     const double da = boundingBoxDiagonal(A.V), db = boundingBoxDiagonal(B.V);
     for (int i = 0; i < A.vertexCount(); ++i)
-      QVERIFY((first.V.row(int(aMap[i].asNumber())) - A.V.row(i)).norm() <= 1e-12 * da);
+      QVERIFY((first.V.row(aMap.at(i).get<int>()) - A.V.row(i)).norm() <= 1e-12 * da);
     for (int i = 0; i < B.vertexCount(); ++i)
-      QVERIFY((last.V.row(int(bMap[i].asNumber())) - B.V.row(i)).norm() <= 1e-12 * db);
+      QVERIFY((last.V.row(bMap.at(i).get<int>()) - B.V.row(i)).norm() <= 1e-12 * db);
   }
 
   void exitCodes() {
@@ -160,20 +160,20 @@ private slots:
     QVERIFY(f.open(QIODevice::ReadOnly));
     const Json r = Json::parse(f.readAll().toStdString());
     const Json& c = r.at("compaction");
-    QVERIFY(c.at("compacted").asBool());
-    QCOMPARE(c.at("faces_after").asNumber(), r.at("merged_faces").asNumber());
-    QVERIFY(c.at("faces_after").asNumber() < 0.5 * c.at("faces_before").asNumber());
+    QVERIFY(c.at("compacted").get<bool>());
+    QCOMPARE(c.at("faces_after").get<double>(), r.at("merged_faces").get<double>());
+    QVERIFY(c.at("faces_after").get<double>() < 0.5 * c.at("faces_before").get<double>());
     LoadOptions lo;
     lo.weldSeams = false;
     const Mesh first = loadMesh(dir + "/frames/frame_0000.obj", lo).mesh, last = loadMesh(dir + "/frames/frame_0002.obj", lo).mesh;
     const Mesh A = spheremorph::test::loadSample("hand.off"), B = spheremorph::test::loadSample("cactus.off");
-    QCOMPARE(first.faceCount(), int(c.at("faces_after").asNumber()));
+    QCOMPARE(first.faceCount(), c.at("faces_after").get<int>());
     const TwoSidedDistance da = twoSidedDistance(first.V, first.F, A.V, A.F, boundingBoxDiagonal(A.V));
     const TwoSidedDistance db = twoSidedDistance(last.V, last.F, B.V, B.F, boundingBoxDiagonal(B.V));
     QVERIFY2(da.max() <= 0.002 && db.max() <= 0.002, qPrintable(QString("%1 %2").arg(da.max()).arg(db.max())));
     QVERIFY(da.max() > 0 && db.max() > 0);
-    const auto& aMap = r.at("a_vertex_to_merged").asArray();
-    for (int i = 0; i < A.vertexCount(); ++i) QVERIFY((first.V.row(int(aMap[i].asNumber())) - A.V.row(i)).norm() <= 1e-12);
+    const Json& aMap = r.at("a_vertex_to_merged");
+    for (int i = 0; i < A.vertexCount(); ++i) QVERIFY((first.V.row(aMap.at(i).get<int>()) - A.V.row(i)).norm() <= 1e-12);
     // The bound must be a fraction below 0.1.
     QCOMPARE(runCli({"morph", a, b, "--frames", "2", "--out", out, "--max-error", "-1"}, &err), 1);
     QVERIFY2(err.contains("--max-error must be in [0, 0.1)"), qPrintable(err));
@@ -212,13 +212,13 @@ private slots:
     QFile f(json);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const Json r = Json::parse(f.readAll().toStdString());
-    const auto& forA = r.at("repairs").at("a").asArray();
+    const Json& forA = r.at("repairs").at("a");
     QVERIFY(!forA.empty());
     bool filled = false;
-    for (const Json& change : forA) filled = filled || change.asString().find("filled 1 hole") != std::string::npos;
+    for (const Json& change : forA) filled = filled || change.get<std::string>().find("filled 1 hole") != std::string::npos;
     QVERIFY(filled);
-    QVERIFY(r.at("repairs").at("b").asArray().empty());  // the hand needed nothing
-    QCOMPARE(r.at("status").asString(), std::string("ok"));
+    QVERIFY(r.at("repairs").at("b").empty());  // the hand needed nothing
+    QCOMPARE(r.at("status").get<std::string>(), std::string("ok"));
   }
 
   // Ctrl-C cancels the running stage instead of killing the process: exit code 4 within 0.5 s, a

@@ -49,10 +49,10 @@ private slots:
       std::stringstream text;
       text << f.rdbuf();
       const Json j = Json::parse(text.str());
-      QCOMPARE(j.at("faces").asNumber(), static_cast<double>(in.faceCount()));
-      QCOMPARE(j.at("flipped").asNumber(), 0.0);
-      QCOMPARE(j.at("degenerate").asNumber(), 0.0);
-      QVERIFY(j.at("objective").asNumber() > 0);
+      QCOMPARE(j.at("faces").get<double>(), static_cast<double>(in.faceCount()));
+      QCOMPARE(j.at("flipped").get<double>(), 0.0);
+      QCOMPARE(j.at("degenerate").get<double>(), 0.0);
+      QVERIFY(j.at("objective").get<double>() > 0);
     }
   }
 

@@ -282,9 +282,9 @@ private slots:
     for (const char* key : {"vertices", "faces", "init", "init_seconds", "init_iterations", "solver",
                             "optimize_seconds", "iterations", "objective", "flipped", "degenerate", "min_det",
                             "area_ratio_p01", "area_ratio_p99"})
-      QVERIFY2(j.find(key) != nullptr, key);
-    QCOMPARE(j.at("faces").asNumber(), 80.0);
-    QCOMPARE(j.at("flipped").asNumber(), 0.0);
+      QVERIFY2(j.contains(key), key);
+    QCOMPARE(j.at("faces").get<double>(), 80.0);
+    QCOMPARE(j.at("flipped").get<double>(), 0.0);
   }
 };
 

@@ -66,12 +66,12 @@ int runFeatures(const std::vector<std::string>& argv) {
   for (const auto& p : a.points.points) convex += p.kind == core::FeaturePointKind::Convex;
   std::printf("  feature points: %d convex, %d concave\n", convex, static_cast<int>(a.points.points.size()) - convex);
   core::Json report = core::featureAnalysisJson(a, mesh);
-  report.set("file", path);
+  report["file"] = path;
   if (auto out = args.value("-o")) {
     core::saveColouredPly(mesh, core::regionVertexColours(a.graph.reducedRegions), *out);
     std::printf("  regions written to %s\n", out->c_str());
   }
-  if (auto json = args.value("--json")) core::writeFileAtomically(*json, report.dump(2) + "\n");
+  if (auto json = args.value("--json")) core::writeFileAtomically(*json, core::jsonText(report));
   return kOk;
 }
 

@@ -31,30 +31,26 @@ const char* kHelp =
     "Exit codes: 0 closed genus-0 (morphable), 1 usage, 2 unreadable or not morphable.\n";
 
 core::Json reportJson(const core::ValidationReport& r) {
-  core::Json j = core::Json::object();
-  j.set("vertices", r.vertices)
-      .set("faces", r.faces)
-      .set("edges", r.edges)
-      .set("components", r.components)
-      .set("boundary_edges", r.boundaryEdges)
-      .set("boundary_loops", r.boundaryLoops)
-      .set("nonmanifold_edges", r.nonManifoldEdges)
-      .set("nonmanifold_vertices", r.nonManifoldVertices)
-      .set("duplicate_faces", r.duplicateFaces)
-      .set("degenerate_faces", r.degenerateFaces)
-      .set("unreferenced_vertices", r.unreferencedVertices)
-      .set("invalid_coordinates", r.invalidCoordinates)
-      .set("consistently_oriented", r.consistentlyOriented)
-      .set("outward", r.outward)
-      .set("euler", r.euler)
-      .set("genus", r.genus >= 0 ? core::Json(r.genus) : core::Json())
-      .set("closed", r.closed)
-      .set("manifold", r.manifold)
-      .set("genus0", r.genus0);
-  core::Json problems = core::Json::array();
-  for (const auto& p : r.problems) problems.push(p);
-  j.set("problems", problems);
-  return j;
+  return {{"vertices", r.vertices},
+          {"faces", r.faces},
+          {"edges", r.edges},
+          {"components", r.components},
+          {"boundary_edges", r.boundaryEdges},
+          {"boundary_loops", r.boundaryLoops},
+          {"nonmanifold_edges", r.nonManifoldEdges},
+          {"nonmanifold_vertices", r.nonManifoldVertices},
+          {"duplicate_faces", r.duplicateFaces},
+          {"degenerate_faces", r.degenerateFaces},
+          {"unreferenced_vertices", r.unreferencedVertices},
+          {"invalid_coordinates", r.invalidCoordinates},
+          {"consistently_oriented", r.consistentlyOriented},
+          {"outward", r.outward},
+          {"euler", r.euler},
+          {"genus", r.genus >= 0 ? core::Json(r.genus) : core::Json()},
+          {"closed", r.closed},
+          {"manifold", r.manifold},
+          {"genus0", r.genus0},
+          {"problems", r.problems}};
 }
 
 void printReport(const std::string& name, const core::ValidationReport& r) {
@@ -93,11 +89,7 @@ int runInfo(const std::vector<std::string>& argv) {
   const std::string& name = loaded.mesh.name;
   for (const auto& note : loaded.notes) std::printf("%s: note: %s\n", name.c_str(), note.c_str());
 
-  core::Json json = core::Json::object();
-  json.set("file", path).set("format", loaded.format);
-  core::Json notes = core::Json::array();
-  for (const auto& n : loaded.notes) notes.push(n);
-  json.set("notes", notes);
+  core::Json json = {{"file", path}, {"format", loaded.format}, {"notes", loaded.notes}};
 
   core::Mesh mesh = loaded.mesh;
   core::Json repairs = core::Json::array();
@@ -108,19 +100,19 @@ int runInfo(const std::vector<std::string>& argv) {
     core::RepairResult repaired = core::repairMesh(mesh, options);
     for (const auto& r : repaired.repairs) {
       std::printf("%s: repaired: %s\n", name.c_str(), r.c_str());
-      repairs.push(r);
+      repairs.push_back(r);
     }
     if (repaired.repairs.empty()) std::printf("%s: nothing to repair\n", name.c_str());
-    json.set("before_repair", reportJson(before));
+    json["before_repair"] = reportJson(before);
     mesh = std::move(repaired.mesh);
   }
   const core::ValidationReport report = core::validateMesh(mesh);
   printReport(name, report);
   core::Json out = reportJson(report);
-  for (const auto& [k, v] : json.asObject()) out.set(k, v);
-  out.set("repairs", repairs);
+  out.update(json);
+  out["repairs"] = repairs;
   const std::string problem = core::morphabilityProblem(report);
-  out.set("morphable", problem.empty());
+  out["morphable"] = problem.empty();
 
   int code = kOk;
   if (problem.empty()) {
@@ -135,7 +127,7 @@ int runInfo(const std::vector<std::string>& argv) {
       const core::RepairAdvice advice = core::repairAdvice(report, options);
       if (!advice.text.empty())
         std::fprintf(stderr, "%s: try: %s%s\n", name.c_str(), advice.text.c_str(), advice.keepLargest ? " (--keep-largest)" : "");
-      out.set("advice", advice.text);
+      out["advice"] = advice.text;
     }
     code = kBadInput;
   }
@@ -144,7 +136,7 @@ int runInfo(const std::vector<std::string>& argv) {
       core::saveMesh(mesh, *o);
       std::printf("%s: wrote %s\n", name.c_str(), o->c_str());
     }
-    if (auto j = args.value("--json")) core::writeFileAtomically(*j, out.dump());
+    if (auto j = args.value("--json")) core::writeFileAtomically(*j, core::jsonText(out));
   } catch (const core::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kFailed;

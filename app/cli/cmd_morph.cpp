@@ -28,15 +28,19 @@ int runMorph(const std::vector<std::string>& argv) {
   int exitCode = kOk;
   const std::optional<MorphRequest> request = parseMorphRequest(argv, exitCode);
   if (!request) return exitCode;
-  core::Json report = core::Json::object();
-  report.set("a", request->pathA).set("b", request->pathB).set("frames", request->output.frames);
-  report.set("format", request->output.format).set("features", request->features);
+  core::Json report = {{"a", request->pathA},
+                       {"b", request->pathB},
+                       {"frames", request->output.frames},
+                       {"format", request->output.format},
+                       {"features", request->features}};
   core::Json timings = core::Json::object();
   auto finish = [&](core::Status status, const std::string& message) {
-    report.set("status", core::statusName(status)).set("message", message).set("timings", timings);
+    report["status"] = core::statusName(status);
+    report["message"] = message;
+    report["timings"] = timings;
     if (status != core::Status::Ok) std::fprintf(stderr, "%s\n", message.c_str());
     try {
-      if (request->json) core::writeFileAtomically(*request->json, report.dump());
+      if (request->json) core::writeFileAtomically(*request->json, core::jsonText(report));
     } catch (const core::Error& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return status == core::Status::Ok ? static_cast<int>(kFailed) : static_cast<int>(status);
@@ -56,15 +60,15 @@ int runMorph(const std::vector<std::string>& argv) {
     markOutOfMemory();
     return finish(core::Status::Failed, core::outOfMemoryMessage("loading the models"));
   }
-  timings.set("load", since(t));
+  timings["load"] = since(t);
   const double loadPeak = core::peakResidentMegabytes();
 
   core::Pipeline pipeline(std::move(inputs), std::make_shared<core::PipelineStore>(request->cacheDir));
   core::SubProgress computeProgress(progress, 0.0, 0.9);
   const core::PipelineOutcome outcome = pipeline.run(core::StageId::MorphPath, computeProgress);
-  for (const auto& [name, seconds] : pipeline.timings()) timings.set(name, seconds);
-  core::Json memory = core::Json::object().set("load", loadPeak);
-  for (const auto& [name, mb] : pipeline.peakMemory()) memory.set(name, mb);
+  for (const auto& [name, seconds] : pipeline.timings()) timings[name] = seconds;
+  core::Json memory = {{"load", loadPeak}};
+  for (const auto& [name, mb] : pipeline.peakMemory()) memory[name] = mb;
   core::addPipelineReport(report, pipeline);
   warnUnreachable(pipeline);
   if (outcome.outOfMemory) markOutOfMemory();
@@ -83,17 +87,17 @@ int runMorph(const std::vector<std::string>& argv) {
     if (written.outOfMemory) markOutOfMemory();
     return finish(written.status, written.message);
   }
-  timings.set("export", since(t)).set("path_frames", written.pathSeconds);
-  report.set("peak_memory_mb", memory.set("export", core::peakResidentMegabytes()));
+  timings["export"] = since(t);
+  timings["path_frames"] = written.pathSeconds;
+  memory["export"] = core::peakResidentMegabytes();
+  report["peak_memory_mb"] = memory;
   core::addExportReport(report, written);
-  core::Json files = core::Json::array();
-  for (const auto& f : written.files) files.push(f);
-  report.set("files", files);
+  report["files"] = written.files;
   progress.clear();
   std::printf("%s + %s: %d merged vertices, %d merged faces, %d intersections; map distortion %.2f (mean); "
               "%s path; wrote %zu file(s) to %s\n", pipeline.inputs().models[0].mesh->name.c_str(),
               pipeline.inputs().models[1].mesh->name.c_str(), merged.vertexCount(), merged.faceCount(),
-              merged.intersections, report.at("map_distortion").at("mean").asNumber(),
+              merged.intersections, report.at("map_distortion").at("mean").get<double>(),
               core::pathMethodName(pipeline.inputs().options.path), written.files.size(), request->output.dir.c_str());
   return finish(core::Status::Ok, "ok");
 }

@@ -86,7 +86,7 @@ int runSpheremap(const std::vector<std::string>& argv) {
   progress.reset();  // restores Ctrl-C and clears the bar before printing
 
   core::Json report = core::sphereMapReportJson(r, mesh);
-  report.set("file", args.positional()[0]);
+  report["file"] = args.positional()[0];
   int code = static_cast<int>(r.status);
   try {
     if (r.status == core::Status::Ok) {
@@ -104,7 +104,7 @@ int runSpheremap(const std::vector<std::string>& argv) {
     } else {
       std::fprintf(stderr, "%s\n", r.message.c_str());
     }
-    if (auto j = args.value("--json")) core::writeFileAtomically(*j, report.dump());
+    if (auto j = args.value("--json")) core::writeFileAtomically(*j, core::jsonText(report));
   } catch (const core::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kFailed;

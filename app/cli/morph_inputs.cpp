@@ -18,18 +18,14 @@ void repairModels(const MorphRequest& request, core::PipelineInputs& in, core::J
   for (int i = 0; i < 2; ++i) {
     const core::Mesh& mesh = *in.models[i].mesh;
     core::RepairResult repaired = core::repairMesh(mesh, options);
-    core::Json log = core::Json::array();
-    for (const std::string& change : repaired.repairs) {
-      std::printf("%s: repaired: %s\n", mesh.name.c_str(), change.c_str());
-      log.push(change);
-    }
-    repairs.set(i ? "b" : "a", log);
+    for (const std::string& change : repaired.repairs) std::printf("%s: repaired: %s\n", mesh.name.c_str(), change.c_str());
+    repairs[i ? "b" : "a"] = repaired.repairs;
     if (!repaired.repairs.empty()) {
       repaired.mesh.name = mesh.name;
       in.models[i] = core::pipelineModel(std::make_shared<const core::Mesh>(std::move(repaired.mesh)));
     }
   }
-  report.set("repairs", repairs);
+  report["repairs"] = repairs;
 }
 
 } // namespace

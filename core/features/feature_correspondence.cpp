@@ -11,7 +11,7 @@ double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-Json vec3(const Eigen::Vector3d& v) { return Json(Json::Array{Json(v.x()), Json(v.y()), Json(v.z())}); }
+Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 } // namespace
 
@@ -50,46 +50,44 @@ FeatureAnalysis computeFeatureAnalysis(const Mesh& mesh, const FeatureAnalysisOp
 }
 
 Json featureAnalysisJson(const FeatureAnalysis& a, const Mesh& mesh) {
-  Json j = Json::object();
-  j.set("vertices", mesh.vertexCount()).set("faces", mesh.faceCount());
   int hull = 0;
   for (char h : a.concavity.onHull) hull += h;
-  j.set("hull_vertices", hull).set("hull_faces", static_cast<int>(a.concavity.hullF.rows()));
-  j.set("max_concavity", a.concavity.maxIntensity).set("max_concavity_relative",
-                                                        a.concavity.diagonal > 0 ? a.concavity.maxIntensity / a.concavity.diagonal : 0.0);
-  j.set("regions_before_reduction", static_cast<int>(a.regions.regions.size()));
+  Json j = {{"vertices", mesh.vertexCount()},
+            {"faces", mesh.faceCount()},
+            {"hull_vertices", hull},
+            {"hull_faces", static_cast<int>(a.concavity.hullF.rows())},
+            {"max_concavity", a.concavity.maxIntensity},
+            {"max_concavity_relative", a.concavity.diagonal > 0 ? a.concavity.maxIntensity / a.concavity.diagonal : 0.0},
+            {"regions_before_reduction", static_cast<int>(a.regions.regions.size())}};
   Json regions = Json::array();
   const RegionGraph& g = a.graph.reduced;
   for (std::size_t i = 0; i < g.nodes.size(); ++i) {
     const RegionNode& n = g.nodes[i];
-    regions.push(Json::object()
-                     .set("id", static_cast<int>(i))
-                     .set("area_fraction", n.areaFraction)
-                     .set("vertex_count", n.vertexCount)
-                     .set("centroid", vec3(n.centroid))
-                     .set("degree", n.degree));
+    regions.push_back({{"id", static_cast<int>(i)},
+                       {"area_fraction", n.areaFraction},
+                       {"vertex_count", n.vertexCount},
+                       {"centroid", vec3(n.centroid)},
+                       {"degree", n.degree}});
   }
-  j.set("regions", regions);
+  j["regions"] = regions;
   Json edges = Json::array();
   for (const RegionEdge& e : g.edges)
-    edges.push(Json::object().set("a", e.a).set("b", e.b).set("geodesic", e.geodesic).set("boundary_length", e.boundaryLength));
-  j.set("region_edges", edges);
+    edges.push_back({{"a", e.a}, {"b", e.b}, {"geodesic", e.geodesic}, {"boundary_length", e.boundaryLength}});
+  j["region_edges"] = edges;
   Json pts = Json::array();
   for (const FeaturePoint& p : a.points.points) {
     const int region = p.vertex < static_cast<int>(a.graph.reducedRegions.label.size()) ? a.graph.reducedRegions.label[p.vertex] : -1;
-    pts.push(Json::object()
-                 .set("vertex", p.vertex)
-                 .set("kind", p.kind == FeaturePointKind::Convex ? "convex" : "concave")
-                 .set("intensity", p.intensity)
-                 .set("region", region)
-                 .set("position", vec3(mesh.V.row(p.vertex).transpose())));
+    pts.push_back({{"vertex", p.vertex},
+                   {"kind", p.kind == FeaturePointKind::Convex ? "convex" : "concave"},
+                   {"intensity", p.intensity},
+                   {"region", region},
+                   {"position", vec3(mesh.V.row(p.vertex).transpose())}});
   }
-  j.set("feature_points", pts);
-  j.set("seconds", Json::object()
-                       .set("concavity", a.concavitySeconds)
-                       .set("regions", a.regionSeconds)
-                       .set("graph", a.graphSeconds)
-                       .set("points", a.pointSeconds));
+  j["feature_points"] = pts;
+  j["seconds"] = {{"concavity", a.concavitySeconds},
+                  {"regions", a.regionSeconds},
+                  {"graph", a.graphSeconds},
+                  {"points", a.pointSeconds}};
   return j;
 }
 
@@ -180,35 +178,32 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
   for (int m : matching.matchOfB) matched += m >= 0;
   Json transform = Json::array();
   for (int i = 0; i < 4; ++i)
-    for (int k = 0; k < 4; ++k) transform.push(r.bTransform(i, k));
-  r.report = Json::object();
-  r.report.set("regions", Json::object().set("a", static_cast<int>(ga.nodes.size())).set("b", static_cast<int>(gb.nodes.size())));
-  r.report.set("regions_full", Json::object()
-                                   .set("a", static_cast<int>(r.analysisA.regions.regions.size()))
-                                   .set("b", static_cast<int>(r.analysisB.regions.regions.size())));
-  r.report.set("matched_regions", matched).set("unmatched_regions_a", matching.unmatchedA).set("unmatched_regions_b", matching.unmatchedB);
-  r.report.set("feature_points", Json::object()
-                                     .set("a", static_cast<int>(r.analysisA.points.points.size()))
-                                     .set("b", static_cast<int>(r.analysisB.points.points.size())));
-  r.report.set("pairs", Json::object()
-                            .set("auto", autoCount)
-                            .set("manual", static_cast<int>(options.manualPairs.pairs.size()))
-                            .set("enabled", r.pairs.enabledCount()));
-  r.report.set("alignment", Json::object()
-                                .set("enabled", options.align)
-                                .set("transform", transform)
-                                .set("scale", r.alignment.scale)
-                                .set("rms_distance", r.alignment.rmsDistance)
-                                .set("hypotheses", r.alignment.hypotheses)
-                                .set("chosen_hypothesis", r.alignment.chosenHypothesis)
-                                .set("from_region_centroids", r.alignment.fromRegionCentroids));
-  r.report.set("seconds", Json::object()
-                              .set("concavity", r.analysisA.concavitySeconds + r.analysisB.concavitySeconds)
-                              .set("regions", r.analysisA.regionSeconds + r.analysisB.regionSeconds)
-                              .set("graph", r.analysisA.graphSeconds + r.analysisB.graphSeconds)
-                              .set("points", r.analysisA.pointSeconds + r.analysisB.pointSeconds)
-                              .set("alignment", alignSeconds)
-                              .set("pairing", pairSeconds));
+    for (int k = 0; k < 4; ++k) transform.push_back(r.bTransform(i, k));
+  r.report = {{"regions", {{"a", static_cast<int>(ga.nodes.size())}, {"b", static_cast<int>(gb.nodes.size())}}},
+              {"regions_full",
+               {{"a", static_cast<int>(r.analysisA.regions.regions.size())}, {"b", static_cast<int>(r.analysisB.regions.regions.size())}}},
+              {"matched_regions", matched},
+              {"unmatched_regions_a", matching.unmatchedA},
+              {"unmatched_regions_b", matching.unmatchedB},
+              {"feature_points",
+               {{"a", static_cast<int>(r.analysisA.points.points.size())}, {"b", static_cast<int>(r.analysisB.points.points.size())}}},
+              {"pairs",
+               {{"auto", autoCount}, {"manual", static_cast<int>(options.manualPairs.pairs.size())}, {"enabled", r.pairs.enabledCount()}}},
+              {"alignment",
+               {{"enabled", options.align},
+                {"transform", transform},
+                {"scale", r.alignment.scale},
+                {"rms_distance", r.alignment.rmsDistance},
+                {"hypotheses", r.alignment.hypotheses},
+                {"chosen_hypothesis", r.alignment.chosenHypothesis},
+                {"from_region_centroids", r.alignment.fromRegionCentroids}}},
+              {"seconds",
+               {{"concavity", r.analysisA.concavitySeconds + r.analysisB.concavitySeconds},
+                {"regions", r.analysisA.regionSeconds + r.analysisB.regionSeconds},
+                {"graph", r.analysisA.graphSeconds + r.analysisB.graphSeconds},
+                {"points", r.analysisA.pointSeconds + r.analysisB.pointSeconds},
+                {"alignment", alignSeconds},
+                {"pairing", pairSeconds}}}};
   std::ostringstream m;
   m << ga.nodes.size() << " and " << gb.nodes.size() << " regions, " << matched << " matched (" << matching.unmatchedB
     << " of B unmatched), " << r.pairs.pairs.size() << " pairs (" << autoCount << " automatic)";
@@ -230,28 +225,27 @@ Json featureMapReportJson(const FeatureMapResult& r, const FeaturePairs& pairs, 
   Json unreachable = Json::array();
   for (int i : r.unreachable) {
     const FeaturePair& p = pairs.pairs[i];
-    unreachable.push(Json::object().set("a", p.a).set("b", p.b).set("name", p.name).set("angle_deg", r.afterDeg[i]));
+    unreachable.push_back({{"a", p.a}, {"b", p.b}, {"name", p.name}, {"angle_deg", r.afterDeg[i]}});
   }
-  return Json::object()
-      .set("status", statusName(r.status))
-      .set("epsilon_deg", epsilonDeg)
-      .set("pairs_used", r.pairsUsed)
-      .set("mean_angle_before_deg", r.meanBeforeDeg)
-      .set("max_angle_before_deg", r.maxBeforeDeg)
-      .set("mean_angle_rotated_deg", r.meanStartDeg)
-      .set("max_angle_rotated_deg", r.maxStartDeg)
-      .set("mean_angle_after_deg", r.meanAfterDeg)
-      .set("max_angle_after_deg", r.maxAfterDeg)
-      .set("solver", featureMapSolverName(r.solver))
-      .set("objective", r.objective)
-      .set("iterations", r.iterations)
-      .set("converged", r.converged)
-      .set("flipped", r.flipped)
-      .set("degenerate", r.degenerate)
-      .set("max_edge_change_deg", r.maxEdgeChangeDeg)
-      .set("unreachable_manual_pairs", unreachable)
-      .set("seconds", r.seconds)
-      .set("message", r.message);
+  return {{"status", statusName(r.status)},
+          {"epsilon_deg", epsilonDeg},
+          {"pairs_used", r.pairsUsed},
+          {"mean_angle_before_deg", r.meanBeforeDeg},
+          {"max_angle_before_deg", r.maxBeforeDeg},
+          {"mean_angle_rotated_deg", r.meanStartDeg},
+          {"max_angle_rotated_deg", r.maxStartDeg},
+          {"mean_angle_after_deg", r.meanAfterDeg},
+          {"max_angle_after_deg", r.maxAfterDeg},
+          {"solver", featureMapSolverName(r.solver)},
+          {"objective", r.objective},
+          {"iterations", r.iterations},
+          {"converged", r.converged},
+          {"flipped", r.flipped},
+          {"degenerate", r.degenerate},
+          {"max_edge_change_deg", r.maxEdgeChangeDeg},
+          {"unreachable_manual_pairs", unreachable},
+          {"seconds", r.seconds},
+          {"message", r.message}};
 }
 
 } // namespace spheremorph::core

@@ -63,21 +63,15 @@ public:
         append(&f, sizeof f);
       }
     }
-    Json acc = Json::object();
-    acc.set("bufferView", addView(offset, buffer_.size() - offset, target))
-        .set("componentType", 5126)
-        .set("count", static_cast<long long>(m.rows()))
-        .set("type", type);
+    Json acc = {{"bufferView", addView(offset, buffer_.size() - offset, target)},
+                {"componentType", 5126},
+                {"count", m.rows()},
+                {"type", type}};
     if (minMax && m.rows() > 0) {
-      Json mn = Json::array(), mx = Json::array();
-      for (int c = 0; c < cols; ++c) {
-        mn.push(lo(c));
-        mx.push(hi(c));
-      }
-      acc.set("min", mn).set("max", mx);
+      acc["min"] = std::vector<double>(lo.begin(), lo.end());
+      acc["max"] = std::vector<double>(hi.begin(), hi.end());
     }
-    accessors_.push(acc);
-    return static_cast<int>(accessors_.asArray().size()) - 1;
+    return addAccessor(std::move(acc));
   }
   int addIndices(const MatX3i& F) {
     align();
@@ -89,13 +83,10 @@ public:
         append(&i, sizeof i);
       }
     }
-    Json acc = Json::object();
-    acc.set("bufferView", addView(offset, buffer_.size() - offset, 34963))
-        .set("componentType", 5125)
-        .set("count", static_cast<long long>(F.rows() * 3))
-        .set("type", "SCALAR");
-    accessors_.push(acc);
-    return static_cast<int>(accessors_.asArray().size()) - 1;
+    return addAccessor({{"bufferView", addView(offset, buffer_.size() - offset, 34963)},
+                        {"componentType", 5125},
+                        {"count", F.rows() * 3},
+                        {"type", "SCALAR"}});
   }
   // Appends raw bytes (an image file) as a buffer view without a target; returns the view's index.
   int addBytes(const std::string& bytes) {
@@ -113,12 +104,16 @@ private:
     while (buffer_.size() % 4) buffer_ += '\0';
   }
   void append(const void* p, std::size_t n) { buffer_.append(static_cast<const char*>(p), n); }
+  // Appends an accessor; returns its index.
+  int addAccessor(Json accessor) {
+    accessors_.push_back(std::move(accessor));
+    return static_cast<int>(accessors_.size()) - 1;
+  }
   int addView(std::size_t offset, std::size_t length, int target) {
-    Json v = Json::object();
-    v.set("buffer", 0).set("byteOffset", static_cast<long long>(offset)).set("byteLength", static_cast<long long>(length));
-    if (target != 0) v.set("target", target);
-    views_.push(v);
-    return static_cast<int>(views_.asArray().size()) - 1;
+    Json v = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
+    if (target != 0) v["target"] = target;
+    views_.push_back(std::move(v));
+    return static_cast<int>(views_.size()) - 1;
   }
   Progress& progress_;
   std::string buffer_;
@@ -135,15 +130,11 @@ Json sequenceAnimation(Builder& b, int targets, double seconds) {
     times(k) = seconds * k / targets;
     if (k > 0) weights(k * targets + (k - 1), 0) = 1.0;
   }
-  Json sampler = Json::object();
-  sampler.set("input", b.addFloats(times, 1, "SCALAR", true, 0))
-      .set("output", b.addFloats(weights, 1, "SCALAR", false, 0))
-      .set("interpolation", "LINEAR");
-  Json channel = Json::object();
-  channel.set("sampler", 0).set("target", Json::object().set("node", 0).set("path", "weights"));
-  Json animation = Json::object();
-  animation.set("name", "morph").set("samplers", Json::array().push(sampler)).set("channels", Json::array().push(channel));
-  return animation;
+  const int input = b.addFloats(times, 1, "SCALAR", true, 0);
+  const int output = b.addFloats(weights, 1, "SCALAR", false, 0);
+  const Json sampler = {{"input", input}, {"output", output}, {"interpolation", "LINEAR"}};
+  const Json channel = {{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}};
+  return {{"name", "morph"}, {"samplers", Json::array({sampler})}, {"channels", Json::array({channel})}};
 }
 
 // An image file's bytes and glTF MIME type, or nullopt when it is missing or neither PNG nor JPEG
@@ -170,9 +161,9 @@ MaterialTables materialTables(Builder& b, const std::vector<Material>& materials
     if (const auto found = textureOf.find(path); found != textureOf.end()) return found->second;
     auto image = readImage(path);
     if (!image) return std::nullopt;
-    t.images.push(Json::object().set("bufferView", b.addBytes(image->first)).set("mimeType", image->second));
-    const int index = static_cast<int>(t.textures.asArray().size());
-    t.textures.push(Json::object().set("source", static_cast<int>(t.images.asArray().size()) - 1).set("sampler", 0));
+    t.images.push_back({{"bufferView", b.addBytes(image->first)}, {"mimeType", image->second}});
+    const int index = static_cast<int>(t.textures.size());
+    t.textures.push_back({{"source", static_cast<int>(t.images.size()) - 1}, {"sampler", 0}});
     textureOf.emplace(path, index);
     return index;
   };
@@ -181,16 +172,15 @@ MaterialTables materialTables(Builder& b, const std::vector<Material>& materials
     const auto base = texture(m.diffuseTexture), normal = texture(m.normalMap);
     // A textured OBJ material's colour is its texture's: the factor is white then.
     const Eigen::Vector3d factor = base ? Eigen::Vector3d(1, 1, 1) : m.diffuse;
-    Json pbr = Json::object();
-    pbr.set("baseColorFactor", Json::array().push(factor.x()).push(factor.y()).push(factor.z()).push(1.0))
-        .set("metallicFactor", 0.0)
-        .set("roughnessFactor", 0.8);
-    if (base) pbr.set("baseColorTexture", Json::object().set("index", *base));
+    Json pbr = {{"baseColorFactor", {factor.x(), factor.y(), factor.z(), 1.0}},
+                {"metallicFactor", 0.0},
+                {"roughnessFactor", 0.8}};
+    if (base) pbr["baseColorTexture"] = {{"index", *base}};
     Json material = Json::object();
-    if (!m.name.empty()) material.set("name", m.name);
-    material.set("pbrMetallicRoughness", pbr);
-    if (normal) material.set("normalTexture", Json::object().set("index", *normal));
-    t.materials.push(material);
+    if (!m.name.empty()) material["name"] = m.name;
+    material["pbrMetallicRoughness"] = pbr;
+    if (normal) material["normalTexture"] = {{"index", *normal}};
+    t.materials.push_back(std::move(material));
   }
   return t;
 }
@@ -219,34 +209,33 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
                        Progress& progress, double sequenceSeconds) {
   Builder b(progress);
   Json attributes = Json::object();
-  attributes.set("POSITION", b.addFloats(mesh.V, 3, "VEC3", true));
+  attributes["POSITION"] = b.addFloats(mesh.V, 3, "VEC3", true);
   const MatX3d N = mesh.hasNormals() ? mesh.N : vertexNormals(mesh.V, mesh.F);
-  attributes.set("NORMAL", b.addFloats(N, 3, "VEC3", false));
+  attributes["NORMAL"] = b.addFloats(N, 3, "VEC3", false);
   if (mesh.hasUV()) {
     MatX2d uv = mesh.UV;
     uv.col(1) = (1.0 - uv.col(1).array()).matrix();  // glTF's v axis points down
-    attributes.set("TEXCOORD_0", b.addFloats(uv, 2, "VEC2", false));
+    attributes["TEXCOORD_0"] = b.addFloats(uv, 2, "VEC2", false);
   }
-  if (mesh.hasTangents()) attributes.set("TANGENT", b.addFloats(mesh.T, 4, "VEC4", false));
-  Json primitive = Json::object();
-  primitive.set("attributes", attributes).set("mode", 4);
+  if (mesh.hasTangents()) attributes["TANGENT"] = b.addFloats(mesh.T, 4, "VEC4", false);
+  Json primitive = {{"attributes", attributes}, {"mode", 4}};
   Json meshJson = Json::object();
   if (!targets.empty()) {
     Json targetList = Json::array(), weights = Json::array(), names = Json::array();
     for (const auto& t : targets) {
       Json tj = Json::object();
-      tj.set("POSITION", b.addFloats(t.positionDelta, 3, "VEC3", true));
+      tj["POSITION"] = b.addFloats(t.positionDelta, 3, "VEC3", true);
       if (t.normalDelta.rows() == t.positionDelta.rows() && t.normalDelta.rows() > 0)
-        tj.set("NORMAL", b.addFloats(t.normalDelta, 3, "VEC3", false));
-      targetList.push(tj);
-      weights.push(0.0);
-      names.push(t.name);
+        tj["NORMAL"] = b.addFloats(t.normalDelta, 3, "VEC3", false);
+      targetList.push_back(std::move(tj));
+      weights.push_back(0.0);
+      names.push_back(t.name);
     }
-    primitive.set("targets", targetList);
-    meshJson.set("weights", weights);
-    meshJson.set("extras", Json::object().set("targetNames", names));
+    primitive["targets"] = targetList;
+    meshJson["weights"] = weights;
+    meshJson["extras"] = {{"targetNames", names}};
   }
-  meshJson.set("name", mesh.name.empty() ? std::string("mesh") : mesh.name);
+  meshJson["name"] = mesh.name.empty() ? std::string("mesh") : mesh.name;
   const bool animate = sequenceSeconds > 0 && !targets.empty();
   const Json animation = animate ? sequenceAnimation(b, static_cast<int>(targets.size()), sequenceSeconds) : Json();
 
@@ -254,36 +243,38 @@ std::string encodeGltf(const Mesh& mesh, const std::vector<GltfMorphTarget>& tar
   Json primitives = Json::array();
   for (const auto& [material, F] : facesByMaterial(mesh)) {
     Json p = primitive;
-    p.set("indices", b.addIndices(F)).set("material", material);
-    primitives.push(p);
+    p["indices"] = b.addIndices(F);
+    p["material"] = material;
+    primitives.push_back(std::move(p));
   }
-  meshJson.set("primitives", primitives);
+  meshJson["primitives"] = primitives;
   MaterialTables tables = materialTables(b, mesh.materials);
 
   while (b.buffer().size() % 4) b.buffer() += '\0';
-  Json bufferJson = Json::object();
-  bufferJson.set("byteLength", static_cast<long long>(b.buffer().size()));
+  Json bufferJson = {{"byteLength", b.buffer().size()}};
   // The embedded buffer is spliced into the dumped text below: base64 needs no escaping, and the
   // JSON writer would otherwise copy and scan megabytes without a chance to poll for a cancel.
   const std::string uriPlaceholder = "spheremorph-buffer-uri";
-  if (!binary) bufferJson.set("uri", uriPlaceholder);
+  if (!binary) bufferJson["uri"] = uriPlaceholder;
 
-  Json doc = Json::object();
-  doc.set("asset", Json::object().set("version", "2.0").set("generator", "Spheremorph"))
-      .set("scene", 0)
-      .set("scenes", Json::array().push(Json::object().set("nodes", Json::array().push(0))))
-      .set("nodes", Json::array().push(Json::object().set("mesh", 0)))
-      .set("meshes", Json::array().push(meshJson))
-      .set("materials", tables.materials)
-      .set("buffers", Json::array().push(bufferJson))
-      .set("bufferViews", b.views())
-      .set("accessors", b.accessors());
-  if (animate) doc.set("animations", Json::array().push(animation));
-  if (!tables.images.asArray().empty()) {
-    const Json sampler = Json::object().set("magFilter", 9729).set("minFilter", 9987).set("wrapS", 10497).set("wrapT", 10497);
-    doc.set("images", tables.images).set("textures", tables.textures).set("samplers", Json::array().push(sampler));
+  const Json scene = {{"nodes", Json::array({0})}}, node = {{"mesh", 0}};
+  Json doc = {{"asset", {{"version", "2.0"}, {"generator", "Spheremorph"}}},
+              {"scene", 0},
+              {"scenes", Json::array({scene})},
+              {"nodes", Json::array({node})},
+              {"meshes", Json::array({meshJson})},
+              {"materials", tables.materials},
+              {"buffers", Json::array({bufferJson})},
+              {"bufferViews", b.views()},
+              {"accessors", b.accessors()}};
+  if (animate) doc["animations"] = Json::array({animation});
+  if (!tables.images.empty()) {
+    const Json sampler = {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}};
+    doc["images"] = tables.images;
+    doc["textures"] = tables.textures;
+    doc["samplers"] = Json::array({sampler});
   }
-  std::string json = doc.dump(binary ? 0 : 2);
+  std::string json = jsonText(doc, binary ? 0 : 2);
   if (!binary) {
     // The last occurrence: "buffers" is written after "meshes", where a name could hold the same text.
     const std::size_t at = json.rfind(uriPlaceholder);

@@ -17,21 +17,24 @@ constexpr int kVersion = 1;
 class Reader {
 public:
   Reader(const Json& object, std::string where) : object_(object), where_(std::move(where)) {
-    if (!object_.isObject()) fail("is not an object");
+    if (!object_.is_object()) fail("is not an object");
   }
   [[noreturn]] void fail(const std::string& what) const { throw Error(Status::BadInput, where_ + " " + what); }
-  [[nodiscard]] const Json* member(const std::string& key) const { return object_.find(key); }
+  [[nodiscard]] const Json* member(const std::string& key) const {
+    const auto found = object_.find(key);
+    return found == object_.end() ? nullptr : &*found;
+  }
   [[nodiscard]] std::string string(const std::string& key, const std::string& fallback) const {
     const Json* j = member(key);
     if (!j) return fallback;
-    if (!j->isString()) fail("'" + key + "' must be a string");
-    return j->asString();
+    if (!j->is_string()) fail("'" + key + "' must be a string");
+    return j->get<std::string>();
   }
   [[nodiscard]] double number(const std::string& key, double fallback) const {
     const Json* j = member(key);
     if (!j) return fallback;
-    if (!j->isNumber() || !std::isfinite(j->asNumber())) fail("'" + key + "' must be a finite number");
-    return j->asNumber();
+    if (!j->is_number() || !std::isfinite(j->get<double>())) fail("'" + key + "' must be a finite number");
+    return j->get<double>();
   }
   [[nodiscard]] int integer(const std::string& key, int fallback, int lo, int hi) const {
     const double d = number(key, fallback);
@@ -42,18 +45,18 @@ public:
   [[nodiscard]] bool boolean(const std::string& key, bool fallback) const {
     const Json* j = member(key);
     if (!j) return fallback;
-    if (!j->isBool()) fail("'" + key + "' must be true or false");
-    return j->asBool();
+    if (!j->is_boolean()) fail("'" + key + "' must be true or false");
+    return j->get<bool>();
   }
   template <std::size_t N>
   void numbers(const std::string& key, std::array<double, N>& out) const {
     const Json* j = member(key);
     if (!j) return;
-    if (!j->isArray() || j->asArray().size() != N) fail("'" + key + "' must be an array of " + std::to_string(N) + " numbers");
+    if (!j->is_array() || j->size() != N) fail("'" + key + "' must be an array of " + std::to_string(N) + " numbers");
     for (std::size_t i = 0; i < N; ++i) {
-      const Json& x = j->asArray()[i];
-      if (!x.isNumber() || !std::isfinite(x.asNumber())) fail("'" + key + "' must hold finite numbers");
-      out[i] = x.asNumber();
+      const Json& x = (*j)[i];
+      if (!x.is_number() || !std::isfinite(x.get<double>())) fail("'" + key + "' must hold finite numbers");
+      out[i] = x.get<double>();
     }
   }
 
@@ -63,9 +66,8 @@ private:
 };
 
 Json encodePair(const FeaturePair& p) {
-  Json j = Json::object();
-  j.set("a", p.a).set("b", p.b).set("origin", pairOriginName(p.origin)).set("enabled", p.enabled);
-  if (!p.name.empty()) j.set("name", p.name);
+  Json j = {{"a", p.a}, {"b", p.b}, {"origin", pairOriginName(p.origin)}, {"enabled", p.enabled}};
+  if (!p.name.empty()) j["name"] = p.name;
   return j;
 }
 
@@ -87,41 +89,31 @@ FeaturePair decodePair(const Json& j, const std::string& where) {
 } // namespace
 
 std::string encodeProject(const ProjectFile& p) {
-  Json options = Json::object();
-  options.set("initial_map", initialMapName(p.options.initialMap))
-      .set("orientation_epsilon", p.options.orientationEpsilon)
-      .set("feature_epsilon_deg", p.options.featureEpsilonDeg)
-      .set("features", p.options.features)
-      .set("auto_pairs", p.options.autoPairs)
-      .set("path", pathMethodName(p.options.path))
-      .set("map", interSurfaceMethodName(p.options.map))
-      .set("max_error", p.options.maxError)
-      .set("frame_count", p.options.frameCount);
+  const Json options = {{"initial_map", initialMapName(p.options.initialMap)},
+                        {"orientation_epsilon", p.options.orientationEpsilon},
+                        {"feature_epsilon_deg", p.options.featureEpsilonDeg},
+                        {"features", p.options.features},
+                        {"auto_pairs", p.options.autoPairs},
+                        {"path", pathMethodName(p.options.path)},
+                        {"map", interSurfaceMethodName(p.options.map)},
+                        {"max_error", p.options.maxError},
+                        {"frame_count", p.options.frameCount}};
   Json pairs = Json::array();
-  for (const auto& pair : p.pairs.pairs) pairs.push(encodePair(pair));
-  Json root = Json::object();
-  root.set("format", kFormat).set("version", kVersion).set("model_a", p.modelA).set("model_b", p.modelB);
-  // (cppcheck takes the one std::move(options) for a use after the move.)
-  // cppcheck-suppress accessMoved
-  root.set("options", std::move(options)).set("pairs_edited", p.pairsEdited).set("pairs", std::move(pairs));
-  Json view = Json::object();
-  view.set("name", p.view).set("t", p.t);
+  for (const auto& pair : p.pairs.pairs) pairs.push_back(encodePair(pair));
+  Json view = {{"name", p.view}, {"t", p.t}};
   if (p.hasCamera) {
     const auto& c = p.camera;
-    Json camera = Json::object();
-    camera.set("target", Json::Array{c.target[0], c.target[1], c.target[2]})
-        .set("distance", c.distance)
-        .set("rotation", Json::Array{c.rotation[0], c.rotation[1], c.rotation[2], c.rotation[3]});
-    view.set("camera", std::move(camera));
+    view["camera"] = {{"target", c.target}, {"distance", c.distance}, {"rotation", c.rotation}};
   }
-  root.set("view", std::move(view));
-  return root.dump(2) + "\n";
+  const Json root = {{"format", kFormat}, {"version", kVersion}, {"model_a", p.modelA}, {"model_b", p.modelB},
+                     {"options", options}, {"pairs_edited", p.pairsEdited}, {"pairs", pairs}, {"view", view}};
+  return jsonText(root);
 }
 
 ProjectFile decodeProject(const std::string& text, const std::string& fileName) {
   Json root;
   try {
-    root = Json::parse(text);
+    root = parseJson(text);
   } catch (const Error& e) {
     throw Error(Status::BadInput, fileName + ": not a project file (" + e.what() + ")");
   }
@@ -152,9 +144,9 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
   }
   p.pairsEdited = r.boolean("pairs_edited", false);
   if (const Json* pairs = r.member("pairs")) {
-    if (!pairs->isArray()) r.fail("'pairs' must be an array");
+    if (!pairs->is_array()) r.fail("'pairs' must be an array");
     int index = 0;
-    for (const Json& j : pairs->asArray())
+    for (const Json& j : *pairs)
       p.pairs.pairs.push_back(decodePair(j, fileName + ": pair " + std::to_string(++index) + ":"));
   }
   if (const Json* v = r.member("view")) {

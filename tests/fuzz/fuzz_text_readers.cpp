@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 0: (void)parsePairsCsv(text, "fuzz.csv", 100, 100); break;
     case 1: (void)parsePickedPoints(text, "fuzz.pp"); break;
     case 2: (void)parseLandmarkIndices(text, "fuzz.txt", 100); break;
-    case 3: (void)Json::parse(text); break;
+    case 3: (void)parseJson(text); break;
     default: {
       // A project that decodes must encode and decode to the same project.
       const ProjectFile p = decodeProject(text, "fuzz.smproj");
