@@ -1,5 +1,5 @@
-// Project files as data: a full round trip, clear named errors for malformed projects, and paths
-// stored relative to the project's folder.
+// Project files as data: a full round trip, files the first JSON writer saved, clear named errors for
+// malformed projects, and paths stored relative to the project's folder.
 #include "core/common/status.h"
 #include "core/io/project_file.h"
 
@@ -21,34 +21,55 @@ std::string rejection(const std::string& text) {
 
 const std::string kMinimal = R"({"format": "spheremorph-project", "version": 1, "model_a": "a.off", "model_b": "b.off")";
 
+// A project with every field set away from its default.
+ProjectFile fullProject() {
+  ProjectFile p;
+  p.modelA = "meshes/cow.off";
+  p.modelB = "/abs/bull.off";
+  p.options.initialMap = InitialMapMethod::Thermal;
+  p.options.orientationEpsilon = 0.003;
+  p.options.featureEpsilonDeg = 1.25;
+  p.options.features = false;
+  p.options.autoPairs = false;
+  p.options.frameCount = 12;
+  p.options.map = InterSurfaceMethod::Thesis;
+  p.options.maxError = 0.0015;
+  p.pairsEdited = true;
+  p.pairs.pairs.push_back({3, 7, PairOrigin::Auto, false, ""});
+  p.pairs.pairs.push_back({10, 2, PairOrigin::Manual, true, "left \"ear\", tip"});
+  p.view = "features";
+  p.t = 0.375;
+  p.hasCamera = true;
+  p.camera.target = {0.5, -1, 2};
+  p.camera.distance = 4.5;
+  p.camera.rotation = {0.5, 0.5, -0.5, 0.5};
+  return p;
+}
+
+// fullProject() as the first JSON writer (before nlohmann-json) saved it: 17 significant digits,
+// whole numbers without ".0", two newlines at the end. Defined after the test class: moc misreads
+// the \" inside a raw string, and would miss a class that follows it.
+std::string firstWriterFile();
+
 } // namespace
 
 class TestProjectFile : public QObject {
   Q_OBJECT
 private slots:
   void roundTripKeepsEverything() {
-    ProjectFile p;
-    p.modelA = "meshes/cow.off";
-    p.modelB = "/abs/bull.off";
-    p.options.initialMap = InitialMapMethod::Thermal;
-    p.options.orientationEpsilon = 0.003;
-    p.options.featureEpsilonDeg = 1.25;
-    p.options.features = false;
-    p.options.autoPairs = false;
-    p.options.frameCount = 12;
-    p.options.map = InterSurfaceMethod::Thesis;
-    p.options.maxError = 0.0015;
-    p.pairsEdited = true;
-    p.pairs.pairs.push_back({3, 7, PairOrigin::Auto, false, ""});
-    p.pairs.pairs.push_back({10, 2, PairOrigin::Manual, true, "left \"ear\", tip"});
-    p.view = "features";
-    p.t = 0.375;
-    p.hasCamera = true;
-    p.camera.target = {0.5, -1, 2};
-    p.camera.distance = 4.5;
-    p.camera.rotation = {0.5, 0.5, -0.5, 0.5};
+    const ProjectFile p = fullProject();
     const ProjectFile back = decodeProject(encodeProject(p));
     QVERIFY(back == p);
+  }
+
+  void filesOfTheFirstWriterStillLoad() {
+    QVERIFY(decodeProject(firstWriterFile()) == fullProject());
+  }
+
+  void bytesThatAreNotUtf8AreReplacedNotFatal() {
+    ProjectFile p = fullProject();
+    p.modelA = "caf\xe9.off";  // Latin-1
+    QCOMPARE(decodeProject(encodeProject(p)).modelA, std::string("caf\xef\xbf\xbd.off"));  // U+FFFD
   }
 
   void defaultsFillWhatIsMissing() {
@@ -62,7 +83,9 @@ private slots:
 
   void malformedProjectsAreNamed() {
     QVERIFY(rejection("").starts_with("p.smproj: not a project file ("));
-    QVERIFY(rejection("{\"format\": ").starts_with("p.smproj: not a project file ("));
+    const std::string truncated = rejection("{\"format\": ");
+    QVERIFY(truncated.starts_with("p.smproj: not a project file ("));
+    QVERIFY2(truncated.find("at line 1, column 12") != std::string::npos, truncated.c_str());  // where it is wrong
     QCOMPARE(rejection("[1, 2]"), std::string("p.smproj: is not an object"));
     QCOMPARE(rejection(R"({"format": "other"})"), std::string("p.smproj: is not a Spheremorph project (no \"format\": \"spheremorph-project\")"));
     QCOMPARE(rejection(R"({"format": "spheremorph-project", "version": 9, "model_a": "a", "model_b": "b"})"),
@@ -97,6 +120,66 @@ private slots:
     QCOMPARE(pathResolvedFrom("/x/cow.off", "/data/proj"), std::string("/x/cow.off"));
   }
 };
+
+namespace {
+
+std::string firstWriterFile() {
+  return R"({
+  "format": "spheremorph-project",
+  "version": 1,
+  "model_a": "meshes/cow.off",
+  "model_b": "/abs/bull.off",
+  "options": {
+    "initial_map": "thermal",
+    "orientation_epsilon": 0.0030000000000000001,
+    "feature_epsilon_deg": 1.25,
+    "features": false,
+    "auto_pairs": false,
+    "path": "rigid",
+    "map": "thesis",
+    "max_error": 0.0015,
+    "frame_count": 12
+  },
+  "pairs_edited": true,
+  "pairs": [
+    {
+      "a": 3,
+      "b": 7,
+      "origin": "auto",
+      "enabled": false
+    },
+    {
+      "a": 10,
+      "b": 2,
+      "origin": "manual",
+      "enabled": true,
+      "name": "left \"ear\", tip"
+    }
+  ],
+  "view": {
+    "name": "features",
+    "t": 0.375,
+    "camera": {
+      "target": [
+        0.5,
+        -1,
+        2
+      ],
+      "distance": 4.5,
+      "rotation": [
+        0.5,
+        0.5,
+        -0.5,
+        0.5
+      ]
+    }
+  }
+}
+
+)";
+}
+
+} // namespace
 
 QTEST_GUILESS_MAIN(TestProjectFile)
 #include "test_project_file.moc"
