@@ -13,15 +13,6 @@
 
 namespace spheremorph::core {
 
-const char* pathMethodName(PathMethod method) { return method == PathMethod::Rigid ? "rigid" : "linear"; }
-
-bool parsePathMethod(const std::string& text, PathMethod& method) {
-  if (text == "rigid") method = PathMethod::Rigid;
-  else if (text == "linear") method = PathMethod::Linear;
-  else return false;
-  return true;
-}
-
 // The factorised normal equations of the edge least-squares problem, with vertex 0 pinned.
 struct MorphPath::Solver {
   SupernodalCholesky chol;  // of the n - 1 unknowns (vertex i + 1 is unknown i)

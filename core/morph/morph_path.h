@@ -13,17 +13,6 @@
 
 namespace spheremorph::core {
 
-// How the in-betweens are made.
-enum class PathMethod {
-  Rigid,   // every face turns along its rotation's geodesic and stretches linearly (default)
-  Linear,  // every vertex moves on the straight line from A to B (the thesis)
-};
-
-// "rigid" / "linear".
-const char* pathMethodName(PathMethod method);
-// Parses "rigid" or "linear"; false for anything else (method unchanged).
-bool parsePathMethod(const std::string& text, PathMethod& method);
-
 // Settings of the rigid path.
 struct MorphPathOptions {
   // A face turns and stretches by its own polar decomposition only when its shape quality

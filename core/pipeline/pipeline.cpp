@@ -36,19 +36,6 @@ const std::shared_ptr<const T>& require(const std::shared_ptr<const T>& result) 
 
 } // namespace
 
-const char* interSurfaceMethodName(InterSurfaceMethod method) {
-  return method == InterSurfaceMethod::Thesis ? "thesis" : "low-distortion";
-}
-
-bool parseInterSurfaceMethod(const std::string& name, InterSurfaceMethod& out) {
-  for (auto m : {InterSurfaceMethod::LowDistortion, InterSurfaceMethod::Thesis})
-    if (name == interSurfaceMethodName(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
-
 PipelineModel pipelineModel(std::shared_ptr<const Mesh> mesh) {
   Hasher h;
   h.add("model").add(mesh->V).add(mesh->F).add(mesh->N).add(mesh->UV).add(mesh->T).add(mesh->faceMaterial).add(mesh->name);

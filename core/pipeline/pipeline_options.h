@@ -3,12 +3,22 @@
 // `morph` and the GUI's controller) take them from. Feature-based correspondence is on by default,
 // since that is what the product is for (`--features none` switches it off).
 #include "core/features/feature_map.h"
-#include "core/morph/morph_path.h"
 #include "core/sphere/sphere_map.h"
 
 #include <string>
 
 namespace spheremorph::core {
+
+// How the in-betweens are made.
+enum class PathMethod {
+  Rigid,   // as-rigid-as-possible: every face turns and stretches on its own (morph_path.h; default)
+  Linear,  // every vertex moves on the straight line from A to B (the thesis)
+};
+
+// "rigid" / "linear".
+const char* pathMethodName(PathMethod method);
+// Parses "rigid" or "linear"; false for anything else (method unchanged).
+bool parsePathMethod(const std::string& text, PathMethod& method);
 
 // How the inter-surface map stage makes B's map agree with A's (--map).
 enum class InterSurfaceMethod {

@@ -8,7 +8,7 @@ set(SPHEREMORPH_FUZZ_SOURCES
   io/load_mesh.cpp io/read_off.cpp io/read_ply.cpp io/read_obj.cpp io/read_vrml.cpp
   io/read_assimp.cpp io/save_mesh.cpp io/gltf_writer.cpp
   mesh/mesh.cpp mesh/repair.cpp mesh/tangents.cpp mesh/validate.cpp
-  features/feature_pairs.cpp io/project_file.cpp sphere/sphere_map.cpp)
+  features/feature_pairs.cpp io/project_file.cpp pipeline/pipeline_options.cpp sphere/sphere_map.cpp)
 list(TRANSFORM SPHEREMORPH_FUZZ_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # The project reader needs only the option names in sphere_map.cpp (initialMapName,
 # parseInitialMapMethod), not the solvers that file also calls: fuzz_text_readers links without

@@ -1,0 +1,27 @@
+#include "core/pipeline/pipeline_options.h"
+
+namespace spheremorph::core {
+
+const char* pathMethodName(PathMethod method) { return method == PathMethod::Rigid ? "rigid" : "linear"; }
+
+bool parsePathMethod(const std::string& text, PathMethod& method) {
+  if (text == "rigid") method = PathMethod::Rigid;
+  else if (text == "linear") method = PathMethod::Linear;
+  else return false;
+  return true;
+}
+
+const char* interSurfaceMethodName(InterSurfaceMethod method) {
+  return method == InterSurfaceMethod::Thesis ? "thesis" : "low-distortion";
+}
+
+bool parseInterSurfaceMethod(const std::string& name, InterSurfaceMethod& out) {
+  for (auto m : {InterSurfaceMethod::LowDistortion, InterSurfaceMethod::Thesis})
+    if (name == interSurfaceMethodName(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+} // namespace spheremorph::core
