@@ -1,8 +1,8 @@
 // Benchmark of the morph path (rigid against linear), measured from what the CLI writes: for each
 // pair `spheremorph-cli morph A B --features auto --frames 5 --path P --json` runs once per path,
 // and the table shows the report's frames_quality (../shared/METRICS.md) at t = 0.25, 0.5, 0.75,
-// its path timings, and the self-intersecting face pairs of the t = 0.5 frame (CGAL PMP,
-// reported only).
+// its path timings, the t = 0.5 frame's bounding box against the blend of the ends' (ext.5), and
+// its self-intersecting face pairs (CGAL PMP, reported only).
 //   bench_morph_path [--cache DIR] [--features auto|none] [A.off B.off ...]
 #include "bench/cli_morph.h"
 #include "core/io/load_mesh.h"
@@ -18,6 +18,14 @@ using spheremorph::bench::runCliMorph;
 
 namespace {
 
+// The t = 0.5 frame's bounding-box extents over the blend of the ends' (x, y, z), averaged: below 1
+// when the in-between shrinks (limbs drawn in), above when it swells.
+double extentRatio(const Mesh& start, const Mesh& mid, const Mesh& end) {
+  const auto extent = [](const Mesh& m) -> Eigen::RowVector3d { return m.V.colwise().maxCoeff() - m.V.colwise().minCoeff(); };
+  const Eigen::RowVector3d blend = 0.5 * (extent(start) + extent(end));
+  return (extent(mid).array() / blend.array()).mean();
+}
+
 void row(const std::string& label, const std::string& path, const Json& r, double wall, const std::string& out) {
   const double faces = r.at("merged_faces").get<double>();
   const Json& timings = r.at("timings");
@@ -30,7 +38,8 @@ void row(const std::string& label, const std::string& path, const Json& r, doubl
   std::printf(" %7.3f", 100 * q.at(2).at("collapsed").get<double>());
   std::printf(" %6.3f", q.at(2).at("edge_stretch_p99").get<double>());
   const Mesh mid = loadMesh(out + "/frame_0002.obj").mesh;
-  std::printf(" %8lld %7.1f\n", static_cast<long long>(countSelfIntersections(mid.V, mid.F)), wall);
+  const double extent = extentRatio(loadMesh(out + "/frame_0000.obj").mesh, mid, loadMesh(out + "/frame_0004.obj").mesh);
+  std::printf(" %6.3f %8lld %7.1f\n", extent, static_cast<long long>(countSelfIntersections(mid.V, mid.F)), wall);
   std::fflush(stdout);
 }
 
@@ -52,9 +61,9 @@ int main(int argc, char** argv) {
   }
   std::printf("morph path benchmark (spheremorph-cli morph --features %s --frames 5; flipped and collapsed in %%)\n",
               features.c_str());
-  std::printf("%-22s %-6s %8s %7s %9s %7s %7s %7s %6s %6s %6s %7s %6s %8s %7s\n", "pair", "path", "merged_F", "setup_s",
-              "s/fr/100k", "flip.25", "flip.5", "flip.75", "vol.25", "vol.5", "vol.75", "coll.5", "str.5", "selfX.5",
-              "wall_s");
+  std::printf("%-22s %-6s %8s %7s %9s %7s %7s %7s %6s %6s %6s %7s %6s %6s %8s %7s\n", "pair", "path", "merged_F", "setup_s",
+              "s/fr/100k", "flip.25", "flip.5", "flip.75", "vol.25", "vol.5", "vol.75", "coll.5", "str.5", "ext.5",
+              "selfX.5", "wall_s");
   const std::string out = "/tmp/spheremorph-bench-path";
   for (std::size_t i = 0; i + 1 < names.size(); i += 2) {
     const std::string label = names[i].substr(0, names[i].find('.')) + "->" + names[i + 1].substr(0, names[i + 1].find('.'));
