@@ -55,6 +55,13 @@ Polar polarDecomposition(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, c
           svd.singularValues()};
 }
 
+// The mean face area of the merged mesh on A and on B.
+struct MeanAreas {
+  double a = 0, b = 0;
+};
+
+MeanAreas meanAreas(const MergedMesh& m) { return {faceAreas(m.VA, m.F).mean(), faceAreas(m.VB, m.F).mean()}; }
+
 // Per-face polar decompositions; faces degenerate at either end (or whose decomposition is not a
 // rotation and a positive stretch) have none. Stops early, with a partial result, on a cancel.
 struct FacePolars {
@@ -64,7 +71,7 @@ struct FacePolars {
   Eigen::VectorXd area;      // #M: area on A
 };
 
-FacePolars facePolars(const MergedMesh& m, double minQuality, int threads, Progress& progress) {
+FacePolars facePolars(const MergedMesh& m, const MeanAreas& mean, double minQuality, int threads, Progress& progress) {
   const int nf = m.faceCount();
   FacePolars r;
   r.polar.resize(static_cast<std::size_t>(nf));
@@ -74,7 +81,7 @@ FacePolars facePolars(const MergedMesh& m, double minQuality, int threads, Progr
   // A face leads when its area is at least 1e-4 of the mean at both ends (its edges at least about
   // a hundredth of a typical edge): the maps' rounding and the ends' small differences move the
   // corners of tinier faces by as much as their size, which turns them every which way.
-  const double minA = 1e-4 * faceAreas(m.VA, m.F).mean(), minB = 1e-4 * faceAreas(m.VB, m.F).mean();
+  const double minA = 1e-4 * mean.a, minB = 1e-4 * mean.b;
   const int chunk = 4096, chunks = (nf + chunk - 1) / chunk;
   parallelFor(chunks, threads, [&](int c, int) {
     if (progress.cancelled()) return;  // the caller polls again and discards the result
@@ -164,9 +171,9 @@ MatX3d liftRotations(const FacePolars& r, const Connectivity& conn, const Eigen:
 // on B, ℓ_ref the edge of an equilateral triangle of the mean face area (the two ends averaged).
 // Twin half-edges get the same weight; the weights span at most 1/floor² over the edges up to
 // ℓ_ref, whatever the overlay's slivers (a model merged with itself makes mostly tiny faces).
-Eigen::VectorXd edgeWeights(const MergedMesh& m, double floor) {
+Eigen::VectorXd edgeWeights(const MergedMesh& m, const MeanAreas& mean, double floor) {
   const Eigen::Index nh = 3 * m.F.rows();
-  const double meanArea = 0.5 * (faceAreas(m.VA, m.F).mean() + faceAreas(m.VB, m.F).mean());
+  const double meanArea = 0.5 * (mean.a + mean.b);
   const double reference = std::sqrt(4.0 * meanArea / std::sqrt(3.0));
   Eigen::VectorXd w = Eigen::VectorXd::Ones(nh);
   if (!(reference > 0)) return w;
@@ -275,10 +282,6 @@ double estimateCondition(const SupernodalCholesky::SpMat& L, const SupernodalCho
   return lmax * lminInv;
 }
 
-} // namespace
-
-namespace {
-
 void checkT(double t) {
   if (!(t >= 0.0 && t <= 1.0)) throw Error(Status::BadInput, "the morph parameter t must lie in [0, 1], got " + std::to_string(t));
 }
@@ -358,7 +361,8 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   progress.report(0.0, "morph path: rotations");
   const Connectivity conn = buildConnectivity(merged.F, n);
   if (cancelled()) return result;
-  const FacePolars polars = facePolars(merged, options.minShapeQuality, threads, progress);
+  const MeanAreas mean = meanAreas(merged);
+  const FacePolars polars = facePolars(merged, mean, options.minShapeQuality, threads, progress);
   if (cancelled()) return result;
   auto path = std::make_shared<MorphPath>();
   path->threads_ = threads;
@@ -383,7 +387,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   result.stats.rotationSeconds = seconds();
   progress.report(0.3, "morph path: factorisation");
   auto solver = std::make_shared<MorphPath::Solver>();
-  path->weight_ = edgeWeights(merged, options.edgeWeightFloor);
+  path->weight_ = edgeWeights(merged, mean, options.edgeWeightFloor);
   const SupernodalCholesky::SpMat L = pinnedLaplacian(merged.F, path->weight_, n);
   solver->chol.analyzePattern(L);
   if (cancelled()) return result;
