@@ -139,7 +139,7 @@ private slots:
       return Eigen::Vector3d(Eigen::AngleAxisd(twist(p.z(), 1.0), Eigen::Vector3d::UnitZ()) * p);
     });
     const auto path = buildOrFail(m);
-    const MatX3d mid = path->positions(0.5);
+    const MatX3d mid = path->solvedPositions(0.5);
     // Vertices near the far end (z > 3.5, off the axis) turn by about +100° at t = 0.5.
     int checked = 0;
     for (Eigen::Index i = 0; i < m.VA.rows(); ++i) {
@@ -162,8 +162,8 @@ private slots:
     QVERIFY(std::abs(q.volumeRatio - 1.0) < 0.5 * std::abs(linear.volumeRatio - 1.0));
   }
 
-  // A long body whose upper half bends by 90°: the rigid path keeps its volume and its edge
-  // lengths far better than the straight lines, which cut the corner. (The geometric stretch
+  // A long body whose upper half bends by 90°: the rigid path's solve (before the volume is held)
+  // keeps the volume and the edge lengths far better than the straight lines, which cut the corner. (The geometric stretch
   // gives the bend's stretched and squeezed sides a little less than their linear blend: 0.6 /
   // 1.2 / 1.2 % of the volume at t = 0.25 / 0.5 / 0.75, measured, where the linear stretch of the
   // previous path lost 0.4 % and the straight lines lose 8–11 %.)
@@ -176,7 +176,7 @@ private slots:
     });
     const auto path = buildOrFail(m);
     for (double t : {0.25, 0.5, 0.75}) {
-      const FrameQuality rigid = measureFrame(m.VA, m.VB, path->positions(t), m.F, t);
+      const FrameQuality rigid = measureFrame(m.VA, m.VB, path->solvedPositions(t), m.F, t);
       const FrameQuality linear = measureFrame(m.VA, m.VB, interpolateMorph(m, t).V, m.F, t);
       qInfo("t = %.2f: volume ratio rigid %.4f / linear %.4f, edge stretch p99 %.4f / %.4f", t, rigid.volumeRatio,
             linear.volumeRatio, rigid.edgeStretchP99, linear.edgeStretchP99);
@@ -189,30 +189,43 @@ private slots:
 
   // On a real pair as the pipeline maps it by default (cow -> bull, automatic features, the
   // low-distortion map), the rigid path folds far fewer faces than the straight lines, which pass
-  // every face the map turns by more than a right angle within the surface through zero area, and
-  // keeps the volume. Measured when this was written (t = 0.25 / 0.5 / 0.75): flipped 0.40 / 0.42 /
-  // 0.13 % against 1.78 / 2.19 / 1.56 %, volume ratio 1.022 / 1.031 / 1.024. Collapsed faces are
-  // printed, not bounded: the geometric stretch shrinks the overlay's slivers whose area differs
-  // more than 400-fold between the ends below a tenth of the blended area at t = 0.5 (0.40 %
-  // against 0.18 %), where the old linear stretch swelled the whole model instead.
+  // every face the map turns by more than a right angle within the surface through zero area.
+  // Measured when this was written (t = 0.25 / 0.5 / 0.75): flipped 0.40 / 0.42 / 0.13 % against
+  // 1.78 / 2.19 / 1.56 %. The solve alone swells the frames (volume ratio 1.022 / 1.031 / 1.024
+  // in the release build; 1.040 / 1.056 / 1.036 where the sanitizer build's slower map stopped at
+  // a different iterate); the held volume is exact, by a scale about the centroid that leaves every
+  // face's orientation as solved. Collapsed faces are printed, not bounded: the geometric stretch
+  // shrinks the overlay's slivers whose area differs more than 400-fold between the ends below a
+  // tenth of the blended area at t = 0.5 (0.40 % against 0.18 %).
   void realPairFoldsLessThanLinear() {
     const MergedMesh m = pipelineMerged(loadSample("cow.off"), loadSample("bull.off"));
     const auto path = buildOrFail(m);
     for (double t : {0.25, 0.5, 0.75}) {
-      const FrameQuality rigid = measureFrame(m.VA, m.VB, path->positions(t), m.F, t);
+      const MatX3d held = path->positions(t), solved = path->solvedPositions(t);
+      const FrameQuality rigid = measureFrame(m.VA, m.VB, held, m.F, t);
+      const FrameQuality unheld = measureFrame(m.VA, m.VB, solved, m.F, t);
       const FrameQuality linear = measureFrame(m.VA, m.VB, interpolateMorph(m, t).V, m.F, t);
-      qInfo("t = %.2f: flipped rigid %.4f %% / linear %.4f %%, volume ratio %.4f / %.4f, collapsed %.4f / %.4f", t,
-            100 * rigid.flipped, 100 * linear.flipped, rigid.volumeRatio, linear.volumeRatio, 100 * rigid.collapsed,
-            100 * linear.collapsed);
+      qInfo("t = %.2f: flipped rigid %.4f %% / linear %.4f %%, volume ratio held %.6f, solved %.4f, linear %.4f, "
+            "collapsed %.4f / %.4f",
+            t, 100 * rigid.flipped, 100 * linear.flipped, rigid.volumeRatio, unheld.volumeRatio, linear.volumeRatio,
+            100 * rigid.collapsed, 100 * linear.collapsed);
       QVERIFY(rigid.flipped <= 0.4 * linear.flipped);
-      QVERIFY(rigid.volumeRatio > 0.95 && rigid.volumeRatio < 1.05);
+      QVERIFY(std::abs(rigid.volumeRatio - 1.0) < 1e-9);
+      QVERIFY(std::abs(unheld.volumeRatio - 1.0) < 0.1);  // the hold corrects the size, not a broken solve
+      // The held frame is the solved one scaled about its centroid: same centroid, same shape.
+      const Eigen::RowVector3d c = solved.colwise().mean();
+      QVERIFY((held.colwise().mean() - c).norm() < 1e-9 * boundingBoxDiagonal(m.VA));
+      const double scale = std::cbrt(1.0 / unheld.volumeRatio);
+      const MatX3d scaled = (solved.rowwise() - c) * scale;
+      QVERIFY(((held.rowwise() - c) - scaled).cwiseAbs().maxCoeff() < 1e-9 * boundingBoxDiagonal(m.VA));
+      QCOMPARE(rigid.flipped, unheld.flipped);
     }
   }
 
   // On a turbulent map (cow -> bull, plain sphere maps without features: neighbouring faces turned
-  // every which way) the rigid path still folds fewer faces than the straight lines. Its volume is
-  // not held there (0.96 / 0.92 / 0.94 measured): per-face rotations that contradict each other
-  // round the shape off, and the stretch's rule decides whether it swells or shrinks.
+  // every which way) the rigid path still folds fewer faces than the straight lines. The solve
+  // alone does not keep the volume there (0.96 / 0.92 / 0.94 measured): per-face rotations that
+  // contradict each other round the shape off; the held volume scales that back.
   void turbulentMapFoldsLessThanLinear() {
     const MergedMesh m = mergedSamples("cow.off", "bull.off");
     const auto path = buildOrFail(m);
@@ -298,10 +311,11 @@ private slots:
       }
       QVERIFY(thrown);
     }
-    // A uniform scale is a stretch with no turn: the in-betweens are scaled copies, by 2^t (the
-    // stretch goes geometrically).
-    const MatX3d mid = path->positions(0.5);
-    QVERIFY((mid - std::sqrt(2.0) * m.VA).cwiseAbs().maxCoeff() < 1e-12);
+    // A uniform scale is a stretch with no turn: the solve's in-betweens are scaled copies, by 2^t
+    // (the stretch goes geometrically); holding the volume then scales them to the blend of the
+    // ends' volumes, (1 − t)·V + t·8V.
+    QVERIFY((path->solvedPositions(0.5) - std::sqrt(2.0) * m.VA).cwiseAbs().maxCoeff() < 1e-12);
+    QVERIFY((path->positions(0.5) - std::cbrt(4.5) * m.VA).cwiseAbs().maxCoeff() < 1e-12);
   }
 
   // The figures of ../shared/METRICS.md on cases with known answers.

@@ -25,6 +25,11 @@ struct MorphPathOptions {
   // that the overlay's small faces keep their shape as well as the large ones; ℓ is taken as at
   // least this fraction of the median, which bounds the system's condition.
   double edgeWeightFloor = 0.01;
+  // Each frame is scaled about its centroid so that it encloses (1 − t)·V(A) + t·V(B): the
+  // solve alone swells the in-betweens of real pairs by 2–7 % where the map twists thin parts
+  // (their per-face rotations disagree and the least squares rounds them off). A uniform scale
+  // changes no face's orientation and no shape, only the size.
+  bool holdVolume = true;
   int threads = 0;  // threads for the factorisation and the per-frame work; 0: all cores
 };
 
@@ -62,11 +67,15 @@ struct MorphPathResult {
 // recovers the positions; the centroid moves on a straight line. Edge weights 1/ℓ² keep small
 // faces of the overlay from being folded by the errors of large ones. The solve reproduces the
 // ends to its rounding (reported as endResidual); that residual is then blended out linearly in t,
-// so frame 0 is A and the last frame B exactly.
+// so frame 0 is A and the last frame B exactly. With holdVolume each frame is then scaled about
+// its centroid to the blended volume of the ends.
 class MorphPath {
 public:
   // Positions at t (#Mv x 3). Throws Error(BadInput) when t is outside [0, 1].
   [[nodiscard]] MatX3d positions(double t) const;
+  // Positions at t as the solve gives them, before the volume is held (the same as positions()
+  // when the path was built without holdVolume).
+  [[nodiscard]] MatX3d solvedPositions(double t) const;
   // Unit vertex normals at t: A's and B's normals carried by each vertex's rotation (#Mv x 3).
   [[nodiscard]] MatX3d normals(double t) const;
   // Number of merged vertices.
@@ -90,6 +99,8 @@ private:
   MatX3d vertexLog_;               // #Mv x 3: mean rotation vector of each vertex's faces
   MatX3d NA_, NB_;                 // #Mv x 3: normals at the ends
   Eigen::RowVector3d centroidA_, centroidB_;
+  double volumeA_ = 0, volumeB_ = 0;  // signed volumes of the ends
+  bool holdVolume_ = false;
   int n_ = 0;
   int threads_ = 1;
 };
