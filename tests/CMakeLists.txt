@@ -37,7 +37,7 @@ foreach(src ${SPHEREMORPH_GUI_TESTS})
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
   # They measure the event loop's responsiveness: no other test may compete for the two cores.
-  if(name STREQUAL "gui_test_editing" OR name STREQUAL "gui_test_parallel" OR name STREQUAL "gui_test_morph")
+  if(name MATCHES "^gui_test_(editing|parallel|morph|large_model)$")
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endforeach()

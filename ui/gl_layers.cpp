@@ -20,34 +20,39 @@ std::unique_ptr<QOpenGLTexture> makeTexture(const QImage& image) {
   return tex;
 }
 
-GpuSurface::GpuSurface(const SurfaceData& data) {
-  transform_ = data.transform;
+GpuSurface::GpuSurface(const SurfaceData& data, const QMatrix4x4& transform) {
+  transform_ = transform;
   flat_ = data.flat;
   const std::size_t n = data.positions.size() / 3;
   if (data.uvs.size() == 2 * n) texture_ = makeTexture(data.texture);
-  // Interleave position, normal, colour, UV (11 floats per vertex).
-  constexpr std::size_t kStride = 11;
-  std::vector<float> interleaved(kStride * n, 0.0f);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      interleaved[kStride * i + k] = data.positions[3 * i + k];
-      interleaved[kStride * i + 3 + k] = i * 3 + k < data.normals.size() ? data.normals[3 * i + k] : 0.0f;
-      interleaved[kStride * i + 6 + k] = i * 3 + k < data.colors.size() ? data.colors[3 * i + k] : 0.8f;
-    }
-    for (std::size_t k = 0; k < 2 && texture_; ++k) interleaved[kStride * i + 9 + k] = data.uvs[2 * i + k];
+  // One buffer holding position, normal, colour and UV blocks one after another, written straight
+  // from the data's arrays (no interleaved copy: a million-face surface would need 26 MB more on
+  // the GUI thread). An attribute the data lacks is a constant instead.
+  const std::vector<float>* blocks[4] = {&data.positions, &data.normals, &data.colors, &data.uvs};
+  const std::size_t widths[4] = {3, 3, 3, 2};
+  std::size_t offsets[4], total = 0;
+  bool (&present)[4] = present_;
+  for (int a = 0; a < 4; ++a) {
+    present[a] = blocks[a]->size() == widths[a] * n && (a < 3 || texture_);
+    offsets[a] = total;
+    if (present[a]) total += blocks[a]->size() * sizeof(float);
   }
   vao_.create();
   vao_.bind();
   vertices_.create();
   vertices_.bind();
   vertices_.setUsagePattern(QOpenGLBuffer::StaticDraw);
-  vertices_.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
+  vertices_.allocate(static_cast<int>(total));
   auto& f = gl();
-  const GLsizei stride = kStride * sizeof(float);
   for (GLuint a = 0; a < 4; ++a) {
+    if (!present[a]) {
+      f.glDisableVertexAttribArray(a);
+      continue;
+    }
+    vertices_.write(static_cast<int>(offsets[a]), blocks[a]->data(), static_cast<int>(blocks[a]->size() * sizeof(float)));
     f.glEnableVertexAttribArray(a);
-    f.glVertexAttribPointer(a, a < 3 ? 3 : 2, GL_FLOAT, GL_FALSE, stride,
-                            reinterpret_cast<const void*>(static_cast<std::uintptr_t>(3 * a * sizeof(float))));
+    f.glVertexAttribPointer(a, static_cast<GLint>(widths[a]), GL_FLOAT, GL_FALSE, 0,
+                            reinterpret_cast<const void*>(static_cast<std::uintptr_t>(offsets[a])));
   }
   indices_.create();
   indices_.bind();
@@ -66,6 +71,10 @@ void GpuSurface::draw(QOpenGLShaderProgram& program, const DrawContext& ctx) {
   program.setUniformValue("uTextured", texture_ != nullptr);
   program.setUniformValue("uDiffuse", 0);
   if (texture_) texture_->bind(0);
+  // (The constant of an attribute without an array is the context's, not the vertex array's.)
+  const float defaults[4][3] = {{0, 0, 0}, {0, 0, 0}, {0.8f, 0.8f, 0.8f}, {0, 0, 0}};
+  for (GLuint a = 0; a < 4; ++a)
+    if (!present_[a]) gl().glVertexAttrib3fv(a, defaults[a]);
   vao_.bind();
   gl().glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
   vao_.release();

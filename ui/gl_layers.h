@@ -32,10 +32,10 @@ protected:
   QMatrix4x4 transform_;
 };
 
-// A triangle surface (SurfaceData) in GPU buffers.
+// A triangle surface (SurfaceData) in GPU buffers, placed by `transform` (not data.transform).
 class GpuSurface : public GpuLayer {
 public:
-  explicit GpuSurface(const SurfaceData& data);
+  GpuSurface(const SurfaceData& data, const QMatrix4x4& transform);
   void draw(QOpenGLShaderProgram& program, const DrawContext& ctx) override;
 
 private:
@@ -44,6 +44,7 @@ private:
   QOpenGLBuffer indices_{QOpenGLBuffer::IndexBuffer};
   int indexCount_ = 0;
   bool flat_ = false;
+  bool present_[4] = {};  // position, normal, colour, UV arrays in the buffer (else a constant)
   std::unique_ptr<QOpenGLTexture> texture_;  // the diffuse texture, or null
 };
 

@@ -49,6 +49,7 @@ void MeshViewer::setLayer(const QString& name, Kind kind, decltype(Layer::source
   if (layer.gpu) trash_.push_back(std::move(layer.gpu));
   layer.kind = kind;
   layer.source = std::move(data);
+  layer.transform = transform;
   layer.dirty = true;
   layer.picker = {};
   layer.pickerStarted = false;
@@ -70,9 +71,13 @@ void MeshViewer::setLayer(const QString& name, Kind kind, decltype(Layer::source
 }
 
 void MeshViewer::setSurface(const QString& name, SurfaceData data) {
-  const auto positions = data.positions;
-  const auto transform = data.transform;
-  setLayer(name, Kind::Surface, std::move(data), positions, transform);
+  const QMatrix4x4 transform = data.transform;
+  setSurface(name, std::make_shared<const SurfaceData>(std::move(data)), transform);
+}
+
+void MeshViewer::setSurface(const QString& name, std::shared_ptr<const SurfaceData> data, const QMatrix4x4& transform) {
+  const std::vector<float>& positions = data->positions;  // (kept alive by the layer's copy of `data`)
+  setLayer(name, Kind::Surface, data, positions, transform);
 }
 
 void MeshViewer::setLines(const QString& name, LineData data) {
@@ -222,7 +227,8 @@ void MeshViewer::uploadPending() {
   for (auto& [name, layer] : layers_) {
     if (!layer.dirty) continue;
     layer.dirty = false;
-    if (auto* s = std::get_if<SurfaceData>(&layer.source)) layer.gpu = std::make_unique<GpuSurface>(*s);
+    if (auto* s = std::get_if<std::shared_ptr<const SurfaceData>>(&layer.source))
+      layer.gpu = std::make_unique<GpuSurface>(**s, layer.transform);
     if (auto* l = std::get_if<LineData>(&layer.source))
       layer.gpu = std::make_unique<GpuPrimitives>(l->positions, l->colors, true, l->width, l->onTop, l->transform);
     if (auto* p = std::get_if<PointData>(&layer.source))
@@ -323,17 +329,20 @@ QPointF MeshViewer::projectToWidget(const QVector3D& world) const {
 std::optional<QVector3D> MeshViewer::surfaceVertex(const QString& layer, int vertex) const {
   auto it = layers_.find(layer);
   if (it == layers_.end()) return std::nullopt;
-  const auto* s = std::get_if<SurfaceData>(&it->second.source);
-  if (!s || vertex < 0 || 3 * static_cast<std::size_t>(vertex) + 2 >= s->positions.size()) return std::nullopt;
+  const auto* shared = std::get_if<std::shared_ptr<const SurfaceData>>(&it->second.source);
+  if (!shared) return std::nullopt;
+  const SurfaceData& s = **shared;
+  if (vertex < 0 || 3 * static_cast<std::size_t>(vertex) + 2 >= s.positions.size()) return std::nullopt;
   const std::size_t i = 3 * static_cast<std::size_t>(vertex);
-  return s->transform.map(QVector3D(s->positions[i], s->positions[i + 1], s->positions[i + 2]));
+  return it->second.transform.map(QVector3D(s.positions[i], s.positions[i + 1], s.positions[i + 2]));
 }
 
 std::optional<SurfaceHit> MeshViewer::pickSurface(const QString& layer, QPointF pos) const {
   auto it = layers_.find(layer);
   if (it == layers_.end() || !it->second.visible) return std::nullopt;
-  const auto* s = std::get_if<SurfaceData>(&it->second.source);
-  if (!s) return std::nullopt;
+  const auto* shared = std::get_if<std::shared_ptr<const SurfaceData>>(&it->second.source);
+  if (!shared) return std::nullopt;
+  const std::shared_ptr<const SurfaceData>& s = *shared;
   // The cursor's ray in world space: unproject its pixel at the near and far planes.
   const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(1, height()));
   const QMatrix4x4 inverse = (camera_.projectionMatrix(aspect) * camera_.viewMatrix()).inverted();
@@ -344,11 +353,9 @@ std::optional<SurfaceHit> MeshViewer::pickSurface(const QString& layer, QPointF 
   const Layer& l = it->second;
   if (!l.pickerStarted) {
     l.pickerStarted = true;
-    l.picker = QtConcurrent::run([positions = s->positions, indices = s->indices] {
-      return std::make_shared<const core::RayPicker>(positions, indices);
-    });
+    l.picker = QtConcurrent::run([s] { return std::make_shared<const core::RayPicker>(s->positions, s->indices); });
   }
-  return pickSurfaceData(*s, l.picker.isFinished() ? l.picker.result().get() : nullptr, from, dir);
+  return pickSurfaceData(*s, l.transform, l.picker.isFinished() ? l.picker.result().get() : nullptr, from, dir);
 }
 
 bool MeshViewer::pickerReady(const QString& layer) const {

@@ -43,6 +43,8 @@ public:
 
   // Adds or replaces the surface layer `name`.
   void setSurface(const QString& name, SurfaceData data);
+  // ... sharing `data` (not copied), placed by `transform` instead of data->transform.
+  void setSurface(const QString& name, std::shared_ptr<const SurfaceData> data, const QMatrix4x4& transform);
   // Adds or replaces the line layer `name`.
   void setLines(const QString& name, LineData data);
   // Adds or replaces the point layer `name`.
@@ -121,7 +123,8 @@ private:
   struct Layer {
     Kind kind = Kind::Surface;
     // The viewer's own copy of the data, kept so a new GL context can upload it again.
-    std::variant<std::monostate, SurfaceData, LineData, PointData, std::shared_ptr<const MorphData>> source;
+    std::variant<std::monostate, std::shared_ptr<const SurfaceData>, LineData, PointData, std::shared_ptr<const MorphData>> source;
+    QMatrix4x4 transform;  // display placement of a surface
     bool dirty = true;  // source not yet in GPU buffers
     std::unique_ptr<GpuLayer> gpu;
     bool visible = true;

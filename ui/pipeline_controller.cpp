@@ -60,6 +60,14 @@ void lowerWorkerPriority() {
 #endif
 }
 
+// The key and the render surface of a model just loaded or repaired (on the worker).
+void prepare(ModelState& state, int slot) {
+  state.key = core::pipelineModel(std::shared_ptr<const core::Mesh>(std::shared_ptr<void>(), &state.mesh)).key;
+  SurfaceData surface = surfaceFromMesh(state.mesh, modelColor(slot));
+  addTexture(surface, state.mesh, state.diffuse);
+  state.surface = std::make_shared<const SurfaceData>(std::move(surface));
+}
+
 } // namespace
 
 bool morphable(const core::ValidationReport& r) { return core::morphabilityProblem(r).empty(); }
@@ -210,7 +218,7 @@ void PipelineController::cancel() {
 
 void PipelineController::setModel(int slot, std::shared_ptr<const ModelState> state) {
   models_[slot] = std::move(state);
-  pipelineModels_[slot] = core::pipelineModel(std::shared_ptr<const core::Mesh>(models_[slot], &models_[slot]->mesh));
+  pipelineModels_[slot] = core::PipelineModel{std::shared_ptr<const core::Mesh>(models_[slot], &models_[slot]->mesh), models_[slot]->key};
   // Results computed from the old model no longer describe anything on screen: drop them.
   spheres_[slot].reset();
   for (Stage s : {slot == 0 ? Stage::SphereA : Stage::SphereB, Stage::Correspondence, Stage::FeatureMap, Stage::Merge, Stage::Morph})
@@ -250,6 +258,7 @@ void PipelineController::loadModel(int slot, const QString& path) {
     if (state->mesh.name.empty()) state->mesh.name = QFileInfo(path).fileName().toStdString();
     if (state->mesh.hasUV()) state->diffuse = firstTexture(state->mesh.materials, false);  // here, not on the GUI thread
     state->report = core::validateMesh(state->mesh);
+    prepare(*state, slot);
     progress.report(1.0, "validating");
     return [this, slot, state, ticket] {
       if (requests_[slot] != ticket) return;  // a later load or repair of this slot wins
@@ -272,6 +281,7 @@ void PipelineController::repairModel(int slot, const core::RepairOptions& option
     state->repairs = repaired.repairs;
     state->repaired = true;
     state->report = core::validateMesh(state->mesh);
+    prepare(*state, slot);
     progress.report(1.0, "validating");
     return [this, slot, state, ticket] {
       if (requests_[slot] != ticket) return;

@@ -10,6 +10,7 @@
 #include "core/mesh/repair.h"
 #include "core/mesh/validate.h"
 #include "ui/pipeline_results.h"
+#include "ui/render_data.h"
 
 #include <QFutureWatcher>
 #include <QImage>
@@ -36,6 +37,10 @@ struct ModelState {
   std::vector<std::string> loadNotes;  // what the loader did (triangulated, welded, ...)
   std::vector<std::string> repairs;    // what repair changed; empty when not repaired
   bool repaired = false;
+  // Made on the worker that loaded or repaired the model, so that a million-face model costs
+  // the GUI thread neither its content key nor its render data:
+  core::StageKey key = 0;                         // core::pipelineModel()'s key of `mesh`
+  std::shared_ptr<const SurfaceData> surface;     // the shaded model in its slot's colour
 };
 
 // True when repairMesh() may turn this mesh into a morphable one (holes, orientation,

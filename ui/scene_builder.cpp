@@ -44,10 +44,7 @@ core::Mesh shownMesh(const SceneInputs& in, int slot) {
 }
 
 void addModel(MeshViewer& viewer, const ModelState& model, int slot, const QMatrix4x4& transform) {
-  SurfaceData s = surfaceFromMesh(model.mesh, modelColor(slot));
-  addTexture(s, model.mesh, model.diffuse);
-  s.transform = transform;
-  viewer.setSurface(modelLayerName(slot), std::move(s));
+  viewer.setSurface(modelLayerName(slot), model.surface, transform);
 }
 
 void addSphere(MeshViewer& viewer, const SceneInputs& in, int slot, const QMatrix4x4& transform) {

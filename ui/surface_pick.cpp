@@ -13,10 +13,10 @@ int nearestCorner(const SurfaceData& s, int triangle, const float w[3]) {
 }
 
 // Every triangle tested (Möller–Trumbore): a display question, so floats are fine here.
-std::optional<SurfaceHit> pickByTestingAll(const SurfaceData& s, QVector3D from, QVector3D dir) {
+std::optional<SurfaceHit> pickByTestingAll(const SurfaceData& s, const QMatrix4x4& transform, QVector3D from, QVector3D dir) {
   auto corner = [&](quint32 v) {
     const std::size_t i = 3 * static_cast<std::size_t>(v);
-    return s.transform.map(QVector3D(s.positions[i], s.positions[i + 1], s.positions[i + 2]));
+    return transform.map(QVector3D(s.positions[i], s.positions[i + 1], s.positions[i + 2]));
   };
   SurfaceHit best;
   float bestT = std::numeric_limits<float>::infinity();
@@ -45,18 +45,19 @@ std::optional<SurfaceHit> pickByTestingAll(const SurfaceData& s, QVector3D from,
 
 } // namespace
 
-std::optional<SurfaceHit> pickSurfaceData(const SurfaceData& s, const core::RayPicker* picker, QVector3D from, QVector3D dir) {
-  if (!picker) return pickByTestingAll(s, from, dir);
+std::optional<SurfaceHit> pickSurfaceData(const SurfaceData& s, const QMatrix4x4& transform, const core::RayPicker* picker,
+                                          QVector3D from, QVector3D dir) {
+  if (!picker) return pickByTestingAll(s, transform, from, dir);
   // The tree holds the untransformed positions: take the ray into the layer's own frame.
   bool invertible = false;
-  const QMatrix4x4 inverse = s.transform.inverted(&invertible);
-  if (!invertible) return pickByTestingAll(s, from, dir);
+  const QMatrix4x4 inverse = transform.inverted(&invertible);
+  if (!invertible) return pickByTestingAll(s, transform, from, dir);
   const QVector3D o = inverse.map(from), d = inverse.map(from + dir) - o;
   const auto hit = picker->firstHit(Eigen::Vector3d(o.x(), o.y(), o.z()), Eigen::Vector3d(d.x(), d.y(), d.z()));
   if (!hit) return std::nullopt;
   SurfaceHit r;
   r.triangle = hit->triangle;
-  r.world = s.transform.map(QVector3D(static_cast<float>(hit->point.x()), static_cast<float>(hit->point.y()),
+  r.world = transform.map(QVector3D(static_cast<float>(hit->point.x()), static_cast<float>(hit->point.y()),
                                       static_cast<float>(hit->point.z())));
   const float w[3] = {static_cast<float>(hit->barycentric(0)), static_cast<float>(hit->barycentric(1)),
                       static_cast<float>(hit->barycentric(2))};

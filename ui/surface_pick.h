@@ -16,8 +16,9 @@ struct SurfaceHit {
   QVector3D world;    // hit point after the layer's display transform
 };
 
-// The first triangle of `s` that the world-space ray from `from` along `dir` meets; `picker`
-// (built from s's positions and indices, without the display transform) or null.
-std::optional<SurfaceHit> pickSurfaceData(const SurfaceData& s, const core::RayPicker* picker, QVector3D from, QVector3D dir);
+// The first triangle of `s` placed by `transform` that the world-space ray from `from` along `dir`
+// meets; `picker` (built from s's positions and indices, without the transform) or null.
+std::optional<SurfaceHit> pickSurfaceData(const SurfaceData& s, const QMatrix4x4& transform, const core::RayPicker* picker,
+                                          QVector3D from, QVector3D dir);
 
 } // namespace spheremorph::ui
