@@ -208,12 +208,20 @@ BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const 
     parallelFor(scaleThreads, scaleThreads, [&](int part, int) {
       const int f0 = static_cast<int>(static_cast<long long>(nF) * part / scaleThreads);
       const int f1 = static_cast<int>(static_cast<long long>(nF) * (part + 1) / scaleThreads);
+      // (Local accumulators: through the vectors, every face's store to eff[] would have to be
+      // read back before the next minimum, 15 % of bunny00@2's whole map in perf.)
+      double ratio = std::numeric_limits<double>::infinity();
+      int count = 0;
       for (int f = f0; f < f1; ++f) {
         const double d = tripleProduct(rowOf(X, F(f, 0)), rowOf(X, F(f, 1)), rowOf(X, F(f, 2)));
-        eff[f] = d > faceEps[f] ? faceEps[f] : std::max(eff[f], 0.5 * d);
-        ratios[part] = std::min(ratios[part], d / faceEps[f]);
-        counts[part] += eff[f] < faceEps[f] ? 1 : 0;
+        const double margin = faceEps[f];
+        const double e = d > margin ? margin : std::max(eff[f], 0.5 * d);
+        eff[f] = e;
+        ratio = std::min(ratio, d / margin);
+        count += e < margin ? 1 : 0;
       }
+      ratios[part] = ratio;
+      counts[part] = count;
     });
     t = std::min(1.0, *std::min_element(ratios.begin(), ratios.end()));
     below = std::accumulate(counts.begin(), counts.end(), 0);
