@@ -51,6 +51,13 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
 }
 
 OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
+  createWidgets();
+  layOut();
+  connectWidgets();
+  setOptions(PipelineOptions{});
+}
+
+void OptionsPanel::createWidgets() {
   init_ = new QComboBox(this);
   init_->setObjectName(QStringLiteral("initialMap"));
   init_->addItem(tr("Laplacian smoothing (thesis §2.2.1)"));
@@ -104,7 +111,9 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   language_->addItem(tr("System language"), QString());
   language_->addItem(QStringLiteral("English"), QStringLiteral("en"));
   language_->addItem(QStringLiteral("Ελληνικά"), QStringLiteral("el"));
+}
 
+void OptionsPanel::layOut() {
   auto* form = new QFormLayout(this);
   form->setContentsMargins(6, 6, 6, 6);
   form->addRow(tr("Initial map"), init_);
@@ -125,7 +134,9 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   auto* note = new QLabel(tr("The language applies at the next start."), this);
   note->setWordWrap(true);
   form->addRow(note);
+}
 
+void OptionsPanel::connectWidgets() {
   connect(init_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
   connect(autoEpsilon_, &QCheckBox::toggled, this, [this](bool on) {
     epsilon_->setEnabled(!on);
@@ -148,7 +159,6 @@ OptionsPanel::OptionsPanel(QWidget* parent) : QWidget(parent) {
   connect(language_, &QComboBox::currentIndexChanged, this, [this](int) {
     if (!updating_) emit languageChanged(language_->currentData().toString());
   });
-  setOptions(PipelineOptions{});
 }
 
 void OptionsPanel::setOptions(const PipelineOptions& o) {

@@ -35,6 +35,9 @@ signals:
   void languageChanged(const QString& language);
 
 private:
+  void createWidgets();   // the editors, with their ranges and tool tips
+  void layOut();          // the form they sit in
+  void connectWidgets();  // edits -> optionsChanged (and the editors one setting enables)
   void emitChanged();
   QComboBox* init_;
   QCheckBox* autoEpsilon_;
