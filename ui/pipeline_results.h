@@ -7,6 +7,7 @@
 #include "core/pipeline/pipeline.h"
 #include "core/sphere/sphere_map.h"
 #include "ui/morph_data.h"
+#include "ui/render_data.h"
 
 #include <memory>
 #include <vector>
@@ -30,6 +31,7 @@ struct SphereState {
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();  // applied to the model before mapping (B: the alignment)
   std::vector<signed char> orientation;  // #F: +1 positive, 0 degenerate, -1 flipped
   int flipped = 0;
+  std::shared_ptr<const SurfaceData> surface;  // the map drawn flat, flipped faces red (made on the worker)
 };
 
 // Everything the morph needs from the merge, plus the GPU layer's data.

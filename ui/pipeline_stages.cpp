@@ -23,8 +23,9 @@ void check(core::Status status, const std::string& message, const std::string& n
   if (status != core::Status::Ok) throw core::Error(status, name.empty() ? message : name + ": " + message);
 }
 
-// A sphere map (of `model` moved by `transform`) with the exact orientation of every face.
-std::shared_ptr<SphereState> sphereState(const core::SphereMapResult& map, const core::Mesh& model,
+// A sphere map (of `model` in `slot`, moved by `transform`) with the exact orientation of every
+// face and the surface the sphere views draw.
+std::shared_ptr<SphereState> sphereState(const core::SphereMapResult& map, const core::Mesh& model, int slot,
                                          const Eigen::Matrix4d& transform) {
   auto state = std::make_shared<SphereState>();
   state->transform = transform;
@@ -39,6 +40,10 @@ std::shared_ptr<SphereState> sphereState(const core::SphereMapResult& map, const
     state->orientation[static_cast<std::size_t>(f)] = static_cast<signed char>(o);
     if (o < 0) ++state->flipped;
   }
+  std::vector<QColor> colors(state->orientation.size(), modelColor(slot));
+  for (std::size_t f = 0; f < colors.size(); ++f)
+    if (state->orientation[f] <= 0) colors[f] = QColor(230, 30, 30);  // flipped or degenerate
+  state->surface = std::make_shared<const SurfaceData>(surfaceWithFaceColors(X, F, colors));
   return state;
 }
 
@@ -201,7 +206,7 @@ void PipelineController::runSphere(const Plan& plan, int slot) {
     const auto map = pipeline.sphereMap(slot, progress);
     if (progress.cancelled()) throwCancelled();
     const core::Mesh& mesh = slot == 0 ? *pipeline.inputs().models[0].mesh : *pipeline.alignedB(progress);
-    auto state = sphereState(*map, mesh, slot == 0 ? Eigen::Matrix4d::Identity() : transformOfB(pipeline));
+    auto state = sphereState(*map, mesh, slot, slot == 0 ? Eigen::Matrix4d::Identity() : transformOfB(pipeline));
     return [this, slot, stage, key, state] {
       if (!hold(stage, key)) return;
       spheres_[slot] = state;
@@ -222,7 +227,7 @@ void PipelineController::runSpheres(const Plan& plan) {
     std::exception_ptr thrown[2];  // looked at here, after the join
     core::parallelFor(2, 2, [&](int i, int) {
       try {
-        states[i] = sphereState(*pipeline.sphereMap(i, both.child(i)), *meshes[i], transforms[i]);
+        states[i] = sphereState(*pipeline.sphereMap(i, both.child(i)), *meshes[i], i, transforms[i]);
       } catch (...) {
         thrown[i] = std::current_exception();
       }

@@ -48,13 +48,7 @@ void addModel(MeshViewer& viewer, const ModelState& model, int slot, const QMatr
 }
 
 void addSphere(MeshViewer& viewer, const SceneInputs& in, int slot, const QMatrix4x4& transform) {
-  const auto& sphere = *in.spheres[slot];
-  std::vector<QColor> colors(sphere.orientation.size(), modelColor(slot));
-  for (std::size_t f = 0; f < colors.size(); ++f)
-    if (sphere.orientation[f] <= 0) colors[f] = QColor(230, 30, 30);  // flipped or degenerate
-  SurfaceData s = surfaceWithFaceColors(sphere.map.sphere, in.models[slot]->mesh.F, colors);
-  s.transform = transform;
-  viewer.setSurface(slot == 0 ? QStringLiteral("sphere A") : QStringLiteral("sphere B"), std::move(s));
+  viewer.setSurface(slot == 0 ? QStringLiteral("sphere A") : QStringLiteral("sphere B"), in.spheres[slot]->surface, transform);
 }
 
 QVector3D vertexAt(const core::Mesh& mesh, int v) {
