@@ -31,11 +31,10 @@ GpuSurface::GpuSurface(const SurfaceData& data, const QMatrix4x4& transform) {
   const std::vector<float>* blocks[4] = {&data.positions, &data.normals, &data.colors, &data.uvs};
   const std::size_t widths[4] = {3, 3, 3, 2};
   std::size_t offsets[4], total = 0;
-  bool (&present)[4] = present_;
   for (int a = 0; a < 4; ++a) {
-    present[a] = blocks[a]->size() == widths[a] * n && (a < 3 || texture_);
+    present_[a] = blocks[a]->size() == widths[a] * n && (a < 3 || texture_);
     offsets[a] = total;
-    if (present[a]) total += blocks[a]->size() * sizeof(float);
+    if (present_[a]) total += blocks[a]->size() * sizeof(float);
   }
   vao_.create();
   vao_.bind();
@@ -45,7 +44,7 @@ GpuSurface::GpuSurface(const SurfaceData& data, const QMatrix4x4& transform) {
   vertices_.allocate(static_cast<int>(total));
   auto& f = gl();
   for (GLuint a = 0; a < 4; ++a) {
-    if (!present[a]) {
+    if (!present_[a]) {
       f.glDisableVertexAttribArray(a);
       continue;
     }
