@@ -117,6 +117,8 @@ private slots:
     qInfo("a repaint of the %d faces took %lld ms", faces_, t.elapsed());
   }
 
+  void cleanupTestCase() { spheremorph::test::keepGlDriverForLeakReport(); }
+
 private:
   QTemporaryDir dir_;
   QString path_;
