@@ -106,8 +106,10 @@ private slots:
     // The loader shows its progress: every load here takes well over half a second.
     QVERIFY(loaded > 500 && barShown);
     // Reading, validating, the content key and the render data are the worker's; what is left
-    // on the GUI thread apart from drawing is setting the model and its layer.
-    QVERIFY2(gaps.worstOutsidePaint() <= 100, qPrintable(QString::number(gaps.worstOutsidePaint())));
+    // on the GUI thread apart from drawing is setting the model and its layer. (Like every timing
+    // bound, not under the sanitizers: there the window's software composition alone took 222 ms.)
+    QVERIFY2(!test::kTimingBoundsAsserted || gaps.worstOutsidePaint() <= 100,
+             qPrintable(QString::number(gaps.worstOutsidePaint())));
     // How long the GL driver takes to draw the model once (llvmpipe under xvfb: printed, not bounded).
     QSignalSpy swapped(w.viewer(), &QOpenGLWidget::frameSwapped);
     QElapsedTimer t;
