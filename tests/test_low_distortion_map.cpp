@@ -144,6 +144,22 @@ private slots:
     QVERIFY(r1.sphereA == r2.sphereA);
   }
 
+  // There is no time limit unless one is asked for (the result must not depend on the machine's
+  // speed); one that has passed before the first step keeps the start, still certified.
+  void timeLimitOnlyWhenAsked() {
+    const HandCactus hc;
+    QCOMPARE(LowDistortionMapOptions{}.maxSeconds, 0.0);
+    LowDistortionMapOptions limited;
+    limited.maxSeconds = 1e-9;
+    const LowDistortionMapResult full = hc.run(hc.pairs), cut = hc.run(hc.pairs, limited);
+    QCOMPARE(full.status, Status::Ok);
+    QCOMPARE(cut.status, Status::Ok);
+    QVERIFY(full.iterations > 0);
+    QCOMPARE(cut.iterations, 0);
+    QVERIFY(certifySphereMap(cut.sphere, hc.b.F).valid());
+    QVERIFY(certifySphereMap(cut.sphereA, hc.a.F).valid());
+  }
+
   void badPairsAreRefusedByRow() {
     const HandCactus hc;
     FeaturePairs outOfRange = hc.pairs, twiceA = hc.pairs, twiceB = hc.pairs;

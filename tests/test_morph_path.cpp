@@ -191,9 +191,8 @@ private slots:
   // low-distortion map), the rigid path folds far fewer faces than the straight lines, which pass
   // every face the map turns by more than a right angle within the surface through zero area.
   // Measured when this was written (t = 0.25 / 0.5 / 0.75): flipped 0.40 / 0.42 / 0.13 % against
-  // 1.78 / 2.19 / 1.56 %. The solve alone swells the frames (volume ratio 1.022 / 1.031 / 1.024
-  // in the release build; 1.040 / 1.056 / 1.036 where the sanitizer build's slower map stopped at
-  // a different iterate); the held volume is exact, by a scale about the centroid that leaves every
+  // 1.78 / 2.19 / 1.56 %. The solve alone swells the frames (volume ratio 1.022 / 1.031 / 1.024;
+  // the sanitizer build's map is the same one since the low-distortion map has no time limit); the held volume is exact, by a scale about the centroid that leaves every
   // face's orientation as solved. Collapsed faces are printed, not bounded: the geometric stretch
   // shrinks the overlay's slivers whose area differs more than 400-fold between the ends below a
   // tenth of the blended area at t = 0.5 (0.40 % against 0.18 %).

@@ -24,7 +24,11 @@ struct LowDistortionMapOptions {
   bool releaseAutomaticPairs = false; // true: automatic pairs are exact after B's pass, then let go for A's
                                       // (measured worse on camel -> bear_bis, 4.2 -> 7.1 mean distortion)
   int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
-  double maxSeconds = 60;         // wall-clock limit; the last fold-free iterate is kept
+  // Wall-clock limit (<= 0: none, the default); the last fold-free iterate is kept. The iteration
+  // counts above bound the work; a time limit makes the map depend on the machine and its load
+  // (the sanitizer build took 48 s for cow -> bull alone, 161 steps, and stopped at a different
+  // iterate under the 60 s limit this had when two tests shared the cores).
+  double maxSeconds = 0;
   int threads = 0;                // threads of the loops and factorisations (0: every core); the result does not depend on it
 };
 
