@@ -1,0 +1,115 @@
+#include "core/features/extremities.h"
+
+#include "core/features/vertex_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace spheremorph::core {
+
+namespace {
+
+// The average geodesic distance of every vertex from `count` farthest-point samples (the first
+// is vertex 0).
+std::vector<double> averageGeodesic(const VertexGraph& g, int count) {
+  const int n = g.vertexCount();
+  std::vector<double> nearest(static_cast<std::size_t>(n), INFINITY), agd(static_cast<std::size_t>(n), 0.0);
+  int source = 0;
+  for (int s = 0; s < count; ++s) {
+    const std::vector<double> d = edgeGeodesics(g, source);
+    for (int v = 0; v < n; ++v) {
+      const auto vi = static_cast<std::size_t>(v);
+      nearest[vi] = std::min(nearest[vi], d[vi]);
+      agd[vi] += d[vi] / count;
+    }
+    source = static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+  }
+  return agd;
+}
+
+int root(std::vector<int>& parent, int x) {
+  while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+  return x;
+}
+
+// A maximum of f and the value at which its superlevel component merged into an older one.
+struct Peak {
+  int vertex;
+  double birth, death;
+};
+
+// The maxima of f on the graph with their deaths (0-dimensional persistence of the superlevel
+// sets, vertices swept from the highest down; the older component survives a merge). The global
+// maximum dies at min f.
+std::vector<Peak> persistentMaxima(const VertexGraph& g, const std::vector<double>& f) {
+  const int n = g.vertexCount();
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return f[static_cast<std::size_t>(a)] != f[static_cast<std::size_t>(b)] ? f[static_cast<std::size_t>(a)] > f[static_cast<std::size_t>(b)] : a < b; });
+  std::vector<int> parent(static_cast<std::size_t>(n), -1), peakOf(static_cast<std::size_t>(n), -1);
+  std::vector<Peak> peaks;
+  std::vector<int> roots;
+  for (int v : order) {
+    roots.clear();
+    for (int k = g.offset[static_cast<std::size_t>(v)]; k < g.offset[static_cast<std::size_t>(v) + 1]; ++k) {
+      const int u = g.nbr[static_cast<std::size_t>(k)];
+      if (parent[static_cast<std::size_t>(u)] < 0) continue;
+      const int r = root(parent, u);
+      if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+    }
+    const double fv = f[static_cast<std::size_t>(v)];
+    if (roots.empty()) {
+      parent[static_cast<std::size_t>(v)] = v;
+      peakOf[static_cast<std::size_t>(v)] = static_cast<int>(peaks.size());
+      peaks.push_back({v, fv, -INFINITY});
+      continue;
+    }
+    const auto older = [&](int a, int b) {
+      const Peak& pa = peaks[static_cast<std::size_t>(peakOf[static_cast<std::size_t>(a)])];
+      const Peak& pb = peaks[static_cast<std::size_t>(peakOf[static_cast<std::size_t>(b)])];
+      return pa.birth != pb.birth ? pa.birth > pb.birth : pa.vertex < pb.vertex;
+    };
+    std::sort(roots.begin(), roots.end(), older);
+    for (std::size_t i = 1; i < roots.size(); ++i) {
+      peaks[static_cast<std::size_t>(peakOf[static_cast<std::size_t>(roots[i])])].death = fv;
+      parent[static_cast<std::size_t>(roots[i])] = roots[0];
+    }
+    parent[static_cast<std::size_t>(v)] = roots[0];
+  }
+  const double lowest = n > 0 ? f[static_cast<std::size_t>(order.back())] : 0.0;
+  for (Peak& p : peaks)
+    if (p.death == -INFINITY) p.death = lowest;
+  return peaks;
+}
+
+} // namespace
+
+Extremities findExtremities(const Mesh& mesh, const ExtremityOptions& options) {
+  Extremities out;
+  if (mesh.vertexCount() == 0) return out;
+  const VertexGraph g = buildVertexGraph(mesh.V, mesh.F);
+  const std::vector<double> agd = averageGeodesic(g, std::max(1, options.sources));
+  const auto [lo, hi] = std::minmax_element(agd.begin(), agd.end());
+  const double range = *hi - *lo;
+  if (!(range > 0)) return out;
+  std::vector<Peak> peaks = persistentMaxima(g, agd);
+  std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) {
+    return a.birth - a.death != b.birth - b.death ? a.birth - a.death > b.birth - b.death : a.vertex < b.vertex;
+  });
+  for (const Peak& p : peaks) {
+    if (static_cast<int>(out.vertices.size()) >= options.maxCount || (p.birth - p.death) / range < options.minPersistence) break;
+    out.vertices.push_back(p.vertex);
+    out.persistence.push_back((p.birth - p.death) / range);
+  }
+  const double scale = std::sqrt(faceAreas(mesh.V, mesh.F).sum());
+  for (int v : out.vertices) {
+    const std::vector<double> d = edgeGeodesics(g, v, out.vertices);
+    std::vector<double> row;
+    for (int u : out.vertices) row.push_back(d[static_cast<std::size_t>(u)] / scale);
+    out.geodesic.push_back(std::move(row));
+  }
+  return out;
+}
+
+} // namespace spheremorph::core

@@ -1,0 +1,25 @@
+#pragma once
+// Pairs of extremities between two models without trusting their poses: the largest assignment
+// whose geodesic distances agree (articulation keeps them nearly) and whose triples keep their
+// handedness (which tells a left foot from a right one, where the distances cannot).
+#include "core/features/extremities.h"
+#include "core/features/feature_pairs.h"
+#include "core/mesh/mesh.h"
+
+namespace spheremorph::core {
+
+// Options of pairExtremities().
+struct ExtremityPairingOptions {
+  double maxGeodesicMismatch = 0.5;  // |g_A − g_B| / mean(g_A, g_B) allowed between any two pairs
+  double minOrientation = 0.2;       // a triple's handedness counts when |sin| of its solid angle is at least this at both ends
+  long maxNodes = 5'000'000;         // bound of the search (the best assignment found so far is kept)
+};
+
+// The largest one-to-one assignment of A's extremities to B's such that every two pairs agree in
+// geodesic distance and every triple of pairs has the same handedness about each model's vertex
+// centroid (where it is clear at both ends); among the largest, the one whose distances agree best.
+// Depth-first search over A's tips in order. Pairs come out with origin Auto, named "extremity".
+FeaturePairs pairExtremities(const Mesh& a, const Extremities& ea, const Mesh& b, const Extremities& eb,
+                             const ExtremityPairingOptions& options = {});
+
+} // namespace spheremorph::core
