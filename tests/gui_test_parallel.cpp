@@ -110,6 +110,11 @@ void GuiParallelTest::initTestCase() {
   window_ = std::make_unique<ui::MainWindow>();
   QVERIFY(test::showQuietly(*window_));
   ui::PipelineController* c = window_->controller();
+  // The thesis's pairs, nearest after the alignment: analysisViewsShowBAligned() checks that the
+  // aligned view brings their ends together.
+  ui::PipelineOptions options = c->options();
+  options.pairMethod = core::AutoPairMethod::FeaturePoints;
+  c->setOptions(options);
   QElapsedTimer clock;
   clock.start();
   QString running;

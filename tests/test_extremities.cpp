@@ -61,9 +61,12 @@ private slots:
       for (int v : e.vertices) best = std::min(best, std::acos(std::clamp(m.V.row(v).normalized().dot(dir.normalized().transpose()), -1.0, 1.0)));
       QVERIFY2(best < 0.05, qPrintable(QString("no tip within 0.05 rad of a bump: %1").arg(best)));
     }
-    QCOMPARE(e.persistence.front(), 1.0);
+    for (double p : e.persistence) QVERIFY(p >= ExtremityOptions{}.minPersistence && p <= 1.0);
     for (std::size_t i = 0; i < e.vertices.size(); ++i) QCOMPARE(e.geodesic[i][i], 0.0);
   }
+
+  // A ball's average geodesic distance varies only by the triangulation's rounding: no tips.
+  void aBallHasNoTips() { QVERIFY(findExtremities(makeIcosphere(4)).vertices.empty()); }
 
   void bumpsPairWithTheirTruth() {
     const Mesh a = bumpySphere();
@@ -86,12 +89,14 @@ private slots:
     b.F.col(1).swap(b.F.col(2));
     const FeaturePairs pairs = pairExtremities(a, findExtremities(a), b, findExtremities(b));
     QCOMPARE(static_cast<int>(pairs.pairs.size()), static_cast<int>(bumps().size()));
-    for (const FeaturePair& p : pairs.pairs) QVERIFY((a.V.row(p.a) - b.V.row(p.b)).norm() < 0.05);
+    for (const FeaturePair& p : pairs.pairs)
+      QVERIFY2((a.V.row(p.a) - b.V.row(p.b)).norm() < 0.15,  // a bump's top may fall on either of two vertices
+               qPrintable(QString("A %1 (%2 %3 %4) paired with B %5 (%6 %7 %8)").arg(p.a).arg(a.V(p.a, 0)).arg(a.V(p.a, 1)).arg(a.V(p.a, 2)).arg(p.b).arg(b.V(p.b, 0)).arg(b.V(p.b, 1)).arg(b.V(p.b, 2))));
     ExtremityPairingOptions blind;
     blind.minOrientation = 2.0;  // no triple counts
     int swapped = 0;
     for (const FeaturePair& p : pairExtremities(a, findExtremities(a), b, findExtremities(b), blind).pairs)
-      swapped += (a.V.row(p.a) - b.V.row(p.b)).norm() > 0.05;
+      swapped += (a.V.row(p.a) - b.V.row(p.b)).norm() > 0.15;
     qInfo("without handedness %d of the pairs are mirrored", swapped);
   }
 

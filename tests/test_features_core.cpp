@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <QtTest>
 
+#include <algorithm>
 #include <set>
 
 using namespace spheremorph;
@@ -127,11 +128,49 @@ private slots:
     QVERIFY2(worst < 0.02 * boundingBoxDiagonal(cow.V), qPrintable(QString::number(worst)));
   }
 
+  // By default the automatic pairs join the two models' extremities, one to one.
+  void defaultPairsJoinExtremities() {
+    const Mesh a = test::loadSample("cow.off"), b = test::loadSample("bull.off");
+    const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, {}, nullProgress());
+    QVERIFY2(r.status == Status::Ok, r.message.c_str());
+    QCOMPARE(r.report.at("pairs").at("method").get<std::string>(), std::string("extremities"));
+    QVERIFY(!r.report.at("pairs").at("extremities_rejected").get<bool>());
+    QVERIFY(r.report.at("pairs").at("extremity_rotation_deg").get<double>() <= ExtremityPairingOptions{}.maxRotationDeg);
+    const auto& ta = r.analysisA.extremities.vertices;
+    const auto& tb = r.analysisB.extremities.vertices;
+    QVERIFY(r.pairs.pairs.size() >= 4);
+    std::set<int> usedA, usedB;
+    for (const FeaturePair& p : r.pairs.pairs) {
+      QCOMPARE(p.origin, PairOrigin::Auto);
+      QVERIFY(std::find(ta.begin(), ta.end(), p.a) != ta.end() && std::find(tb.begin(), tb.end(), p.b) != tb.end());
+      QVERIFY(usedA.insert(p.a).second && usedB.insert(p.b).second);
+    }
+  }
+
+  // camel -> bear_bis: the extremity assignment puts the camel's head on the bear's paw, a turn of
+  // the whole model against the alignment; the feature points are paired instead, and the report
+  // says so.
+  void contradictingExtremitiesFallBack() {
+    const Mesh a = test::loadSample("camel.off"), b = test::loadSample("bear_bis.off");
+    const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, {}, nullProgress());
+    QVERIFY2(r.status == Status::Ok, r.message.c_str());
+    const Json& pairs = r.report.at("pairs");
+    qInfo("extremity pairs turn B by %.1f deg", pairs.at("extremity_rotation_deg").get<double>());
+    QVERIFY(pairs.at("extremities_rejected").get<bool>());
+    QVERIFY(pairs.at("extremity_rotation_deg").get<double>() > ExtremityPairingOptions{}.maxRotationDeg);
+    QCOMPARE(pairs.at("method").get<std::string>(), std::string("feature-points"));
+    QVERIFY(!r.pairs.pairs.empty());
+    for (const FeaturePair& p : r.pairs.pairs) QVERIFY(p.name != "extremity");
+  }
+
+  // The thesis's pairing (§3.2.3): feature points inside matched regions, one to one.
   void realPairsHavePairsInMatchedRegions() {
     const std::pair<const char*, const char*> cases[] = {{"cow.off", "bull.off"}, {"cow.off", "triceratops.off"}, {"camel.off", "elephant.off"}, {"head.off", "mannequin-devil.off"}};
     for (const auto& [na, nb] : cases) {
       const Mesh a = test::loadSample(na), b = test::loadSample(nb);
-      const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, {}, nullProgress());
+      FeatureCorrespondenceOptions thesis;
+      thesis.pairMethod = AutoPairMethod::FeaturePoints;
+      const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, thesis, nullProgress());
       QVERIFY2(r.status == Status::Ok, r.message.c_str());
       QVERIFY2(r.pairs.pairs.size() >= 3, qPrintable(QString("%1/%2: %3").arg(na, nb, r.message.c_str())));
       std::set<int> usedA, usedB;

@@ -89,6 +89,7 @@ private slots:
     QCOMPARE(report["features"].toString(), QString("auto"));
     QVERIFY(report.contains("features_report"));
     QCOMPARE(report["map"].toString(), QString("low-distortion"));
+    QCOMPARE(report["features_report"].toObject()["pairs"].toObject()["method"].toString(), QString("extremities"));
     QVERIFY(report["low_distortion_map"].toObject()["pairs_used"].toInt() > 0);
     const Eigen::Matrix4d product = matrixOf(report["b_transform"].toArray()) * known.matrix();
     QVERIFY2((product - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff() < 1e-3,
@@ -186,6 +187,31 @@ private slots:
     QCOMPARE(p.exitCode(), 1);
     QVERIFY2(err.contains("unknown --feature-solver 'simplex' (barrier or ipopt)"), qPrintable(err));
   }
+  // --auto-pairs picks how --features auto pairs; the report names it. An unknown name, or the flag
+  // without automatic features, is a usage error.
+  void autoPairMethodIsSelectable() {
+    const std::string dir = test::makeTempDir("morph-auto-pairs");
+    const QStringList common{QString::fromStdString(test::samplePath("cow.off")),
+                             QString::fromStdString(test::samplePath("triceratops.off")), "--frames", "2", "--out",
+                             QString::fromStdString(dir + "/frames")};
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const QJsonObject report = runMorph(common + QStringList{"--auto-pairs", "feature-points", "--json", json}, 0);
+    const QJsonObject pairs = report["features_report"].toObject()["pairs"].toObject();
+    QCOMPARE(pairs["method"].toString(), QString("feature-points"));
+    QVERIFY(pairs["auto"].toInt() > 0);
+    const std::pair<QStringList, QString> bad[] = {
+        {{"--auto-pairs", "nearest"}, "unknown --auto-pairs 'nearest' (extremities or feature-points)"},
+        {{"--features", "none", "--auto-pairs", "extremities"}, "--auto-pairs chooses how --features auto pairs"}};
+    for (const auto& [flags, message] : bad) {
+      QProcess p;
+      p.start(SPHEREMORPH_CLI, QStringList{"morph"} + common + flags);
+      QVERIFY(p.waitForFinished(60000));
+      const QString err = QString::fromUtf8(p.readAllStandardError());
+      QCOMPARE(p.exitCode(), 1);
+      QVERIFY2(err.contains(message), qPrintable(err));
+    }
+  }
+
   void badPairsFileIsBadInput() {
     const std::string dir = test::makeTempDir("morph-badpairs");
     {

@@ -187,15 +187,15 @@ private slots:
     }
   }
 
-  // On a real pair as the pipeline maps it by default (cow -> bull, automatic features, the
+  // On a real pair as the pipeline maps it by default (cow -> bull, automatic extremity pairs, the
   // low-distortion map), the rigid path folds far fewer faces than the straight lines, which pass
   // every face the map turns by more than a right angle within the surface through zero area.
-  // Measured when this was written (t = 0.25 / 0.5 / 0.75): flipped 0.40 / 0.42 / 0.13 % against
-  // 1.78 / 2.19 / 1.56 %. The solve alone swells the frames (volume ratio 1.022 / 1.031 / 1.024;
-  // the sanitizer build's map is the same one since the low-distortion map has no time limit); the held volume is exact, by a scale about the centroid that leaves every
-  // face's orientation as solved. Collapsed faces are printed, not bounded: the geometric stretch
-  // shrinks the overlay's slivers whose area differs more than 400-fold between the ends below a
-  // tenth of the blended area at t = 0.5 (0.40 % against 0.18 %).
+  // Measured (t = 0.25 / 0.5 / 0.75): flipped 0.13 / 0.60 / 0.15 % against 1.55 / 2.08 / 1.30 %
+  // (the cow's hanging tail swings up to the bull's raised one through t = 0.5). The solve alone
+  // swells the frames (volume ratio 1.050 / 1.068 / 1.051; the sanitizer build maps the same since
+  // the low-distortion map has no time limit); the held volume is exact, by a scale about the
+  // centroid that leaves every face's orientation as solved. Collapsed faces are printed, not
+  // bounded (0.06 % against 1.01 % at t = 0.5).
   void realPairFoldsLessThanLinear() {
     const MergedMesh m = pipelineMerged(loadSample("cow.off"), loadSample("bull.off"));
     const auto path = buildOrFail(m);

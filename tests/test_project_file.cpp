@@ -62,6 +62,17 @@ private slots:
     QVERIFY(back == p);
   }
 
+  // Files without "auto_pair_method" (all before it) get the default; an unknown one is refused.
+  void autoPairMethodRoundTrips() {
+    ProjectFile p = fullProject();
+    QCOMPARE(p.options.pairMethod, AutoPairMethod::Extremities);
+    p.options.pairMethod = AutoPairMethod::FeaturePoints;
+    QVERIFY(decodeProject(encodeProject(p)) == p);
+    std::string text = encodeProject(p);
+    text.replace(text.find("feature-points"), 14, "nearest");
+    QVERIFY_THROWS_EXCEPTION(Error, decodeProject(text));
+  }
+
   void filesOfTheFirstWriterStillLoad() {
     QVERIFY(decodeProject(firstWriterFile()) == fullProject());
   }

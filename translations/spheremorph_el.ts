@@ -668,8 +668,24 @@
         <translation>Αντιστοίχιση βάσει χαρακτηριστικών</translation>
     </message>
     <message>
-        <source>Pair feature points automatically</source>
-        <translation>Αυτόματη σύζευξη σημείων χαρακτηριστικών</translation>
+        <source>Pair automatically</source>
+        <translation>Αυτόματη σύζευξη</translation>
+    </message>
+    <message>
+        <source>Automatic pairs</source>
+        <translation>Αυτόματα ζεύγη</translation>
+    </message>
+    <message>
+        <source>Extremities</source>
+        <translation>Άκρα</translation>
+    </message>
+    <message>
+        <source>Feature points (thesis)</source>
+        <translation>Σημεία χαρακτηριστικών (διατριβή)</translation>
+    </message>
+    <message>
+        <source>What is paired automatically: the tips of the models' protrusions, by their geodesic distances and handedness whatever the poses, or the thesis's feature points in matched regions</source>
+        <translation>Τι συζευγνύεται αυτόματα: οι άκρες των προεξοχών των μοντέλων, με τις γεωδαισιακές αποστάσεις και τον προσανατολισμό τους όποια κι αν είναι η στάση, ή τα σημεία χαρακτηριστικών της διατριβής σε αντιστοιχισμένες περιοχές</translation>
     </message>
     <message>
         <source>As rigid as possible</source>

@@ -657,7 +657,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Pair feature points automatically</source>
+        <source>Pair automatically</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Extremities</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feature points (thesis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What is paired automatically: the tips of the models' protrusions, by their geodesic distances and handedness whatever the poses, or the thesis's feature points in matched regions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -29,6 +29,7 @@ PipelineOptions loadOptions(const QSettings& settings) {
   if (ok && featureEps > 0 && featureEps <= 90) o.featureEpsilonDeg = featureEps;
   o.features = settings.value(QStringLiteral("options/features"), o.features).toBool();
   o.autoPairs = settings.value(QStringLiteral("options/autoPairs"), o.autoPairs).toBool();
+  core::parseAutoPairMethod(settings.value(QStringLiteral("options/autoPairMethod")).toString().toStdString(), o.pairMethod);
   core::parsePathMethod(settings.value(QStringLiteral("options/path")).toString().toStdString(), o.path);
   core::parseInterSurfaceMethod(settings.value(QStringLiteral("options/map")).toString().toStdString(), o.map);
   const double maxError = settings.value(QStringLiteral("options/maxError")).toDouble(&ok);
@@ -44,6 +45,7 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
   settings.setValue(QStringLiteral("options/featureEpsilonDeg"), o.featureEpsilonDeg);
   settings.setValue(QStringLiteral("options/features"), o.features);
   settings.setValue(QStringLiteral("options/autoPairs"), o.autoPairs);
+  settings.setValue(QStringLiteral("options/autoPairMethod"), QString::fromLatin1(core::autoPairMethodName(o.pairMethod)));
   settings.setValue(QStringLiteral("options/path"), QString::fromLatin1(core::pathMethodName(o.path)));
   settings.setValue(QStringLiteral("options/map"), QString::fromLatin1(core::interSurfaceMethodName(o.map)));
   settings.setValue(QStringLiteral("options/maxError"), o.maxError);
@@ -86,8 +88,14 @@ void OptionsPanel::createWidgets() {
   featureEpsilon_->setToolTip(tr("How far each edge's arc may change in the feature optimisation (eq. 3.3)"));
   features_ = new QCheckBox(tr("Feature-based correspondence"), this);
   features_->setObjectName(QStringLiteral("features"));
-  autoPairs_ = new QCheckBox(tr("Pair feature points automatically"), this);
+  autoPairs_ = new QCheckBox(tr("Pair automatically"), this);
   autoPairs_->setObjectName(QStringLiteral("autoPairs"));
+  pairMethod_ = new QComboBox(this);
+  pairMethod_->setObjectName(QStringLiteral("autoPairMethod"));
+  pairMethod_->addItem(tr("Extremities"));
+  pairMethod_->addItem(tr("Feature points (thesis)"));
+  pairMethod_->setToolTip(tr("What is paired automatically: the tips of the models' protrusions, by their geodesic "
+                             "distances and handedness whatever the poses, or the thesis's feature points in matched regions"));
   path_ = new QComboBox(this);
   path_->setObjectName(QStringLiteral("path"));
   path_->addItem(tr("As rigid as possible"));
@@ -127,6 +135,7 @@ void OptionsPanel::layOut() {
   form->addRow(tr("Feature ε"), featureEpsilon_);
   form->addRow(features_);
   form->addRow(autoPairs_);
+  form->addRow(tr("Automatic pairs"), pairMethod_);
   form->addRow(tr("In-betweens"), path_);
   form->addRow(tr("Merged mesh"), maxError_);
   form->addRow(tr("Frames"), frames_);
@@ -150,9 +159,14 @@ void OptionsPanel::connectWidgets() {
   });
   connect(features_, &QCheckBox::toggled, this, [this](bool on) {
     autoPairs_->setEnabled(on);
+    pairMethod_->setEnabled(on && autoPairs_->isChecked());
     emitChanged();
   });
-  connect(autoPairs_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
+  connect(autoPairs_, &QCheckBox::toggled, this, [this](bool on) {
+    pairMethod_->setEnabled(on && features_->isChecked());
+    emitChanged();
+  });
+  connect(pairMethod_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
   connect(path_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
   connect(maxError_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
   connect(frames_, &QSpinBox::valueChanged, this, &OptionsPanel::emitChanged);
@@ -174,6 +188,8 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   features_->setChecked(o.features);
   autoPairs_->setChecked(o.autoPairs);
   autoPairs_->setEnabled(o.features);
+  pairMethod_->setCurrentIndex(o.pairMethod == core::AutoPairMethod::FeaturePoints ? 1 : 0);
+  pairMethod_->setEnabled(o.features && o.autoPairs);
   path_->setCurrentIndex(o.path == core::PathMethod::Rigid ? 0 : 1);
   maxError_->setValue(o.maxError * 100.0);
   frames_->setValue(o.frameCount);
@@ -188,6 +204,7 @@ PipelineOptions OptionsPanel::options() const {
   o.map = map_->currentIndex() == 1 ? core::InterSurfaceMethod::Thesis : core::InterSurfaceMethod::LowDistortion;
   o.features = features_->isChecked();
   o.autoPairs = autoPairs_->isChecked();
+  o.pairMethod = pairMethod_->currentIndex() == 1 ? core::AutoPairMethod::FeaturePoints : core::AutoPairMethod::Extremities;
   o.path = path_->currentIndex() == 1 ? core::PathMethod::Linear : core::PathMethod::Rigid;
   o.maxError = maxError_->value() / 100.0;
   o.frameCount = frames_->value();

@@ -45,6 +45,7 @@ private:
   QDoubleSpinBox* featureEpsilon_;
   QCheckBox* features_;
   QCheckBox* autoPairs_;
+  QComboBox* pairMethod_;  // extremities or the thesis's feature points
   QComboBox* path_;
   QComboBox* map_;  // low-distortion or thesis
   QDoubleSpinBox* maxError_;  // the compact merged mesh's bound, in % of the diagonal (0: exact)

@@ -10,7 +10,8 @@ namespace {
 
 const char* kHelp =
     "usage: spheremorph-cli morph A B --frames N --out DIR [--format obj|ply|gltf]\n"
-    "                             [--features auto|none|PAIRS.csv] [--landmarks A_FILE B_FILE]\n"
+    "                             [--features auto|none|PAIRS.csv] [--auto-pairs extremities|feature-points]\n"
+    "                             [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
     "                             [--map low-distortion|thesis] [--path rigid|linear] [--json FILE]\n"
     "                             [--max-error E] [--repair [--keep-largest]]\n"
@@ -22,11 +23,14 @@ const char* kHelp =
     "  --format    obj (default) or ply: DIR/frame_0000.obj ... one file per frame with the same\n"
     "              connectivity; gltf: one file DIR/morph.gltf whose morph targets and animation\n"
     "              play the path (key frames blended within 0.1 % of the diagonal)\n"
-    "  --features  auto (default): feature regions, automatic alignment of B to A and feature-point\n"
+    "  --features  auto (default): feature regions, automatic alignment of B to A and automatic\n"
     "              pairs, then B's map is optimised towards A's (thesis chapter 3)\n"
     "              none: no automatic features; a plain overlay of the two sphere maps, or, with\n"
     "              --landmarks, B's map optimised towards A's for the given pairs only\n"
     "              PAIRS.csv: like auto, but only the pairs in the file (a_vertex,b_vertex[,name])\n"
+    "  --auto-pairs  how --features auto pairs: extremities (default; the tips of the models'\n"
+    "              protrusions, paired by geodesic distances and handedness, whatever the poses) or\n"
+    "              feature-points (the thesis's feature points in matched regions, section 3.2.3)\n"
     "  --landmarks landmark files of A and of B (MeshLab .pp picked points, paired by name, or\n"
     "              vertex-index lists, paired by order); added to the pairs\n"
     "  --map       how B's map is made to agree with A's: low-distortion (default; every pair exact,\n"
@@ -89,6 +93,10 @@ std::string readFlags(const Args& args, MorphRequest& r) {
   if (!(r.options.featureEpsilonDeg > 0 && r.options.featureEpsilonDeg <= 90)) return "--epsilon-deg must be in (0, 90]";
   if (auto v = args.value("--feature-solver"); v && !core::parseFeatureMapSolver(*v, r.options.featureSolver))
     return "unknown --feature-solver '" + *v + "' (barrier or ipopt)";
+  if (auto v = args.value("--auto-pairs")) {
+    if (r.features != "auto") return "--auto-pairs chooses how --features auto pairs; drop it or use --features auto";
+    if (!core::parseAutoPairMethod(*v, r.options.pairMethod)) return "unknown --auto-pairs '" + *v + "' (extremities or feature-points)";
+  }
   if (auto v = args.value("--map"); v && !core::parseInterSurfaceMethod(*v, r.options.map))
     return "unknown --map '" + *v + "' (low-distortion or thesis)";
   // Without automatic features or given pairs there is no feature map for these flags to tune.
@@ -124,7 +132,7 @@ std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& ar
   const std::optional<Args> args =
       parseCommand("morph", kHelp, argv, {"--repair", "--keep-largest"},
                    {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver",
-                    "--path", "--map", "--max-error"},
+                    "--path", "--map", "--max-error", "--auto-pairs"},
                    exitCode);
   if (!args) return std::nullopt;
   try {

@@ -1,6 +1,9 @@
 #include "core/features/extremities.h"
 
 #include "core/features/vertex_graph.h"
+#include "core/mesh/cgal_surface_mesh.h"
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,21 +13,53 @@ namespace spheremorph::core {
 
 namespace {
 
+// Geodesic distances from one vertex at a time by the heat method (CGAL, on the intrinsic
+// Delaunay triangulation, factorised once): edge paths overestimate distances by up to 8 % with
+// the direction, enough to give a round ball a dozen false tips.
+class HeatGeodesics {
+public:
+  explicit HeatGeodesics(const Mesh& mesh)
+      : sm_(toCgalSurfaceMesh(mesh.V, mesh.F)), heat_(sm_), distance_(sm_.add_property_map<Vertex, double>("v:heat_distance", 0).first) {}
+  // Distances from vertex `source` to every vertex.
+  std::vector<double> from(int source) {
+    heat_.clear_sources();
+    heat_.add_source(Vertex(static_cast<CgalSurfaceMesh::size_type>(source)));
+    heat_.estimate_geodesic_distances(distance_);
+    std::vector<double> d(sm_.number_of_vertices());
+    for (Vertex v : sm_.vertices()) d[v.idx()] = distance_[v];
+    return d;
+  }
+
+private:
+  using Vertex = CgalSurfaceMesh::Vertex_index;
+  CgalSurfaceMesh sm_;
+  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<CgalSurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay> heat_;
+  CgalSurfaceMesh::Property_map<Vertex, double> distance_;
+};
+
 // The average geodesic distance of every vertex from `count` farthest-point samples (the first
-// is vertex 0).
-std::vector<double> averageGeodesic(const VertexGraph& g, int count) {
-  const int n = g.vertexCount();
-  std::vector<double> nearest(static_cast<std::size_t>(n), INFINITY), agd(static_cast<std::size_t>(n), 0.0);
+// is vertex 0), each weighted by the area closest to it (vertex areas `area`), so that the
+// samples' uneven spacing does not make bumps of its own; empty when cancelled.
+std::vector<double> averageGeodesic(HeatGeodesics& geodesics, const Eigen::VectorXd& area, int count, Progress& progress) {
+  const auto n = static_cast<std::size_t>(area.size());
+  std::vector<double> nearest(n, INFINITY);
+  std::vector<int> owner(n, 0);
+  std::vector<std::vector<float>> distance;
   int source = 0;
   for (int s = 0; s < count; ++s) {
-    const std::vector<double> d = edgeGeodesics(g, source);
-    for (int v = 0; v < n; ++v) {
-      const auto vi = static_cast<std::size_t>(v);
-      nearest[vi] = std::min(nearest[vi], d[vi]);
-      agd[vi] += d[vi] / count;
-    }
+    if (progress.cancelled()) return {};
+    progress.report(static_cast<double>(s) / count, "extremities");
+    const std::vector<double> d = geodesics.from(source);
+    distance.emplace_back(d.begin(), d.end());
+    for (std::size_t v = 0; v < n; ++v)
+      if (d[v] < nearest[v]) nearest[v] = d[v], owner[v] = s;
     source = static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
   }
+  std::vector<double> weight(static_cast<std::size_t>(count), 0.0), agd(n, 0.0);
+  for (std::size_t v = 0; v < n; ++v) weight[static_cast<std::size_t>(owner[v])] += area(static_cast<Eigen::Index>(v));
+  const double total = area.sum();
+  for (std::size_t s = 0; s < distance.size(); ++s)
+    for (std::size_t v = 0; v < n; ++v) agd[v] += weight[s] / total * distance[s][v];
   return agd;
 }
 
@@ -85,26 +120,27 @@ std::vector<Peak> persistentMaxima(const VertexGraph& g, const std::vector<doubl
 
 } // namespace
 
-Extremities findExtremities(const Mesh& mesh, const ExtremityOptions& options) {
+Extremities findExtremities(const Mesh& mesh, const ExtremityOptions& options, Progress& progress) {
   Extremities out;
   if (mesh.vertexCount() == 0) return out;
   const VertexGraph g = buildVertexGraph(mesh.V, mesh.F);
-  const std::vector<double> agd = averageGeodesic(g, std::max(1, options.sources));
-  const auto [lo, hi] = std::minmax_element(agd.begin(), agd.end());
-  const double range = *hi - *lo;
-  if (!(range > 0)) return out;
+  HeatGeodesics geodesics(mesh);
+  const std::vector<double> agd = averageGeodesic(geodesics, vertexAreas(mesh.V, mesh.F), std::max(1, options.sources), progress);
+  if (agd.empty()) return out;
+  const double top = *std::max_element(agd.begin(), agd.end());
+  if (!(top > 0)) return out;
   std::vector<Peak> peaks = persistentMaxima(g, agd);
   std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) {
     return a.birth - a.death != b.birth - b.death ? a.birth - a.death > b.birth - b.death : a.vertex < b.vertex;
   });
   for (const Peak& p : peaks) {
-    if (static_cast<int>(out.vertices.size()) >= options.maxCount || (p.birth - p.death) / range < options.minPersistence) break;
+    if (static_cast<int>(out.vertices.size()) >= options.maxCount || (p.birth - p.death) / top < options.minPersistence) break;
     out.vertices.push_back(p.vertex);
-    out.persistence.push_back((p.birth - p.death) / range);
+    out.persistence.push_back((p.birth - p.death) / top);
   }
   const double scale = std::sqrt(faceAreas(mesh.V, mesh.F).sum());
   for (int v : out.vertices) {
-    const std::vector<double> d = edgeGeodesics(g, v, out.vertices);
+    const std::vector<double> d = geodesics.from(v);
     std::vector<double> row;
     for (int u : out.vertices) row.push_back(d[static_cast<std::size_t>(u)] / scale);
     out.geodesic.push_back(std::move(row));

@@ -1,5 +1,8 @@
 #include "core/features/extremity_pairs.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -30,7 +33,8 @@ public:
   }
 
 private:
-  // How far the geodesic distance between A tips i and j disagrees with their partners' (relative).
+  // How far the geodesic distance between A tips i and j disagrees with their partners' (relative;
+  // both in units of their model's √area).
   [[nodiscard]] double mismatch(int i, int j) const {
     const double ga = ea_.geodesic[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
     const double gb = eb_.geodesic[static_cast<std::size_t>(match_[static_cast<std::size_t>(i)])][static_cast<std::size_t>(match_[static_cast<std::size_t>(j)])];
@@ -99,6 +103,19 @@ FeaturePairs pairExtremities(const Mesh& a, const Extremities& ea, const Mesh& b
   for (std::size_t i = 0; i < match.size(); ++i)
     if (match[i] >= 0) out.pairs.push_back({ea.vertices[i], eb.vertices[static_cast<std::size_t>(match[i])], PairOrigin::Auto, true, "extremity"});
   return out;
+}
+
+double pairRotationDeg(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Eigen::Matrix4d& bToA) {
+  const auto n = static_cast<Eigen::Index>(pairs.pairs.size());
+  if (n < 3) return 180.0;
+  Eigen::Matrix3Xd from(3, n), to(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FeaturePair& p = pairs.pairs[static_cast<std::size_t>(i)];
+    from.col(i) = (bToA * b.V.row(p.b).transpose().homogeneous()).head<3>();
+    to.col(i) = a.V.row(p.a).transpose();
+  }
+  const Eigen::Matrix3d R = Eigen::umeyama(from, to, false).topLeftCorner<3, 3>();
+  return std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
 } // namespace spheremorph::core

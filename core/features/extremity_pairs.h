@@ -10,9 +10,13 @@ namespace spheremorph::core {
 
 // Options of pairExtremities().
 struct ExtremityPairingOptions {
-  double maxGeodesicMismatch = 0.5;  // |g_A − g_B| / mean(g_A, g_B) allowed between any two pairs
+  double maxGeodesicMismatch = 0.5;  // |g_A − g_B| / mean(g_A, g_B) allowed between any two pairs (g / √area)
   double minOrientation = 0.2;       // a triple's handedness counts when |sin| of its solid angle is at least this at both ends
   long maxNodes = 5'000'000;         // bound of the search (the best assignment found so far is kept)
+  // The pairs are trusted only when the rotation that best fits them, B aligned to A, turns by at
+  // most this (degrees): a tip assignment that turns the model round contradicts the alignment
+  // (camel -> bear_bis: 161°, the camel's head on the bear's paw; the ground-truth pairs: 4–13°).
+  double maxRotationDeg = 45;
 };
 
 // The largest one-to-one assignment of A's extremities to B's such that every two pairs agree in
@@ -21,5 +25,9 @@ struct ExtremityPairingOptions {
 // Depth-first search over A's tips in order. Pairs come out with origin Auto, named "extremity".
 FeaturePairs pairExtremities(const Mesh& a, const Extremities& ea, const Mesh& b, const Extremities& eb,
                              const ExtremityPairingOptions& options = {});
+
+// The angle in degrees of the rotation that best fits the pairs' B vertices, mapped by `bToA`
+// (4 x 4), onto their A vertices (Eigen::umeyama, no scale); 180 with fewer than three pairs.
+double pairRotationDeg(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Eigen::Matrix4d& bToA);
 
 } // namespace spheremorph::core

@@ -38,13 +38,17 @@ FeatureAnalysis computeFeatureAnalysis(const Mesh& mesh, const FeatureAnalysisOp
   a.graphSeconds = since(t);
   if (a.graph.status != Status::Ok) return stop(a.graph.status, a.graph.message);
   t = std::chrono::steady_clock::now();
-  SubProgress p4(progress, 0.9, 1.0);
+  SubProgress p4(progress, 0.9, 0.95), p5(progress, 0.95, 1.0);
   a.points = computeFeaturePoints(mesh, a.concavity, options.points, p4);
   a.pointSeconds = since(t);
   if (a.points.status != Status::Ok) return stop(a.points.status, a.points.message);
+  t = std::chrono::steady_clock::now();
+  a.extremities = findExtremities(mesh, options.extremities, p5);
+  a.extremitySeconds = since(t);
+  if (progress.cancelled()) return stop(Status::Cancelled, "cancelled");
   std::ostringstream m;
   m << a.graph.reduced.nodes.size() << " regions (" << a.regions.regions.size() << " before reduction), "
-    << a.points.points.size() << " feature points";
+    << a.points.points.size() << " feature points, " << a.extremities.vertices.size() << " extremities";
   a.message = m.str();
   return a;
 }
@@ -84,10 +88,17 @@ Json featureAnalysisJson(const FeatureAnalysis& a, const Mesh& mesh) {
                    {"position", vec3(mesh.V.row(p.vertex).transpose())}});
   }
   j["feature_points"] = pts;
+  Json tips = Json::array();
+  for (std::size_t i = 0; i < a.extremities.vertices.size(); ++i) {
+    const int v = a.extremities.vertices[i];
+    tips.push_back({{"vertex", v}, {"persistence", a.extremities.persistence[i]}, {"position", vec3(mesh.V.row(v).transpose())}});
+  }
+  j["extremities"] = tips;
   j["seconds"] = {{"concavity", a.concavitySeconds},
                   {"regions", a.regionSeconds},
                   {"graph", a.graphSeconds},
-                  {"points", a.pointSeconds}};
+                  {"points", a.pointSeconds},
+                  {"extremities", a.extremitySeconds}};
   return j;
 }
 
@@ -99,6 +110,32 @@ std::string invalidManualPair(const FeaturePairs& pairs, const Mesh& a, const Me
     if (p.a < 0 || p.a >= a.vertexCount() || p.b < 0 || p.b >= b.vertexCount())
       return "manual pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") refers to a vertex that does not exist";
   return "";
+}
+
+// The automatic pairs and how they were found.
+struct AutoPairs {
+  FeaturePairs pairs;
+  double rotationDeg = 0;  // of the extremity pairs against the alignment
+  bool fellBack = false;   // ... too much: the feature points were paired instead
+};
+
+// The extremity pairs, or the feature points' when asked for or when the extremity pairs turn B
+// against the alignment (r: the analyses and the alignment so far).
+AutoPairs automaticPairs(const Mesh& a, const Mesh& b, const FeatureCorrespondenceResult& r, const RegionMatching& matching,
+                         const FeatureCorrespondenceOptions& options) {
+  AutoPairs out;
+  if (options.pairMethod == AutoPairMethod::Extremities) {
+    out.pairs = pairExtremities(a, r.analysisA.extremities, b, r.analysisB.extremities, options.extremityPairing);
+    out.rotationDeg = pairRotationDeg(a, b, out.pairs, r.bTransform);
+    out.fellBack = !(out.rotationDeg <= options.extremityPairing.maxRotationDeg);
+    if (!out.fellBack) return out;
+    logTo(options.log, LogLevel::Warning,
+          "features: the extremity pairs turn B by " + std::to_string(static_cast<int>(std::lround(out.rotationDeg))) +
+              " degrees against the alignment; pairing the feature points instead");
+  }
+  out.pairs = computeFeaturePointPairs(a, r.analysisA.points, r.analysisA.graph.reducedRegions, b, r.analysisB.points,
+                                       r.analysisB.graph.reducedRegions, matching, r.bTransform, options.pairing);
+  return out;
 }
 
 } // namespace
@@ -160,10 +197,10 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
   r.pairs = options.manualPairs;
   for (FeaturePair& p : r.pairs.pairs) p.origin = PairOrigin::Manual;
   int autoCount = 0;
+  AutoPairs autos;
   if (options.autoPairs) {
-    const FeaturePairs autos = computeFeaturePointPairs(a, r.analysisA.points, ra, b, r.analysisB.points, rb, matching,
-                                                        r.bTransform, options.pairing);
-    for (const FeaturePair& p : autos.pairs) {
+    autos = automaticPairs(a, b, r, matching, options);
+    for (const FeaturePair& p : autos.pairs.pairs) {
       // A vertex already given a manual partner keeps it.
       bool taken = false;
       for (const FeaturePair& m : options.manualPairs.pairs) taken = taken || m.a == p.a || m.b == p.b;
@@ -187,8 +224,14 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
               {"unmatched_regions_b", matching.unmatchedB},
               {"feature_points",
                {{"a", static_cast<int>(r.analysisA.points.points.size())}, {"b", static_cast<int>(r.analysisB.points.points.size())}}},
+              {"extremities",
+               {{"a", static_cast<int>(r.analysisA.extremities.vertices.size())},
+                {"b", static_cast<int>(r.analysisB.extremities.vertices.size())}}},
               {"pairs",
-               {{"auto", autoCount}, {"manual", static_cast<int>(options.manualPairs.pairs.size())}, {"enabled", r.pairs.enabledCount()}}},
+               {{"method", autoPairMethodName(autos.fellBack ? AutoPairMethod::FeaturePoints : options.pairMethod)},
+                {"extremity_rotation_deg", autos.rotationDeg},
+                {"extremities_rejected", autos.fellBack},
+                {"auto", autoCount}, {"manual", static_cast<int>(options.manualPairs.pairs.size())}, {"enabled", r.pairs.enabledCount()}}},
               {"alignment",
                {{"enabled", options.align},
                 {"transform", transform},
@@ -202,6 +245,7 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
                 {"regions", r.analysisA.regionSeconds + r.analysisB.regionSeconds},
                 {"graph", r.analysisA.graphSeconds + r.analysisB.graphSeconds},
                 {"points", r.analysisA.pointSeconds + r.analysisB.pointSeconds},
+                {"extremities", r.analysisA.extremitySeconds + r.analysisB.extremitySeconds},
                 {"alignment", alignSeconds},
                 {"pairing", pairSeconds}}}};
   std::ostringstream m;

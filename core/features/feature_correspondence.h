@@ -13,6 +13,7 @@
 #include "core/common/status.h"
 #include "core/features/alignment.h"
 #include "core/features/concavity.h"
+#include "core/features/extremity_pairs.h"
 #include "core/features/feature_map.h"
 #include "core/features/feature_pairs.h"
 #include "core/features/feature_points.h"
@@ -31,6 +32,7 @@ struct FeatureAnalysisOptions {
   FeatureRegionOptions regions;
   RegionGraphOptions graph;
   FeaturePointOptions points;
+  ExtremityOptions extremities;
 };
 
 // Everything the feature stage knows about one model.
@@ -41,33 +43,41 @@ struct FeatureAnalysis {
   FeatureRegions regions;        // before graph reduction
   RegionGraphResult graph;       // full and reduced graphs; graph.reducedRegions is what is matched
   FeaturePoints points;
-  double concavitySeconds = 0, regionSeconds = 0, graphSeconds = 0, pointSeconds = 0;
+  Extremities extremities;       // the tips of the model's protrusions
+  double concavitySeconds = 0, regionSeconds = 0, graphSeconds = 0, pointSeconds = 0, extremitySeconds = 0;
 };
 
-// Concavity intensity, feature regions, the reduced region graph and the feature points of a mesh.
+// Concavity intensity, feature regions, the reduced region graph, the feature points and the
+// extremities of a mesh.
 FeatureAnalysis computeFeatureAnalysis(const Mesh& mesh, const FeatureAnalysisOptions& options, Progress& progress);
 
 // The analysis as JSON: hull, concavity range, regions (reduced, with area, vertex count,
-// centroid, degree), graph edges, feature points (vertex, kind, intensity, position), timings.
+// centroid, degree), graph edges, feature points (vertex, kind, intensity, position), extremities
+// (vertex, persistence, position), timings.
 Json featureAnalysisJson(const FeatureAnalysis& analysis, const Mesh& mesh);
 
 // Options of the feature correspondence.
 struct FeatureCorrespondenceOptions {
   double epsilonDeg = 0.5;     // (b): per-edge arc freedom in degrees (eq. 3.3)
-  bool autoPairs = true;       // (a): pair feature points automatically
+  bool autoPairs = true;       // (a): pair automatically
+  AutoPairMethod pairMethod = AutoPairMethod::Extremities;  // (a): ... extremities, or the thesis's feature points
   bool align = true;           // (a): align B to A (otherwise bTransform is the identity)
   FeaturePairs manualPairs;    // (a): pairs given by the user, listed before the automatic ones
   FeatureAnalysisOptions analysis;
   AlignmentOptions alignment;
-  PointPairingOptions pairing;
+  PointPairingOptions pairing;                // (a): of the feature points
+  ExtremityPairingOptions extremityPairing;   // (a): of the extremities
   FeatureMapOptions map;       // (b): its epsilonDeg is replaced by epsilonDeg above
   LogSink log;
 };
 
 // What (a) found. `report` keys: regions {a, b}, regions_full {a, b}, matched_regions,
-// unmatched_regions_a, unmatched_regions_b, feature_points {a, b}, pairs {auto, manual, enabled},
+// unmatched_regions_a, unmatched_regions_b, feature_points {a, b}, extremities {a, b},
+// pairs {method (the one used), extremity_rotation_deg, extremities_rejected (the extremity pairs
+// contradicted the alignment: the feature points were paired instead), auto, manual, enabled},
 // alignment {transform (row-major 4x4), scale, rms_distance, hypotheses, chosen_hypothesis,
-// from_region_centroids}, seconds {concavity, regions, graph, points, alignment, pairing}.
+// from_region_centroids}, seconds {concavity, regions, graph, points, extremities, alignment,
+// pairing}.
 struct FeatureCorrespondenceResult {
   Status status = Status::Ok;
   std::string message;

@@ -109,6 +109,19 @@ void checkRange(const std::string& file, int line, const char* which, int index,
 
 } // namespace
 
+const char* autoPairMethodName(AutoPairMethod method) {
+  return method == AutoPairMethod::Extremities ? "extremities" : "feature-points";
+}
+
+bool parseAutoPairMethod(const std::string& name, AutoPairMethod& method) {
+  for (auto m : {AutoPairMethod::Extremities, AutoPairMethod::FeaturePoints})
+    if (name == autoPairMethodName(m)) {
+      method = m;
+      return true;
+    }
+  return false;
+}
+
 int FeaturePairs::enabledCount() const {
   return static_cast<int>(std::count_if(pairs.begin(), pairs.end(), [](const FeaturePair& p) { return p.enabled; }));
 }

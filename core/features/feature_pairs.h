@@ -22,6 +22,17 @@ struct FeaturePair {
   bool operator==(const FeaturePair&) const = default;
 };
 
+// How the automatic pairs are found.
+enum class AutoPairMethod {
+  Extremities,    // the models' extremities, by geodesic agreement and handedness (extremity_pairs.h; default)
+  FeaturePoints,  // the thesis's feature points inside matched regions, nearest after alignment (§3.2.3)
+};
+
+// "extremities" / "feature-points".
+const char* autoPairMethodName(AutoPairMethod method);
+// Parses such a name; false for anything else (method unchanged).
+bool parseAutoPairMethod(const std::string& name, AutoPairMethod& method);
+
 // An ordered list of pairs.
 struct FeaturePairs {
   std::vector<FeaturePair> pairs;

@@ -94,6 +94,7 @@ std::string encodeProject(const ProjectFile& p) {
                         {"feature_epsilon_deg", p.options.featureEpsilonDeg},
                         {"features", p.options.features},
                         {"auto_pairs", p.options.autoPairs},
+                        {"auto_pair_method", autoPairMethodName(p.options.pairMethod)},
                         {"path", pathMethodName(p.options.path)},
                         {"map", interSurfaceMethodName(p.options.map)},
                         {"max_error", p.options.maxError},
@@ -134,6 +135,9 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
     if (p.options.featureEpsilonDeg <= 0 || p.options.featureEpsilonDeg > 90) opt.fail("'feature_epsilon_deg' must lie in (0, 90]");
     p.options.features = opt.boolean("features", p.options.features);
     p.options.autoPairs = opt.boolean("auto_pairs", p.options.autoPairs);
+    const std::string pairMethod = opt.string("auto_pair_method", autoPairMethodName(p.options.pairMethod));
+    if (!parseAutoPairMethod(pairMethod, p.options.pairMethod))
+      opt.fail("unknown 'auto_pair_method' \"" + pairMethod + "\" (extremities or feature-points)");
     const std::string path = opt.string("path", pathMethodName(p.options.path));
     if (!parsePathMethod(path, p.options.path)) opt.fail("unknown 'path' \"" + path + "\" (rigid or linear)");
     const std::string map = opt.string("map", interSurfaceMethodName(p.options.map));

@@ -56,7 +56,7 @@ StageKeys stageKeys(const PipelineInputs& in) {
     for (int i = 0; i < 2; ++i) k.analysis[i] = Hasher().add("analysis").add(kAlgorithmVersion).add(k.model[i]).key();
     Hasher h;
     h.add("correspondence").add(kAlgorithmVersion).add(k.model[0]).add(k.model[1]).add(k.analysis[0]).add(k.analysis[1]);
-    h.add(o.autoPairs);
+    h.add(o.autoPairs).add(o.pairMethod);
     addPairs(h, in.givenPairs);
     k.correspondence = h.key();
     k.alignedB = Hasher().add("aligned").add(k.model[1]).add(k.correspondence).key();
@@ -96,6 +96,7 @@ SphereMapOptions sphereMapOptions(const PipelineOptions& options, const std::str
 FeatureCorrespondenceOptions featureOptions(const PipelineOptions& options, const FeaturePairs& givenPairs) {
   FeatureCorrespondenceOptions fo;
   fo.autoPairs = options.autoPairs;
+  fo.pairMethod = options.pairMethod;
   fo.epsilonDeg = options.featureEpsilonDeg;
   fo.map.solver = options.featureSolver;
   fo.manualPairs = givenPairs;

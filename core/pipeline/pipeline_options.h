@@ -3,6 +3,7 @@
 // `morph` and the GUI's controller) take them from. Feature-based correspondence is on by default,
 // since that is what the product is for (`--features none` switches it off).
 #include "core/features/feature_map.h"
+#include "core/features/feature_pairs.h"
 #include "core/sphere/sphere_map.h"
 
 #include <string>
@@ -37,7 +38,8 @@ struct PipelineOptions {
   double orientationEpsilon = -1;  // eq. 2.5 margin; < 0: automatic
   double featureEpsilonDeg = 0.5;  // eq. 3.3 arc freedom in degrees (--epsilon-deg)
   bool features = true;            // automatic analysis and alignment (--features auto; off: none)
-  bool autoPairs = true;           // pair feature points automatically (off: only the given pairs)
+  bool autoPairs = true;           // pair automatically (off: only the given pairs)
+  AutoPairMethod pairMethod = AutoPairMethod::Extremities;  // ... how (--auto-pairs)
   FeatureMapSolver featureSolver = FeatureMapSolver::Barrier;  // --feature-solver (thesis map)
   InterSurfaceMethod map = InterSurfaceMethod::LowDistortion;   // --map
   PathMethod path = PathMethod::Rigid;  // how the in-betweens move (--path)
