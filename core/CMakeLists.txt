@@ -11,3 +11,11 @@ target_link_libraries(spheremorph_core
   PRIVATE CGAL::CGAL Boost::graph assimp::assimp PkgConfig::IPOPT)
 target_compile_definitions(spheremorph_core PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK CGAL_EIGEN3_ENABLED)
 set_target_properties(spheremorph_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# CGAL 5.5's heat method swaps a default-constructed Eigen_sparse_matrix whose m_is_symmetric its
+# default constructor leaves unset (CGAL/Eigen_sparse_matrix.h): UBSan's bool check stops every
+# test at that load. The value is overwritten in the same swap and never read. The check is off
+# for this one file, which instantiates the heat method; every other check stays on.
+if(SPHEREMORPH_SANITIZE OR SPHEREMORPH_FUZZ)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/features/extremities.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=bool)
+endif()

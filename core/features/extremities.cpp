@@ -126,7 +126,9 @@ Extremities findExtremities(const Mesh& mesh, const ExtremityOptions& options, P
   const VertexGraph g = buildVertexGraph(mesh.V, mesh.F);
   HeatGeodesics geodesics(mesh);
   const std::vector<double> agd = averageGeodesic(geodesics, vertexAreas(mesh.V, mesh.F), std::max(1, options.sources), progress);
-  if (agd.empty()) return out;
+  // (Cancelled, or the heat method failed on a degenerate triangulation: no tips, so the automatic
+  // pairs fall back to the feature points.)
+  if (agd.empty() || !std::all_of(agd.begin(), agd.end(), [](double x) { return std::isfinite(x); })) return out;
   const double top = *std::max_element(agd.begin(), agd.end());
   if (!(top > 0)) return out;
   std::vector<Peak> peaks = persistentMaxima(g, agd);

@@ -15,7 +15,8 @@ struct ExtremityPairingOptions {
   long maxNodes = 5'000'000;         // bound of the search (the best assignment found so far is kept)
   // The pairs are trusted only when the rotation that best fits them, B aligned to A, turns by at
   // most this (degrees): a tip assignment that turns the model round contradicts the alignment
-  // (camel -> bear_bis: 161°, the camel's head on the bear's paw; the ground-truth pairs: 4–13°).
+  // (camel -> bear_bis: 179°, the camel's head on the bear's paw; the ground-truth pairs: 4–13°).
+  // Fewer than three pairs fix no rotation and are not trusted either.
   double maxRotationDeg = 45;
 };
 
