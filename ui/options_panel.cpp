@@ -157,15 +157,11 @@ void OptionsPanel::connectWidgets() {
     featureEpsilon_->setEnabled(index == 1);  // ε tunes only the thesis's map
     emitChanged();
   });
-  connect(features_, &QCheckBox::toggled, this, [this](bool on) {
-    autoPairs_->setEnabled(on);
-    pairMethod_->setEnabled(on && autoPairs_->isChecked());
-    emitChanged();
-  });
-  connect(autoPairs_, &QCheckBox::toggled, this, [this](bool on) {
-    pairMethod_->setEnabled(on && features_->isChecked());
-    emitChanged();
-  });
+  for (QCheckBox* box : {features_, autoPairs_})
+    connect(box, &QCheckBox::toggled, this, [this] {
+      enablePairWidgets();
+      emitChanged();
+    });
   connect(pairMethod_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
   connect(path_, &QComboBox::currentIndexChanged, this, &OptionsPanel::emitChanged);
   connect(maxError_, &QDoubleSpinBox::editingFinished, this, &OptionsPanel::emitChanged);
@@ -173,6 +169,11 @@ void OptionsPanel::connectWidgets() {
   connect(language_, &QComboBox::currentIndexChanged, this, [this](int) {
     if (!updating_) emit languageChanged(language_->currentData().toString());
   });
+}
+
+void OptionsPanel::enablePairWidgets() {
+  autoPairs_->setEnabled(features_->isChecked());
+  pairMethod_->setEnabled(features_->isChecked() && autoPairs_->isChecked());
 }
 
 void OptionsPanel::setOptions(const PipelineOptions& o) {
@@ -187,9 +188,8 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   featureEpsilon_->setEnabled(o.map == core::InterSurfaceMethod::Thesis);
   features_->setChecked(o.features);
   autoPairs_->setChecked(o.autoPairs);
-  autoPairs_->setEnabled(o.features);
   pairMethod_->setCurrentIndex(o.pairMethod == core::AutoPairMethod::FeaturePoints ? 1 : 0);
-  pairMethod_->setEnabled(o.features && o.autoPairs);
+  enablePairWidgets();
   path_->setCurrentIndex(o.path == core::PathMethod::Rigid ? 0 : 1);
   maxError_->setValue(o.maxError * 100.0);
   frames_->setValue(o.frameCount);

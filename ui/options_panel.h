@@ -39,6 +39,8 @@ private:
   void layOut();          // the form they sit in
   void connectWidgets();  // edits -> optionsChanged (and the editors one setting enables)
   void emitChanged();
+  // Automatic pairs need the features, their method needs automatic pairs.
+  void enablePairWidgets();
   QComboBox* init_;
   QCheckBox* autoEpsilon_;
   QDoubleSpinBox* epsilon_;

@@ -75,13 +75,14 @@ struct Peak {
 };
 
 // The maxima of f on the graph with their deaths (0-dimensional persistence of the superlevel
-// sets, vertices swept from the highest down; the older component survives a merge). The global
-// maximum dies at min f.
+// sets, vertices swept from the highest down; the older component survives a merge). A maximum
+// that never merges (the global one) dies at min f.
 std::vector<Peak> persistentMaxima(const VertexGraph& g, const std::vector<double>& f) {
   const int n = g.vertexCount();
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return f[static_cast<std::size_t>(a)] != f[static_cast<std::size_t>(b)] ? f[static_cast<std::size_t>(a)] > f[static_cast<std::size_t>(b)] : a < b; });
+  const double lowest = n > 0 ? f[static_cast<std::size_t>(order.back())] : 0.0;
   std::vector<int> parent(static_cast<std::size_t>(n), -1), peakOf(static_cast<std::size_t>(n), -1);
   std::vector<Peak> peaks;
   std::vector<int> roots;
@@ -97,7 +98,7 @@ std::vector<Peak> persistentMaxima(const VertexGraph& g, const std::vector<doubl
     if (roots.empty()) {
       parent[static_cast<std::size_t>(v)] = v;
       peakOf[static_cast<std::size_t>(v)] = static_cast<int>(peaks.size());
-      peaks.push_back({v, fv, -INFINITY});
+      peaks.push_back({v, fv, lowest});
       continue;
     }
     const auto older = [&](int a, int b) {
@@ -112,9 +113,6 @@ std::vector<Peak> persistentMaxima(const VertexGraph& g, const std::vector<doubl
     }
     parent[static_cast<std::size_t>(v)] = roots[0];
   }
-  const double lowest = n > 0 ? f[static_cast<std::size_t>(order.back())] : 0.0;
-  for (Peak& p : peaks)
-    if (p.death == -INFINITY) p.death = lowest;
   return peaks;
 }
 

@@ -26,8 +26,8 @@ struct Extremities {
 };
 
 // Average geodesic distance from `sources` farthest-point samples (heat method), its maxima ranked
-// by persistence on the edge graph, and the geodesic distances between the tips kept. Polls `progress` between the
-// sources; empty when cancelled.
+// by persistence on the edge graph, and the geodesic distances between the tips kept. Polls
+// `progress` between the sources; empty when cancelled.
 Extremities findExtremities(const Mesh& mesh, const ExtremityOptions& options = {}, Progress& progress = nullProgress());
 
 } // namespace spheremorph::core
