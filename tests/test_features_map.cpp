@@ -235,7 +235,9 @@ private slots:
 
   void cancelStopsTheBarrierSolverPromptly() {
     // Cancel from another thread while the barrier solver runs on a ~20k-face model: it must
-    // return Cancelled within 0.5 s of the request.
+    // return Cancelled within 0.5 s of the request. (The request comes 0.3 s in: on this
+    // machine, idle, the whole solve takes under 1.5 s, the delay this test had, and it finished
+    // before the request.)
     const Mesh camel = test::loadSample("camel.off");
     const SphereMapResult map = computeSphereMap(camel, {}, nullProgress());
     QVERIFY2(map.status == Status::Ok, map.message.c_str());
@@ -243,7 +245,7 @@ private slots:
     FlagProgress progress;
     std::atomic<double> cancelledAt{0};
     std::thread canceller([&] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
       cancelledAt = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
       progress.cancel();
     });
