@@ -305,7 +305,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   QTest::mouseClick(cancel, Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(!cancelled.isEmpty(), 5000);
   qInfo("cancel took %lld ms", static_cast<long long>(clock.elapsed()));
-  QVERIFY(clock.elapsed() < 500);
+  QVERIFY(test::withinCancelBound(clock.elapsed() / 1000.0));
   QTRY_VERIFY(!running.load());
   QCOMPARE(w.controller()->morph(), morph);
 
@@ -332,7 +332,7 @@ void GuiEditingTest::cancelKeepsResultsAndWindowStaysResponsive() {
   QVERIFY(clicked);
   qInfo("feature map: cancel took %lld ms", static_cast<long long>(clock.elapsed()));
   if (!cancelled.isEmpty()) {
-    QVERIFY(clock.elapsed() < 500);
+    QVERIFY(test::withinCancelBound(clock.elapsed() / 1000.0));
     const QString stage = cancelled.first().at(0).toString();
     if (stage.contains(QStringLiteral("Inter-surface"))) {
       QCOMPARE(w.controller()->featureMap(), featureMap);  // the previous results stay

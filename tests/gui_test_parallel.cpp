@@ -321,7 +321,7 @@ void GuiParallelTest::cancelStopsBothMapsAndWindowStaysResponsive() {
   qInfo("cancel %lld ms after the maps started took %lld ms", static_cast<long long>(since.elapsed() - latency),
         static_cast<long long>(latency));
   QCOMPARE(cancelled[0][0].toString(), kBoth);
-  QVERIFY(latency < 500);
+  QVERIFY(test::withinCancelBound(latency / 1000.0));
   QVERIFY(!c->isBusy());
   // Nothing keeps computing: the process is about idle afterwards.
   const double cpu1 = test::cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
