@@ -1,10 +1,13 @@
 // core/features/low_distortion_map (issue 13): the symmetric Dirichlet terms' derivatives, and on
 // real meshes (hand -> cactus) every enabled pair exact to 1e-9 rad on maps certified fold-free,
-// a lower energy than the start, the same result on 1 and 2 threads, bad pairs refused with the
+// a lower energy than the start, coarse steps that make progress, the coarse basis's
+// interpolation, the same result on 1 and 2 threads, bad pairs refused with the
 // pair named, and a cancel that returns promptly without a result.
+#include "core/features/coarse_sphere_basis.h"
 #include "core/features/low_distortion_map.h"
 #include "core/features/symmetric_dirichlet.h"
 #include "core/sphere/certify.h"
+#include "core/sphere/sphere_geometry.h"
 #include "core/sphere/sphere_map.h"
 #include "support/test_support.h"
 
@@ -120,6 +123,77 @@ private slots:
     QVERIFY(certifySphereMap(r.sphereA, hc.a.F).valid());
     qInfo("energy %.3f -> %.3f in %d Newton steps, %.2f s", r.energyStart, r.energyEnd, r.iterations, r.seconds);
     QVERIFY(r.energyEnd < r.energyStart);
+  }
+
+  // The coarse basis: every point of the hand's map inside its coarse triangle (barycentric
+  // weights >= 0, summing to 1), the pinned points coarse vertices that do not move, and the
+  // prolongation of an infinitesimal rotation of the coarse vertices the same rotation of the fine
+  // points (to the gnomonic factor |Σ β_i c_i| >= cos of the coarse triangles' size).
+  void coarseBasisInterpolatesTheSphere() {
+    const HandCactus hc;
+    const std::vector<int> pinned = {10, 500};
+    const CoarseSphereBasis basis = makeCoarseSphereBasis(hc.sa, pinned, 300);
+    QVERIFY(basis.dofs >= 280 && basis.dofs <= 300);
+    QCOMPARE(basis.points.rows(), Eigen::Index(basis.dofs + 2));
+    for (int v : pinned) {
+      const auto& c = basis.corner[static_cast<std::size_t>(v)];
+      const Eigen::Vector3d& w = basis.weight[static_cast<std::size_t>(v)];
+      int at = -1;
+      for (int k = 0; k < 3; ++k)
+        if (basis.points.row(c[static_cast<std::size_t>(k)]) == hc.sa.row(v)) at = k;
+      QVERIFY(at >= 0);
+      QCOMPARE(basis.dof[static_cast<std::size_t>(c[static_cast<std::size_t>(at)])], -1);
+      QVERIFY(std::abs(w(at) - 1.0) < 1e-12);
+    }
+    const int nv = static_cast<int>(hc.sa.rows());
+    std::vector<int> var(nv);
+    std::vector<Eigen::Matrix<double, 2, 3>> T(nv);
+    for (int v = 0; v < nv; ++v) {
+      const Eigen::Vector3d& w = basis.weight[static_cast<std::size_t>(v)];
+      QVERIFY(w.minCoeff() >= -1e-12 && std::abs(w.sum() - 1.0) < 1e-12);
+      var[v] = v;
+      T[v] = tangentBasis(rowOf(hc.sa, v));
+    }
+    const Eigen::SparseMatrix<double> P = coarseProlongation(basis, var, nv, T);
+    const Eigen::Vector3d omega(0.3, -0.5, 0.8);
+    Eigen::VectorXd coarse(2 * basis.dofs);
+    for (Eigen::Index i = 0; i < basis.points.rows(); ++i) {
+      const int d = basis.dof[static_cast<std::size_t>(i)];
+      if (d >= 0) coarse.segment<2>(2 * d) = tangentBasis(rowOf(basis.points, static_cast<int>(i))) * omega.cross(rowOf(basis.points, static_cast<int>(i)));
+    }
+    const Eigen::VectorXd fine = P * coarse;
+    double worst = 0;
+    int checked = 0;
+    for (int v = 0; v < nv; ++v) {
+      const auto& c = basis.corner[static_cast<std::size_t>(v)];
+      if (basis.dof[static_cast<std::size_t>(c[0])] < 0 || basis.dof[static_cast<std::size_t>(c[1])] < 0 ||
+          basis.dof[static_cast<std::size_t>(c[2])] < 0)
+        continue;
+      const Eigen::Vector2d exact = T[v] * omega.cross(rowOf(hc.sa, v));
+      worst = std::max(worst, (fine.segment<2>(2 * v) - exact).norm() / omega.norm());
+      ++checked;
+    }
+    QVERIFY(checked > nv * 9 / 10);
+    qInfo("worst rotation error %.4f over %d points", worst, checked);
+    QVERIFY(worst < 1.0 - std::cos(2.0 * std::sqrt(4 * M_PI / 300)));
+  }
+
+  // Coarse steps make progress that free steps alone do not: with a single free step per
+  // relaxation, the coarse levels before it end at a lower energy, with the pairs still exact and
+  // both maps certified.
+  void coarseStepsMoveWholeRegions() {
+    const HandCactus hc;
+    LowDistortionMapOptions coarseFirst, freeOnly;
+    coarseFirst.relaxIterations = freeOnly.relaxIterations = 1;
+    freeOnly.coarseLevels.clear();
+    const LowDistortionMapResult coarse = hc.run(hc.pairs, coarseFirst), fine = hc.run(hc.pairs, freeOnly);
+    QCOMPARE(coarse.status, Status::Ok);
+    QCOMPARE(fine.status, Status::Ok);
+    QVERIFY(coarse.unmet.empty());
+    QVERIFY(certifySphereMap(coarse.sphere, hc.b.F).valid());
+    QVERIFY(certifySphereMap(coarse.sphereA, hc.a.F).valid());
+    qInfo("energy %.3f with coarse steps, %.3f with one free step", coarse.energyEnd, fine.energyEnd);
+    QVERIFY(coarse.energyEnd < fine.energyEnd);
   }
 
   void automaticPairsLetGoWhenAsked() {

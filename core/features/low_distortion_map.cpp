@@ -2,6 +2,7 @@
 
 #include "core/common/parallel_for.h"
 #include "core/common/supernodal_cholesky.h"
+#include "core/features/coarse_sphere_basis.h"
 #include "core/sphere/sphere_geometry.h"
 #include "core/features/symmetric_dirichlet.h"
 #include "core/merge/sphere_predicates.h"
@@ -89,17 +90,32 @@ public:
   NewtonPhase(const Problem& pb, const std::vector<int>& var, int threads) : pb_(pb), var_(var), threads_(threads) {
     nfree_ = static_cast<int>(std::count_if(var.begin(), var.end(), [](int i) { return i >= 0; }));
     assemble(nullptr);
-    chol_.analyzePattern(H_);
   }
 
   // One damped Newton step from s (evaluated), line-searched to stay fold-free and lower the energy
   // (Armijo); false when no step of the 40 tried lowered it (converged or stuck) or on cancel.
-  bool step(State& s, Progress& progress, double maxStep) {
+  // With `coarse`, the step is the Newton step within the span of its hat functions (the reduced
+  // system Pᵀ H P, P = coarseProlongation): a smooth move of whole regions.
+  bool step(State& s, Progress& progress, double maxStep, const CoarseSphereBasis* coarse = nullptr) {
     Eigen::VectorXd g;
     std::vector<Mat23> T;
     assemble(&s, &g, &T);
     Eigen::VectorXd d;
-    if (!solve(g, d)) return false;
+    if (coarse) {
+      const SpMat P = coarseProlongation(*coarse, var_, nfree_, T);
+      const SpMat full = H_.selfadjointView<Eigen::Lower>();
+      SpMat identity(P.cols(), P.cols());
+      identity.setIdentity();  // a coarse vertex no fine vertex sees still gets its diagonal
+      const SpMat reduced = SpMat(P.transpose() * full * P + 0.0 * identity).triangularView<Eigen::Lower>();
+      Eigen::VectorXd dc;
+      coarseChol_.analyzePattern(reduced);
+      if (!solve(reduced, coarseChol_, P.transpose() * g, dc, 1)) return false;
+      d = P * dc;
+    } else {
+      if (!analyzed_) chol_.analyzePattern(H_);
+      analyzed_ = true;
+      if (!solve(H_, chol_, g, d, threads_)) return false;
+    }
     double alpha = 1;
     for (Eigen::Index v = 0; v < s.X.rows(); ++v)
       if (var_[v] >= 0) alpha = std::min(alpha, maxStep / std::max(1e-300, d.segment<2>(2 * var_[v]).norm()));
@@ -215,13 +231,15 @@ private:
 
   // Solves (H + damping·diag H) d = −g (Levenberg–Marquardt: the damping grows after steps that
   // had to be cut and shrinks after full ones), shifting further until the factorisation succeeds.
-  bool solve(const Eigen::VectorXd& g, Eigen::VectorXd& d) {
-    const double scale = H_.diagonal().cwiseAbs().mean() + 1e-300;
+  // H: the lower triangle; chol: analysed for its pattern. (The coarse systems factorise on one
+  // thread: with two, their dense supernodes' sums ran in another order.)
+  bool solve(const SpMat& H, SupernodalCholesky& chol, const Eigen::VectorXd& g, Eigen::VectorXd& d, int threads) const {
+    const double scale = H.diagonal().cwiseAbs().mean() + 1e-300;
     for (double shift = 1e-10; shift < 1e2; shift *= 100) {
-      SpMat A = H_;
+      SpMat A = H;
       for (int i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += damping_ * A.coeffRef(i, i) + shift * scale;
-      if (chol_.factorize(A, threads_)) {
-        d = chol_.solve(-g);
+      if (chol.factorize(A, threads)) {
+        d = chol.solve(-g);
         if (d.allFinite()) return true;
       }
     }
@@ -235,7 +253,8 @@ private:
   double damping_ = 1e-3;
   std::vector<Eigen::Triplet<double>> trip_;
   SpMat H_;
-  SupernodalCholesky chol_;
+  SupernodalCholesky chol_, coarseChol_;
+  bool analyzed_ = false;  // chol_ has H_'s pattern
 };
 
 // The enabled pairs as (B vertex, A vertex, index); `why` names the first pair (by its row, from
@@ -358,13 +377,26 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
     pb.lambda = last ? options.sphereWeight : 1.0;
     evaluate(pb, s);
     NewtonPhase newton(pb, var, options.threads);
-    const int maxIt = last ? plan.relaxIterations : options.pullIterations;
-    for (int it = 0; it < maxIt && !progress.cancelled() && Clock::now() < deadline; ++it) {
-      progress.report((phase + static_cast<double>(it) / maxIt) / phases, "low-distortion map");
-      const double before = s.energy;
-      ++r.iterations;
-      if (!newton.step(s, progress, options.maxStepRad)) break;
-      if (before - s.energy < options.tolerance * std::abs(before)) break;
+    // The relaxation runs coarse to fine: Newton steps within each coarse basis, then free ones.
+    std::vector<int> levels;
+    // (Only there: coarse steps in the phases that pull the pairs measured worse, camel -> bear_bis
+    // mean distortion 4.93 -> 7.20.)
+    if (last && plan.relaxIterations > 0) levels = options.coarseLevels;
+    levels.push_back(0);
+    std::vector<int> pinned;
+    for (int v = 0; v < static_cast<int>(var.size()); ++v)
+      if (var[v] < 0) pinned.push_back(v);
+    for (std::size_t level = 0; level < levels.size(); ++level) {
+      const bool fine = levels[level] == 0;
+      const CoarseSphereBasis basis = fine ? CoarseSphereBasis{} : makeCoarseSphereBasis(s.X, pinned, levels[level]);
+      const int maxIt = !fine ? options.coarseIterations : last ? plan.relaxIterations : options.pullIterations;
+      for (int it = 0; it < maxIt && !progress.cancelled() && Clock::now() < deadline; ++it) {
+        progress.report((phase + (level + static_cast<double>(it) / maxIt) / levels.size()) / phases, "low-distortion map");
+        const double before = s.energy;
+        ++r.iterations;
+        if (!newton.step(s, progress, options.maxStepRad, fine ? nullptr : &basis)) break;
+        if (before - s.energy < options.tolerance * std::abs(before)) break;
+      }
     }
     if (last && !pb.pull.empty()) snapPairs(pb, s, var, facesOf);
   }

@@ -14,7 +14,7 @@ namespace spheremorph::core {
 // Options of computeLowDistortionMap().
 struct LowDistortionMapOptions {
   int pullIterations = 25;        // Newton steps per pull phase (each a sparse Cholesky solve)
-  int relaxIterations = 40;       // Newton steps of the last phase, the pairs fixed
+  int relaxIterations = 20;       // free Newton steps of the last phase, the pairs fixed
   double tolerance = 1e-4;        // a phase ends when a step lowers the energy by less than this share
   double barrierWeight = 1e-4;    // weight of −log det of B's spherical triangles (keeps them oriented)
   double sphereWeight = 1e-2;     // weight of the symmetric Dirichlet energy of B's map itself: infinite where a
@@ -23,6 +23,12 @@ struct LowDistortionMapOptions {
   std::vector<double> pullWeights = {10, 1e3, 1e5};  // penalty weights that pull the pairs in turn
   bool releaseAutomaticPairs = false; // true: automatic pairs are exact after B's pass, then let go for A's
                                       // (measured worse on camel -> bear_bis, 4.2 -> 7.1 mean distortion)
+  // Coarse-to-fine relaxation: before its free Newton steps, the relaxation takes up to
+  // coarseIterations steps within the hat functions of each of these coarse triangulations of the
+  // sphere (about that many vertices each, coarsest first; empty: free steps only). Measured
+  // with the automatic pairs in docs/benchmarks.md ("Coarse-to-fine relaxation").
+  std::vector<int> coarseLevels = {300, 3000};
+  int coarseIterations = 10;
   int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
   // Wall-clock limit (<= 0: none, the default); the last fold-free iterate is kept. The iteration
   // counts above bound the work; a time limit makes the map depend on the machine and its load
