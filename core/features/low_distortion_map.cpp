@@ -109,12 +109,12 @@ public:
       const SpMat reduced = SpMat(P.transpose() * full * P + 0.0 * identity).triangularView<Eigen::Lower>();
       Eigen::VectorXd dc;
       coarseChol_.analyzePattern(reduced);
-      if (!solve(reduced, coarseChol_, P.transpose() * g, dc, 1)) return false;
+      if (!solve(reduced, coarseChol_, P.transpose() * g, dc)) return false;
       d = P * dc;
     } else {
       if (!analyzed_) chol_.analyzePattern(H_);
       analyzed_ = true;
-      if (!solve(H_, chol_, g, d, threads_)) return false;
+      if (!solve(H_, chol_, g, d)) return false;
     }
     double alpha = 1;
     for (Eigen::Index v = 0; v < s.X.rows(); ++v)
@@ -231,14 +231,13 @@ private:
 
   // Solves (H + damping·diag H) d = −g (Levenberg–Marquardt: the damping grows after steps that
   // had to be cut and shrinks after full ones), shifting further until the factorisation succeeds.
-  // H: the lower triangle; chol: analysed for its pattern. (The coarse systems factorise on one
-  // thread: with two, their dense supernodes' sums ran in another order.)
-  bool solve(const SpMat& H, SupernodalCholesky& chol, const Eigen::VectorXd& g, Eigen::VectorXd& d, int threads) const {
+  // H: the lower triangle; chol: analysed for its pattern.
+  bool solve(const SpMat& H, SupernodalCholesky& chol, const Eigen::VectorXd& g, Eigen::VectorXd& d) const {
     const double scale = H.diagonal().cwiseAbs().mean() + 1e-300;
     for (double shift = 1e-10; shift < 1e2; shift *= 100) {
       SpMat A = H;
       for (int i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += damping_ * A.coeffRef(i, i) + shift * scale;
-      if (chol.factorize(A, threads)) {
+      if (chol.factorize(A, threads_)) {
         d = chol.solve(-g);
         if (d.allFinite()) return true;
       }
