@@ -1,8 +1,9 @@
 // Ground-truth correspondence benchmark (issue 13): for each model A, B = A remeshed, bent and
 // twisted (core/mesh/ground_truth.h), so the true map is known at every B vertex. Runs the
-// pipeline through the merge with automatic features, with no pairs, and with 3 and 10 pairs
-// taken from the truth, for the low-distortion and the thesis map; prints the mean map error at
-// B's vertices / √area(A), the map distortion (METRICS.md), the largest pair angle and the time.
+// pipeline through the merge with automatic features (alone and with 10 given pairs), with no
+// pairs, and with 3 and 10 pairs taken from the truth, for the low-distortion and the thesis
+// map; prints the mean map error at B's vertices / √area(A), the map distortion (METRICS.md),
+// the largest pair angle and the time.
 //   bench_ground_truth [MODEL.off ...]   (default: cow, camel, dino, triceratops from the data dir)
 #include "core/io/load_mesh.h"
 #include "core/mesh/ground_truth.h"
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
   for (const std::string& path : models) {
     const Mesh a = loadMesh(path).mesh;
     const GroundTruthPair t = makeGroundTruthPair(a);
-    runCase(a, t, "low-distortion, auto features", true, 0, InterSurfaceMethod::LowDistortion);
+    for (int given : {0, 10}) runCase(a, t, "low-distortion, auto features", true, given, InterSurfaceMethod::LowDistortion);
     for (int given : {0, 3, 10}) runCase(a, t, "low-distortion", false, given, InterSurfaceMethod::LowDistortion);
     runCase(a, t, "thesis, auto features", true, 0, InterSurfaceMethod::Thesis);
     runCase(a, t, "thesis", false, 10, InterSurfaceMethod::Thesis);
