@@ -3,7 +3,8 @@
 // pipeline through the merge with automatic features (alone and with 10 given pairs), with no
 // pairs, and with 3 and 10 pairs taken from the truth, for the low-distortion and the thesis
 // map; prints the mean map error at B's vertices / √area(A), the map distortion (METRICS.md),
-// the largest pair angle and the time.
+// the same distortion measured on B's faces alone for the result and for the truth, the largest
+// pair angle and the time.
 //   bench_ground_truth [MODEL.off ...]   (default: cow, camel, dino, triceratops from the data dir)
 #include "core/io/load_mesh.h"
 #include "core/mesh/ground_truth.h"
@@ -46,14 +47,19 @@ void runCase(const Mesh& a, const GroundTruthPair& t, const char* label, bool fe
   MatX3d onA(t.b.vertexCount(), 3);
   for (int v = 0; v < t.b.vertexCount(); ++v) onA.row(v) = m.VA.row(m.bVertexToMerged[v]);
   const MapDistortion d = measureMapDistortion(m.VA, m.VB, m.F);
+  // The same measure on B's own faces alone (each B vertex where the map puts it on A, linear
+  // across the face), against the truth's: how much of the merged figure the overlay adds.
+  MatX3d truth(t.b.vertexCount(), 3);
+  for (int v = 0; v < t.b.vertexCount(); ++v) truth.row(v) = t.source(a, v).transpose();
+  const double onB = measureMapDistortion(onA, t.b.V, t.b.F).mean, truthOnB = measureMapDistortion(truth, t.b.V, t.b.F).mean;
   double worst = 0;  // over the pairs held exact (automatic ones are let go)
   const auto inter = p.interSurfaceMap(nullProgress());
   for (std::size_t i = 0; i < inter->lowDistortion.pairAngleRad.size(); ++i)
     if (inter->pairs.pairs[i].origin == PairOrigin::Manual && !std::isnan(inter->lowDistortion.pairAngleRad[i]))
       worst = std::max(worst, inter->lowDistortion.pairAngleRad[i]);
   const std::string angle = inter->lowDistortionUsed && given > 0 ? std::to_string(worst) : "–";
-  std::printf("| %s | %s | %d | %.4f | %.2f / %.2f | %s | %.1f |\n", a.name.c_str(), label, given,
-              groundTruthError(a, t, onA), d.mean, d.p95, angle.c_str(), seconds);
+  std::printf("| %s | %s | %d | %.4f | %.2f / %.2f | %.2f / %.2f | %s | %.1f |\n", a.name.c_str(), label, given,
+              groundTruthError(a, t, onA), d.mean, d.p95, onB, truthOnB, angle.c_str(), seconds);
 }
 
 } // namespace
@@ -63,8 +69,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) models.push_back(argv[i]);
   if (models.empty())
     for (const char* name : {"cow", "camel", "dino", "triceratops"}) models.push_back(std::string(SPHEREMORPH_DATA_DIR) + "/" + name + ".off");
-  std::printf("| model | map | given pairs | map error / √area | distortion mean / p95 | max given-pair angle rad | s |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| model | map | given pairs | map error / √area | distortion mean / p95 | on B's faces: mean / truth's | max given-pair angle rad | s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : models) {
     const Mesh a = loadMesh(path).mesh;
     const GroundTruthPair t = makeGroundTruthPair(a);
