@@ -14,7 +14,7 @@ namespace spheremorph::core {
 
 // A coarse triangulation of the sphere and where each fine point lies in it.
 struct CoarseSphereBasis {
-  MatX3d points;                          // #C x 3 unit rows: the coarse vertices
+  MatX3d points;                          // #C x 3 unit rows: the coarse vertices (spiral, then pinned)
   std::vector<int> dof;                   // #C: index of the vertex's 2 tangent unknowns, -1 when pinned
   int dofs = 0;                           // coarse vertices that move
   std::vector<std::array<int, 3>> corner; // per fine point: the coarse triangle that holds it
