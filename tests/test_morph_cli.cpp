@@ -179,6 +179,39 @@ private slots:
     QVERIFY2(err.contains("--max-error must be in [0, 0.1)"), qPrintable(err));
   }
 
+  // Issue 13: --relax-overlay reports its moves, keeps both ends exactly (frame 0 is A and the
+  // last frame B at every model vertex) and lowers the map distortion against the same run
+  // without it.
+  void relaxedOverlay() {
+    const std::string dir = spheremorph::test::makeTempDir("morph-cli-relax");
+    const QString a = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
+    const QString b = QString::fromStdString(spheremorph::test::samplePath("cactus.off"));
+    auto run = [&](bool relax) {
+      const QString json = QString::fromStdString(dir + (relax ? "/relaxed.json" : "/plain.json"));
+      const QString out = QString::fromStdString(dir + (relax ? "/relaxed" : "/plain"));
+      QStringList args{"morph", a, b, "--frames", "2", "--out", out, "--features", "none", "--json", json};
+      if (relax) args << "--relax-overlay";
+      if (runCli(args) != 0) return Json();
+      QFile f(json);
+      return f.open(QIODevice::ReadOnly) ? Json::parse(f.readAll().toStdString()) : Json();
+    };
+    const Json plain = run(false), relaxed = run(true);
+    QVERIFY(plain.is_object() && relaxed.is_object());
+    QVERIFY(!plain.contains("overlay_relaxation"));
+    QVERIFY(relaxed.at("overlay_relaxation").at("moves").get<int>() > 0);
+    QCOMPARE(relaxed.at("merged_faces").get<int>(), plain.at("merged_faces").get<int>());
+    const double before = plain.at("map_distortion").at("mean").get<double>(), after = relaxed.at("map_distortion").at("mean").get<double>();
+    qInfo("map distortion %.3f -> %.3f", before, after);
+    QVERIFY(after < before);
+    LoadOptions lo;
+    lo.weldSeams = false;
+    const Mesh first = loadMesh(dir + "/relaxed/frame_0000.obj", lo).mesh, last = loadMesh(dir + "/relaxed/frame_0001.obj", lo).mesh;
+    const Mesh A = spheremorph::test::loadSample("hand.off"), B = spheremorph::test::loadSample("cactus.off");
+    const Json &aMap = relaxed.at("a_vertex_to_merged"), &bMap = relaxed.at("b_vertex_to_merged");
+    for (int i = 0; i < A.vertexCount(); ++i) QVERIFY((first.V.row(aMap.at(i).get<int>()) - A.V.row(i)).norm() <= 1e-12);
+    for (int i = 0; i < B.vertexCount(); ++i) QVERIFY((last.V.row(bMap.at(i).get<int>()) - B.V.row(i)).norm() <= 1e-12);
+  }
+
   // Issue 17: a model too large for the memory the process may use (ulimit -v in a child shell)
   // gets a clear error, exit code 3 and a report, not a crash or a hang.
   void outOfMemoryIsAClearError() {

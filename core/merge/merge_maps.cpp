@@ -99,6 +99,19 @@ std::string certificateProblem(const char* which, const SphereCertificate& c) {
 
 } // namespace
 
+void carryAttributes(MergedMesh& m, const Mesh& a, const Mesh& b) {
+  m.VA = carry(m.onA, a.V, a.F);
+  m.VB = carry(m.onB, b.V, b.F);
+  m.NA = carry(m.onA, a.hasNormals() ? a.N : vertexNormals(a.V, a.F), a.F);
+  m.NB = carry(m.onB, b.hasNormals() ? b.N : vertexNormals(b.V, b.F), b.F);
+  normaliseRows3(m.NA);
+  normaliseRows3(m.NB);
+  if (a.hasUV()) m.UVA = carry(m.onA, a.UV, a.F);
+  if (b.hasUV()) m.UVB = carry(m.onB, b.UV, b.F);
+  if (a.hasTangents()) m.TA = carryTangents(m.onA, a.T, a.F);
+  if (b.hasTangents()) m.TB = carryTangents(m.onB, b.T, b.F);
+}
+
 MergeResult mergeSphereMaps(const Mesh& a, const MatX3d& sphereA, const Mesh& b, const MatX3d& sphereB,
                             const MergeOptions& options, Progress& progress) {
   const auto t0 = Clock::now();
@@ -197,16 +210,7 @@ MergeResult mergeSphereMaps(const Mesh& a, const MatX3d& sphereA, const Mesh& b,
   m.faceA = Eigen::Map<const Eigen::VectorXi>(g.faceA.data(), static_cast<Eigen::Index>(g.faceA.size()));
   m.faceB = Eigen::Map<const Eigen::VectorXi>(g.faceB.data(), static_cast<Eigen::Index>(g.faceB.size()));
 
-  m.VA = carry(m.onA, a.V, a.F);
-  m.VB = carry(m.onB, b.V, b.F);
-  m.NA = carry(m.onA, a.hasNormals() ? a.N : vertexNormals(a.V, a.F), a.F);
-  m.NB = carry(m.onB, b.hasNormals() ? b.N : vertexNormals(b.V, b.F), b.F);
-  normaliseRows3(m.NA);
-  normaliseRows3(m.NB);
-  if (a.hasUV()) m.UVA = carry(m.onA, a.UV, a.F);
-  if (b.hasUV()) m.UVB = carry(m.onB, b.UV, b.F);
-  if (a.hasTangents()) m.TA = carryTangents(m.onA, a.T, a.F);
-  if (b.hasTangents()) m.TB = carryTangents(m.onB, b.T, b.F);
+  carryAttributes(m, a, b);
   const Eigen::Index nf = m.F.rows();
   m.materialA = Eigen::VectorXi::Constant(nf, -1);
   m.materialB = Eigen::VectorXi::Constant(nf, -1);

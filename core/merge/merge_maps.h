@@ -33,6 +33,12 @@ struct MergeStats {
   double walkSeconds = 0, buildSeconds = 0, attributeSeconds = 0, checkSeconds = 0, totalSeconds = 0;
 };
 
+// What the overlay's relaxation did (relaxOverlay).
+struct OverlayRelaxStats {
+  int moves = 0;
+  double seconds = 0;
+};
+
 // The merged mesh, or a status and a message naming the stage that failed.
 struct MergeResult {
   Status status = Status::Ok;
@@ -40,7 +46,12 @@ struct MergeResult {
   MergedMesh merged;
   MergeStats stats;
   std::optional<CompactStats> compaction;  // set when the pipeline compacted the overlay (--max-error)
+  std::optional<OverlayRelaxStats> relaxation;  // set when the pipeline relaxed it (--relax-overlay)
 };
+
+// Sets the merged vertices' positions, normals, texture coordinates and tangents on both models
+// from their surface points onA and onB (b: B as merged).
+void carryAttributes(MergedMesh& m, const Mesh& a, const Mesh& b);
 
 // Overlays the sphere maps of A and B (#V x 3 unit vectors each, valid spherical triangulations)
 // and builds the merged mesh: edges are intersected by the topological walk of Algorithm 3, every

@@ -6,6 +6,7 @@
 #include "core/common/parallel_progress.h"
 #include "core/export/morph_export.h"
 #include "core/io/load_mesh.h"
+#include "core/merge/overlay_relaxation.h"
 
 #include <chrono>
 #include <exception>
@@ -80,7 +81,7 @@ StageKeys stageKeys(const PipelineInputs& in) {
   inter.add("inter-surface").add(kAlgorithmVersion).add(k.sphere[0]).add(k.sphere[1]).add(k.pairs).add(o.map);
   if (o.map == InterSurfaceMethod::Thesis) inter.add(o.featureEpsilonDeg).add(o.featureSolver);  // they tune only it
   k.interSurface = inter.key();
-  k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).add(o.maxError).key();
+  k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).add(o.maxError).add(o.relaxOverlay).key();
   if (o.path == PathMethod::Rigid) k.morphPath = Hasher().add("morph path").add(kAlgorithmVersion).add(k.merge).key();
   return k;
 }
@@ -216,6 +217,13 @@ std::shared_ptr<const MergeResult> Pipeline::merge(Progress& progress) {
   const double maxError = inputs_.options.maxError;
   SubProgress overlay(progress, 0, maxError > 0 ? 0.3 : 1.0), compaction(progress, 0.3, 1.0);
   MergeResult exact = mergeSphereMaps(*inputs_.models[0].mesh, inter->sphereA, *alignedB(progress), inter->sphereB, {}, overlay);
+  if (exact.status == Status::Ok && inputs_.options.relaxOverlay) {
+    OverlayRelaxResult relaxed = relaxOverlay(exact.merged, *inputs_.models[0].mesh, *alignedB(progress), {}, overlay);
+    exact.status = relaxed.status;
+    exact.message = relaxed.message;
+    if (relaxed.status == Status::Ok) exact.merged = std::move(relaxed.merged);
+    exact.relaxation = OverlayRelaxStats{relaxed.moves, relaxed.seconds};
+  }
   if (exact.status == Status::Ok && maxError > 0) {
     CompactOptions co;
     co.maxError = maxError;

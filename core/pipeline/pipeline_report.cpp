@@ -42,6 +42,7 @@ void addMerge(Json& report, const MergeResult& merged) {
   report["a_vertex_to_merged"] = m.aVertexToMerged;
   report["b_vertex_to_merged"] = m.bVertexToMerged;
   if (merged.compaction) report["compaction"] = compactionJson(*merged.compaction);
+  if (merged.relaxation) report["overlay_relaxation"] = Json{{"moves", merged.relaxation->moves}, {"seconds", merged.relaxation->seconds}};
 }
 
 Json distortionJson(const MergedMesh& m) {
