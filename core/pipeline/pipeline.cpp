@@ -215,10 +215,12 @@ std::shared_ptr<const MergeResult> Pipeline::merge(Progress& progress) {
   if (auto found = store_->find<MergeResult>(StageId::Merge, keys_.merge)) return found;
   const auto inter = require(interSurfaceMap(progress));
   const double maxError = inputs_.options.maxError;
-  SubProgress overlay(progress, 0, maxError > 0 ? 0.3 : 1.0), compaction(progress, 0.3, 1.0);
+  const bool relax = inputs_.options.relaxOverlay;
+  const double overlayEnd = maxError > 0 ? 0.3 : 1.0, mergeEnd = relax ? 0.5 * overlayEnd : overlayEnd;
+  SubProgress overlay(progress, 0, mergeEnd), relaxing(progress, mergeEnd, overlayEnd), compaction(progress, overlayEnd, 1.0);
   MergeResult exact = mergeSphereMaps(*inputs_.models[0].mesh, inter->sphereA, *alignedB(progress), inter->sphereB, {}, overlay);
-  if (exact.status == Status::Ok && inputs_.options.relaxOverlay) {
-    OverlayRelaxResult relaxed = relaxOverlay(exact.merged, *inputs_.models[0].mesh, *alignedB(progress), {}, overlay);
+  if (exact.status == Status::Ok && relax) {
+    OverlayRelaxResult relaxed = relaxOverlay(exact.merged, *inputs_.models[0].mesh, *alignedB(progress), {}, relaxing);
     exact.status = relaxed.status;
     exact.message = relaxed.message;
     if (relaxed.status == Status::Ok) exact.merged = std::move(relaxed.merged);
