@@ -16,7 +16,8 @@ core::Mesh loadSample(const std::string& name);
 // The closed genus-0 CGAL sample meshes used across tests (a few small and large ones).
 std::vector<std::string> closedGenus0Samples();
 
-// A fresh empty temporary folder for one test (removed by the OS eventually).
+// A fresh empty temporary folder for one test, removed with its files when the process exits
+// (kept when SPHEREMORPH_KEEP_TEST_FILES=1).
 std::string makeTempDir(const std::string& prefix);
 
 // The 0.5 s cancel bound is asserted in the release build. Under ASan + UBSan every memory access
