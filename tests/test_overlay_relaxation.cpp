@@ -1,7 +1,7 @@
 // core/merge/overlay_relaxation (issue 13): on a real overlay (hand -> cactus) the relaxed merged
 // mesh keeps its topology, its sphere positions and every model vertex exactly where it was, stays
-// inside its hosts, passes the exact fold check at both ends, and its map distortion falls; a
-// cancel returns without a result.
+// inside its hosts, passes the exact fold check at both ends, and its map distortion falls; the
+// threads do not change it; a cancel returns without a result.
 #include "core/merge/merge_maps.h"
 #include "core/merge/merged_check.h"
 #include "core/merge/overlay_relaxation.h"
@@ -68,6 +68,19 @@ private slots:
     qInfo("distortion mean %.3f -> %.3f, p95 %.2f -> %.2f; %d moves in %.2f s", before.mean, after.mean, before.p95,
           after.p95, r.moves, r.seconds);
     QVERIFY(after.mean < before.mean);
+  }
+
+  // The vertices move in groups that share no face, so the result is the same on any number of
+  // threads.
+  void sameResultOnOneAndTwoThreads() {
+    const HandCactus hc;
+    OverlayRelaxOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const OverlayRelaxResult r1 = relaxOverlay(hc.merged, hc.a, hc.b, one, nullProgress());
+    const OverlayRelaxResult r2 = relaxOverlay(hc.merged, hc.a, hc.b, two, nullProgress());
+    QCOMPARE(r1.moves, r2.moves);
+    QVERIFY(r1.merged.VA == r2.merged.VA && r1.merged.VB == r2.merged.VB);
   }
 
   void cancelLeavesNoResult() {

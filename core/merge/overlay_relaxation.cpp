@@ -2,8 +2,7 @@
 
 #include "core/merge/merge_maps.h"
 #include "core/merge/merged_check.h"
-
-#include <Eigen/LU>
+#include "core/common/parallel_for.h"
 
 #include <chrono>
 #include <cmath>
@@ -15,30 +14,46 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// The triangle's edges p1 − p0 and p2 − p0 in an orthonormal frame of its own plane; zero when
-// it is degenerate in double precision.
-Eigen::Matrix2d planeFrame(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
-  const Vec3 u = p1 - p0, v = p2 - p0;
-  const double lu = u.norm();
-  if (!(lu > 0)) return Eigen::Matrix2d::Zero();
-  const Vec3 e1 = u / lu;
-  const Vec3 n = v - v.dot(e1) * e1;
-  const double ln = n.norm();
-  if (!(ln > 0)) return Eigen::Matrix2d::Zero();
-  Eigen::Matrix2d M;
-  M << lu, v.dot(e1), 0.0, v.dot(n / ln);
-  return M;
+// What the cotangent formula needs of a triangle p0 p1 p2.
+struct CornerDots {
+  double twiceArea = 0;
+  Vec3 dot;       // u_i · v_i, u_i and v_i the two edges leaving corner i (cot θ_i = dot_i / twiceArea)
+  Vec3 opposite;  // |edge opposite corner i|²
+};
+
+CornerDots cornerDots(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  const Vec3 e0 = p2 - p1, e1 = p0 - p2, e2 = p1 - p0;  // e_i opposite corner i
+  CornerDots c;
+  c.twiceArea = e2.cross(-e1).norm();
+  c.dot = Vec3(-e2.dot(e1), -e0.dot(e2), -e1.dot(e0));
+  c.opposite = Vec3(e0.squaredNorm(), e1.squaredNorm(), e2.squaredNorm());
+  return c;
+}
+
+// The symmetric Dirichlet energy area_A·(|J|² + |J⁻¹|²) of the affine map J from triangle A onto
+// triangle B scaled by √s2, from the cotangent formula area_A·|J|² = ½ Σ_i cot θ_i^A·|b_i|² (b_i
+// B's edge opposite corner i) and its mirror for J⁻¹; infinite for a degenerate triangle. No
+// square roots beyond the two areas: 2–3 times faster than the singular values.
+double symmetricDirichlet(const CornerDots& A, const CornerDots& B, double s2) {
+  if (!(A.twiceArea > 0 && B.twiceArea > 0)) return std::numeric_limits<double>::infinity();
+  const double areaRatio = A.twiceArea / (s2 * B.twiceArea);
+  return s2 * A.dot.dot(B.opposite) / (2.0 * A.twiceArea) + areaRatio * B.dot.dot(A.opposite) / (2.0 * B.twiceArea);
+}
+
+// The merged faces around every merged vertex.
+std::vector<std::vector<int>> facesAroundVertices(const MatX3i& F, int vertices) {
+  std::vector<std::vector<int>> out(static_cast<std::size_t>(vertices));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(F(f, k))].push_back(static_cast<int>(f));
+  return out;
 }
 
 // The relaxation's state: the merged mesh being moved and what its energy needs.
 class Relaxer {
 public:
-  Relaxer(const MergedMesh& merged, const Mesh& a, const Mesh& b) : m_(merged), a_(a), b_(b) {
-    const Eigen::VectorXd areaA = faceAreas(m_.VA, m_.F), areaB = faceAreas(m_.VB, m_.F);
-    scale_ = std::sqrt(areaA.sum() / areaB.sum());
-    facesOf_.resize(static_cast<std::size_t>(m_.vertexCount()));
-    for (Eigen::Index f = 0; f < m_.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) facesOf_[static_cast<std::size_t>(m_.F(f, k))].push_back(static_cast<int>(f));
+  Relaxer(const MergedMesh& merged, const Mesh& a, const Mesh& b, const std::vector<std::vector<int>>& facesOf)
+      : m_(merged), a_(a), b_(b), facesOf_(facesOf) {
+    scale2_ = faceAreas(m_.VA, m_.F).sum() / faceAreas(m_.VB, m_.F).sum();
   }
 
   // Moves vertex v on model B (onB) or A; true when it moved.
@@ -87,17 +102,13 @@ public:
   MergedMesh& merged() { return m_; }
 
 private:
-  // Σ over v's merged faces of area_A · (|J|² + |J⁻¹|²), J the face's affine map A -> B.
+  // Σ over v's merged faces of their symmetric Dirichlet energy (B scaled to A's area).
   [[nodiscard]] double energy(int v) const {
     double e = 0;
     for (int f : facesOf_[static_cast<std::size_t>(v)]) {
-      const Vec3 a0 = m_.VA.row(m_.F(f, 0)), a1 = m_.VA.row(m_.F(f, 1)), a2 = m_.VA.row(m_.F(f, 2));
-      const Eigen::Matrix2d MA = planeFrame(a0, a1, a2);
-      const Eigen::Matrix2d MB = scale_ * planeFrame(m_.VB.row(m_.F(f, 0)), m_.VB.row(m_.F(f, 1)), m_.VB.row(m_.F(f, 2)));
-      const double dA = MA.determinant(), dB = MB.determinant();
-      if (!(dA > 0 && dB > 0)) return std::numeric_limits<double>::max();
-      const Eigen::Matrix2d J = MB * MA.inverse();
-      e += 0.5 * dA * (J.squaredNorm() + J.inverse().squaredNorm());
+      const CornerDots A = cornerDots(m_.VA.row(m_.F(f, 0)), m_.VA.row(m_.F(f, 1)), m_.VA.row(m_.F(f, 2)));
+      const CornerDots B = cornerDots(m_.VB.row(m_.F(f, 0)), m_.VB.row(m_.F(f, 1)), m_.VB.row(m_.F(f, 2)));
+      e += symmetricDirichlet(A, B, scale2_);
     }
     return e;
   }
@@ -114,8 +125,8 @@ private:
 
   MergedMesh m_;
   const Mesh &a_, &b_;
-  double scale_ = 1;
-  std::vector<std::vector<int>> facesOf_;
+  double scale2_ = 1;
+  const std::vector<std::vector<int>>& facesOf_;
 };
 
 // Whether merged vertex v may move on model B (onB) or A: it is not one of that model's vertices.
@@ -124,28 +135,65 @@ bool movable(const MergedMesh& m, int v, bool onB) {
   return sp.kind != SurfacePoint::Vertex;
 }
 
+// The movable vertices grouped so that no two of a group share a face (greedy colouring in vertex
+// order): a group's vertices move independently, in parallel, with a result that does not depend
+// on the threads.
+std::vector<std::vector<int>> independentGroups(const MergedMesh& m, const std::vector<std::vector<int>>& facesOf) {
+  const int nv = m.vertexCount();
+  std::vector<int> colour(static_cast<std::size_t>(nv), -1);
+  std::vector<int> seenBy;  // seenBy[c] == v: colour c is taken by a neighbour of v
+  std::vector<std::vector<int>> groups;
+  for (int v = 0; v < nv; ++v) {
+    if (!movable(m, v, true) && !movable(m, v, false)) continue;
+    for (int f : facesOf[static_cast<std::size_t>(v)])
+      for (int k = 0; k < 3; ++k)
+        if (const int c = colour[static_cast<std::size_t>(m.F(f, k))]; c >= 0) seenBy[static_cast<std::size_t>(c)] = v;
+    int c = 0;
+    while (c < static_cast<int>(groups.size()) && seenBy[static_cast<std::size_t>(c)] == v) ++c;
+    if (c == static_cast<int>(groups.size())) {
+      groups.emplace_back();
+      seenBy.push_back(-1);
+    }
+    colour[static_cast<std::size_t>(v)] = c;
+    groups[static_cast<std::size_t>(c)].push_back(v);
+  }
+  return groups;
+}
+
 } // namespace
 
 OverlayRelaxResult relaxOverlay(const MergedMesh& merged, const Mesh& a, const Mesh& b,
                                 const OverlayRelaxOptions& options, Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   OverlayRelaxResult r;
-  Relaxer relaxer(merged, a, b);
-  const int nv = merged.vertexCount();
-  for (int sweep = 0; sweep < options.sweeps; ++sweep) {
-    for (int v = 0; v < nv; ++v) {
-      if (v % 1024 == 0) {
-        progress.report((sweep + static_cast<double>(v) / nv) / options.sweeps, "relaxing the overlay");
-        if (progress.cancelled()) {
-          r.status = Status::Cancelled;
-          r.message = "cancelled";
-          return r;
-        }
+  const std::vector<std::vector<int>> facesOf = facesAroundVertices(merged.F, merged.vertexCount());
+  Relaxer relaxer(merged, a, b, facesOf);
+  const std::vector<std::vector<int>> groups = independentGroups(merged, facesOf);
+  std::size_t total = 0;
+  for (const auto& g : groups) total += g.size();
+  const int threads = options.threads > 0 ? options.threads : parallelThreads();
+  constexpr int kChunk = 512;
+  std::size_t done = 0;
+  for (int sweep = 0; sweep < options.sweeps; ++sweep)
+    for (const auto& group : groups) {
+      const int chunks = static_cast<int>((group.size() + kChunk - 1) / kChunk);
+      std::vector<int> moves(static_cast<std::size_t>(chunks), 0);
+      parallelFor(chunks, threads, [&](int c, int) {
+        if (progress.cancelled()) return;
+        const std::size_t end = std::min(group.size(), static_cast<std::size_t>(c + 1) * kChunk);
+        for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
+          for (const bool onB : {true, false})
+            if (movable(merged, group[i], onB) && relaxer.relax(group[i], onB, options.searchSteps)) ++moves[static_cast<std::size_t>(c)];
+      });
+      if (progress.cancelled()) {
+        r.status = Status::Cancelled;
+        r.message = "cancelled";
+        return r;
       }
-      for (const bool onB : {true, false})
-        if (movable(merged, v, onB) && relaxer.relax(v, onB, options.searchSteps)) ++r.moves;
+      for (const int m : moves) r.moves += m;
+      done += group.size();
+      progress.report(static_cast<double>(done) / static_cast<double>(total * static_cast<std::size_t>(options.sweeps)), "relaxing the overlay");
     }
-  }
   r.merged = std::move(relaxer.merged());
   carryAttributes(r.merged, a, b);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

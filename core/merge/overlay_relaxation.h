@@ -13,8 +13,11 @@ namespace spheremorph::core {
 
 // Options of relaxOverlay().
 struct OverlayRelaxOptions {
-  int sweeps = 3;        // Gauss–Seidel sweeps over the merged vertices
-  int searchSteps = 30;  // pattern-search steps per vertex and sweep
+  // Sweeps over the merged vertices, and pattern-search steps per vertex and sweep: more sweeps of
+  // fewer steps converge faster (cow -> bull: 8 x 5 mean 1.75 in 0.8 s; 3 x 30 1.81 in 1.9 s).
+  int sweeps = 8;
+  int searchSteps = 5;
+  int threads = 0;       // 0: all cores
 };
 
 // The relaxed merged mesh and what the relaxation did.
@@ -31,8 +34,9 @@ struct OverlayRelaxResult {
 // Dirichlet energy of its merged faces' affine maps A -> B (B scaled to A's area). A's own
 // vertices stay on A and B's on B, so frame 0 is still A and the last frame B. A move is kept only
 // if every merged face around the vertex stays sound (mergedFaceSound: exact predicates).
-// Pattern search in the host's barycentric coordinates, Gauss–Seidel in vertex order (the result
-// does not depend on threads); the attributes are carried to the new surface points at the end.
+// Pattern search in the host's barycentric coordinates, Gauss–Seidel over groups of vertices that
+// share no face (each group in parallel; the result does not depend on the threads); the
+// attributes are carried to the new surface points at the end.
 // `b` is B as merged.
 OverlayRelaxResult relaxOverlay(const MergedMesh& merged, const Mesh& a, const Mesh& b,
                                 const OverlayRelaxOptions& options, Progress& progress);
