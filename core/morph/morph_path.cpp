@@ -63,12 +63,11 @@ struct MeanAreas {
 
 MeanAreas meanAreas(const MergedMesh& m) { return {faceAreas(m.VA, m.F).mean(), faceAreas(m.VB, m.F).mean()}; }
 
-// Per-face polar decompositions; faces degenerate at either end (or whose decomposition is not a
-// rotation and a positive stretch) have none. Stops early, with a partial result, on a cancel.
+// Per-face polar decompositions; faces degenerate or tiny at either end (or whose decomposition is
+// not a rotation and a positive stretch) have none. Stops early, with a partial result, on a cancel.
 struct FacePolars {
   std::vector<Polar> polar;  // #M
   std::vector<char> own;     // #M: the face has a decomposition of its own
-  std::vector<char> leads;   // #M: ... and is large enough at both ends for it to guide the lift
   Eigen::VectorXd area;      // #M: area on A
 };
 
@@ -77,11 +76,12 @@ FacePolars facePolars(const MergedMesh& m, const MeanAreas& mean, double minQual
   FacePolars r;
   r.polar.resize(static_cast<std::size_t>(nf));
   r.own.assign(static_cast<std::size_t>(nf), 0);
-  r.leads.assign(static_cast<std::size_t>(nf), 0);
   r.area = Eigen::VectorXd::Zero(nf);
-  // A face leads when its area is at least 1e-4 of the mean at both ends (its edges at least about
-  // a hundredth of a typical edge): the maps' rounding and the ends' small differences move the
-  // corners of tinier faces by as much as their size, which turns them every which way.
+  // A face turns by its own rotation when its area is at least 1e-4 of the mean at both ends (its
+  // edges at least about a hundredth of a typical edge): the maps' rounding, the ends' small
+  // differences and the overlay's relaxation move the corners of tinier faces by as much as their
+  // size, which turns them every which way (a self-morph with a relaxed overlay folded 3 % of its
+  // faces when they did).
   const double minA = 1e-4 * mean.a, minB = 1e-4 * mean.b;
   const int chunk = 4096, chunks = (nf + chunk - 1) / chunk;
   parallelFor(chunks, threads, [&](int c, int) {
@@ -94,9 +94,9 @@ FacePolars facePolars(const MergedMesh& m, const MeanAreas& mean, double minQual
       const Polar p = polarDecomposition(a0, a1, b0, b1);
       const double det = p.rotation.toRotationMatrix().determinant();
       if (!(std::abs(det - 1.0) < 1e-6 && p.scale.minCoeff() > 0 && p.scale.allFinite())) continue;
+      if (!(r.area(f) >= minA && 0.5 * b0.cross(b1).norm() >= minB)) continue;
       r.polar[static_cast<std::size_t>(f)] = p;
       r.own[static_cast<std::size_t>(f)] = 1;
-      r.leads[static_cast<std::size_t>(f)] = r.area(f) >= minA && 0.5 * b0.cross(b1).norm() >= minB;
     }
   });
   return r;
@@ -119,11 +119,10 @@ Eigen::Vector3d rotationVector(const Eigen::Quaterniond& q) {
 }
 
 // Lifts the face rotations to quaternions whose signs agree between neighbours: grown in Prim's
-// order on the face graph (the closest rotations first, leading faces before the others) from the
-// largest leading face nearest the global rotation q0, whose sign is q0's. Each face takes the sign
-// nearest the last leading face on its way (its guide), so that small faces turned every which way
-// cannot pass a wrong sign on; a face without a rotation of its own takes its guide's. Returns the
-// rotation vectors (#M x 3).
+// order on the face graph (the closest rotations first, faces with a rotation of their own before
+// the others) from the largest face nearest the global rotation q0, whose sign is q0's. Each face
+// takes the sign nearest the last face with a rotation of its own on its way (its guide); a face
+// without one takes its guide's. Returns the rotation vectors (#M x 3).
 MatX3d liftRotations(const FacePolars& r, const Connectivity& conn, const Eigen::Quaterniond& q0) {
   const int nf = static_cast<int>(r.polar.size());
   MatX3d out = MatX3d::Zero(nf, 3);
@@ -135,7 +134,7 @@ MatX3d liftRotations(const FacePolars& r, const Connectivity& conn, const Eigen:
     const auto fi = static_cast<std::size_t>(f);
     if (!r.own[fi]) continue;
     q[fi] = r.polar[fi].rotation;
-    const double score = (r.leads[fi] ? 1.0 : 1e-300) * r.area(f) * std::abs(q[fi].dot(q0));
+    const double score = r.area(f) * std::abs(q[fi].dot(q0));
     if (score > best) best = score, seed = f;
   }
   struct Item {
@@ -155,13 +154,13 @@ MatX3d liftRotations(const FacePolars& r, const Connectivity& conn, const Eigen:
     const Eigen::Quaterniond& way = it.from < 0 ? q0 : guide[static_cast<std::size_t>(it.from)];
     if (!r.own[fi]) q[fi] = way;
     else if (q[fi].dot(way) < 0) q[fi].coeffs() *= -1.0;
-    guide[fi] = r.leads[fi] ? q[fi] : way;
+    guide[fi] = r.own[fi] ? q[fi] : way;
     for (int k = 0; k < 3; ++k) {
       const int g = Connectivity::face(conn.twin[static_cast<std::size_t>(3 * it.face + k)]);
       const auto gi = static_cast<std::size_t>(g);
       if (done[gi]) continue;
       const double turn = r.own[gi] ? 1.0 - std::abs(q[gi].dot(guide[fi])) : 1.0;
-      queue.push({(r.leads[gi] ? 0.0 : 2.0) + turn, g, it.face});
+      queue.push({(r.own[gi] ? 0.0 : 2.0) + turn, g, it.face});
     }
   }
   for (int f = 0; f < nf; ++f) out.row(f) = rotationVector(q[static_cast<std::size_t>(f)]).transpose();

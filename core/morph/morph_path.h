@@ -16,9 +16,9 @@ namespace spheremorph::core {
 // Settings of the rigid path.
 struct MorphPathOptions {
   // A face turns and stretches by its own polar decomposition only when its shape quality
-  // 4√3·area/Σ|e|² (1 equilateral, 0 degenerate) is at least this at both ends; a flatter one
-  // takes the rotation of the face the lift reaches it from and blends its edges linearly in that
-  // frame. Below 1e-6 the rotation is rounding noise (a model morphed into itself folded half its
+  // 4√3·area/Σ|e|² (1 equilateral, 0 degenerate) is at least this at both ends, and its area at
+  // least 1e-4 of the mean face's at both; a flatter or tinier one takes the rotation of the face
+  // the lift reaches it from and blends its edges linearly in that frame. Below 1e-6 the rotation is rounding noise (a model morphed into itself folded half its
   // faces with 1e-9); 0.02 made 9–15 % of the benchmark's faces blend and swelled its in-betweens.
   double minShapeQuality = 1e-6;
   // Each half-edge weighs 1/ℓ² in the least-squares solve (ℓ: its mean length at the two ends), so
@@ -36,7 +36,7 @@ struct MorphPathOptions {
 // What building the path found, for reports and benchmarks.
 struct MorphPathStats {
   int rigidFaces = 0;              // faces that turn and stretch by their own polar decomposition
-  int followingFaces = 0;          // faces degenerate at an end: a neighbour's rotation, linear stretch
+  int followingFaces = 0;          // faces flat or tiny at an end: a neighbour's rotation, linear stretch
   double maxTurnDeg = 0;           // the largest rotation angle of a face, as lifted (up to 360°)
   double conditionEstimate = 0;    // λ_max/λ_min estimate of the pinned Laplacian (power iterations)
   double endResidual = 0;          // max |solve(t) − end| / diagonal at t = 0 and 1, before the end correction
@@ -62,7 +62,7 @@ struct MorphPathResult {
 // part that turns 200° takes the long way round together with its neighbours. At t every edge of a
 // face aims at R(t)·V·diag(s^t)·Vᵀ·e_A: the rotation along its geodesic, the stretch geometrically
 // (its determinant never passes through zero, and an area-preserving stretch keeps the area on the
-// way). A face degenerate at an end takes a neighbour's rotation and aims at
+// way). A face flat or tiny at an end takes a neighbour's rotation and aims at
 // R(t)·((1−t)·e_A + t·Rᵀ·e_B). One sparse least-squares solve, with a factorisation made once,
 // recovers the positions; the centroid moves on a straight line. Edge weights 1/ℓ² keep small
 // faces of the overlay from being folded by the errors of large ones. The solve reproduces the
@@ -92,7 +92,7 @@ private:
   MatX3d rotationLog_;             // #M x 3: lifted rotation vectors (angle · axis, angle in [0, 2π])
   std::vector<Eigen::Matrix3d> stretchFrame_;  // #M: V of the face's stretch
   MatX3d stretchScale_;            // #M x 3: s of the face's stretch
-  std::vector<int> degenerateSlot_;  // #M: for a face degenerate at an end, its row block in ...
+  std::vector<int> degenerateSlot_;  // #M: for a face flat or tiny at an end, its row block in ...
   MatX3d degenerateEdgeB_;           // ... these B edges rotated back by its R (3 rows each); else -1
   Eigen::VectorXd weight_;         // 3#M: half-edge weights of the solve
   MatX3d endCorrection_[2];        // #Mv x 3: A − solve(0), B − solve(1)
