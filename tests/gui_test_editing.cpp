@@ -478,6 +478,10 @@ void GuiEditingTest::optionsAreRememberedInSettings() {
   auto* maxError = w.optionsPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("maxError"));
   maxError->setValue(0.15);  // per cent of the diagonal
   emit maxError->editingFinished();
+  auto* relax = w.optionsPanel()->findChild<QCheckBox*>(QStringLiteral("relaxOverlay"));
+  QVERIFY(relax && relax->isChecked());  // the default
+  relax->setChecked(false);
+  QVERIFY(!w.controller()->options().relaxOverlay);
   QCOMPARE(w.controller()->options().frameCount, 17);
   QCOMPARE(w.controller()->options().initialMap, core::InitialMapMethod::Thermal);
   QCOMPARE(w.controller()->options().maxError, 0.0015);
@@ -487,6 +491,7 @@ void GuiEditingTest::optionsAreRememberedInSettings() {
   QCOMPARE(fresh.controller()->options().frameCount, 17);
   QCOMPARE(fresh.controller()->options().initialMap, core::InitialMapMethod::Thermal);
   QCOMPARE(fresh.controller()->options().maxError, 0.0015);
+  QVERIFY(!fresh.controller()->options().relaxOverlay);
 }
 
 SPHEREMORPH_GUI_TEST_MAIN(GuiEditingTest)

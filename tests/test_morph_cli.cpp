@@ -145,6 +145,8 @@ private slots:
     QVERIFY2(err.contains("add --map thesis"), qPrintable(err));
     QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--map", "best"}, &err), 1);
     QVERIFY2(err.contains("unknown --map 'best'"), qPrintable(err));
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--overlay", "smooth"}, &err), 1);
+    QVERIFY2(err.contains("unknown --overlay 'smooth' (relaxed or exact)"), qPrintable(err));
   }
 
   // Issue 17 item 2: --max-error E writes a compact merged mesh whose first frame stays within E
@@ -179,9 +181,9 @@ private slots:
     QVERIFY2(err.contains("--max-error must be in [0, 0.1)"), qPrintable(err));
   }
 
-  // Issue 13: --relax-overlay reports its moves, keeps both ends exactly (frame 0 is A and the
+  // Issue 13: the relaxed overlay (the default) reports its moves, keeps both ends exactly (frame 0 is A and the
   // last frame B at every model vertex) and lowers the map distortion against the same run
-  // without it.
+  // with --overlay exact.
   void relaxedOverlay() {
     const std::string dir = spheremorph::test::makeTempDir("morph-cli-relax");
     const QString a = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
@@ -190,7 +192,7 @@ private slots:
       const QString json = QString::fromStdString(dir + (relax ? "/relaxed.json" : "/plain.json"));
       const QString out = QString::fromStdString(dir + (relax ? "/relaxed" : "/plain"));
       QStringList args{"morph", a, b, "--frames", "2", "--out", out, "--features", "none", "--json", json};
-      if (relax) args << "--relax-overlay";
+      if (!relax) args << "--overlay" << "exact";
       if (runCli(args) != 0) return Json();
       QFile f(json);
       return f.open(QIODevice::ReadOnly) ? Json::parse(f.readAll().toStdString()) : Json();

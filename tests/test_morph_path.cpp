@@ -188,14 +188,16 @@ private slots:
   }
 
   // On a real pair as the pipeline maps it by default (cow -> bull, automatic extremity pairs, the
-  // low-distortion map), the rigid path folds far fewer faces than the straight lines, which pass
-  // every face the map turns by more than a right angle within the surface through zero area.
-  // Measured (t = 0.25 / 0.5 / 0.75): flipped 0.13 / 0.60 / 0.15 % against 1.55 / 2.08 / 1.30 %
-  // (the cow's hanging tail swings up to the bull's raised one through t = 0.5). The solve alone
-  // swells the frames (volume ratio 1.050 / 1.068 / 1.051; the sanitizer build maps the same since
-  // the low-distortion map has no time limit); the held volume is exact, by a scale about the
-  // centroid that leaves every face's orientation as solved. Collapsed faces are printed, not
-  // bounded (0.06 % against 1.01 % at t = 0.5).
+  // low-distortion map, the relaxed overlay), the rigid path folds far fewer faces than the
+  // straight lines, which pass every face the map turns by more than a right angle within the
+  // surface through zero area. Measured (t = 0.25 / 0.5 / 0.75): flipped 0.07 / 0.49 / 0.09 %
+  // against 0.63 / 1.24 / 0.57 % (the cow's hanging tail swings up to the bull's raised one through
+  // t = 0.5; on the exact overlay, before the relaxation, 0.13 / 0.60 / 0.15 against 1.55 / 2.08 /
+  // 1.30 %: the relaxation helps the straight lines more, so the bound is half the linear figure).
+  // The solve alone swells the frames (volume ratio 1.058 / 1.080 / 1.060; the sanitizer build
+  // maps the same since the low-distortion map has no time limit); the held volume is exact, by a
+  // scale about the centroid that leaves every face's orientation as solved. Collapsed faces are
+  // printed, not bounded (0.06 % against 1.68 % at t = 0.5).
   void realPairFoldsLessThanLinear() {
     const MergedMesh m = pipelineMerged(loadSample("cow.off"), loadSample("bull.off"));
     const auto path = buildOrFail(m);
@@ -208,7 +210,7 @@ private slots:
             "collapsed %.4f / %.4f",
             t, 100 * rigid.flipped, 100 * linear.flipped, rigid.volumeRatio, unheld.volumeRatio, linear.volumeRatio,
             100 * rigid.collapsed, 100 * linear.collapsed);
-      QVERIFY(rigid.flipped <= 0.4 * linear.flipped);
+      QVERIFY(rigid.flipped <= 0.5 * linear.flipped);
       QVERIFY(std::abs(rigid.volumeRatio - 1.0) < 1e-9);
       QVERIFY(std::abs(unheld.volumeRatio - 1.0) < 0.1);  // the hold corrects the size, not a broken solve
       // The held frame is the solved one scaled about its centroid: same centroid, same shape.

@@ -77,6 +77,21 @@ private slots:
     QVERIFY(decodeProject(firstWriterFile()) == fullProject());
   }
 
+  // Files without "overlay" (all before it) get the relaxed overlay; "exact" round-trips; an
+  // unknown one is refused.
+  void overlayRoundTrips() {
+    ProjectFile p = fullProject();
+    QVERIFY(p.options.relaxOverlay);
+    QVERIFY(decodeProject(firstWriterFile()).options.relaxOverlay);
+    p.options.relaxOverlay = false;
+    const std::string text = encodeProject(p);
+    QVERIFY(text.find("\"overlay\": \"exact\"") != std::string::npos);
+    QVERIFY(decodeProject(text) == p);
+    std::string bad = text;
+    bad.replace(bad.find("\"exact\""), 7, "\"loose\"");
+    QVERIFY_THROWS_EXCEPTION(Error, decodeProject(bad));
+  }
+
   void bytesThatAreNotUtf8AreReplacedNotFatal() {
     ProjectFile p = fullProject();
     p.modelA = "caf\xe9.off";  // Latin-1

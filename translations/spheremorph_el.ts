@@ -604,6 +604,14 @@
 <context>
     <name>spheremorph::ui::OptionsPanel</name>
     <message>
+        <source>Relax the overlay</source>
+        <translation>Χαλάρωση της επικάλυψης</translation>
+    </message>
+    <message>
+        <source>Move the merged vertices within their triangles and edges on the other model so that the map between the two surfaces stretches less; off: where the two sphere maps put them</source>
+        <translation>Μετακίνηση των συγχωνευμένων κορυφών μέσα στα τρίγωνα και τις ακμές τους στο άλλο μοντέλο, ώστε η απεικόνιση μεταξύ των δύο επιφανειών να παραμορφώνεται λιγότερο· απενεργοποιημένη: όπου τις τοποθετούν οι δύο σφαιρικές απεικονίσεις</translation>
+    </message>
+    <message>
         <source>Low distortion, pairs exact</source>
         <translation>Χαμηλή παραμόρφωση, ακριβή ζεύγη</translation>
     </message>

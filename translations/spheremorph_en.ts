@@ -609,6 +609,14 @@
 <context>
     <name>spheremorph::ui::OptionsPanel</name>
     <message>
+        <source>Relax the overlay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the merged vertices within their triangles and edges on the other model so that the map between the two surfaces stretches less; off: where the two sphere maps put them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Low distortion, pairs exact</source>
         <translation type="unfinished"></translation>
     </message>

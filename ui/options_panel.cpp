@@ -34,6 +34,7 @@ PipelineOptions loadOptions(const QSettings& settings) {
   core::parseInterSurfaceMethod(settings.value(QStringLiteral("options/map")).toString().toStdString(), o.map);
   const double maxError = settings.value(QStringLiteral("options/maxError")).toDouble(&ok);
   if (ok && maxError >= 0 && maxError < 0.1) o.maxError = maxError;
+  o.relaxOverlay = settings.value(QStringLiteral("options/relaxOverlay"), o.relaxOverlay).toBool();
   const int frames = settings.value(QStringLiteral("options/frameCount")).toInt(&ok);
   if (ok && frames >= 2) o.frameCount = frames;
   return o;
@@ -49,6 +50,7 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
   settings.setValue(QStringLiteral("options/path"), QString::fromLatin1(core::pathMethodName(o.path)));
   settings.setValue(QStringLiteral("options/map"), QString::fromLatin1(core::interSurfaceMethodName(o.map)));
   settings.setValue(QStringLiteral("options/maxError"), o.maxError);
+  settings.setValue(QStringLiteral("options/relaxOverlay"), o.relaxOverlay);
   settings.setValue(QStringLiteral("options/frameCount"), o.frameCount);
 }
 
@@ -111,6 +113,10 @@ void OptionsPanel::createWidgets() {
   maxError_->setSpecialValueText(tr("exact overlay"));
   maxError_->setToolTip(tr("Compact the merged mesh: collapse edges while both ends stay this close to A and B "
                            "(fewer faces, faster playback and export)"));
+  relaxOverlay_ = new QCheckBox(tr("Relax the overlay"), this);
+  relaxOverlay_->setObjectName(QStringLiteral("relaxOverlay"));
+  relaxOverlay_->setToolTip(tr("Move the merged vertices within their triangles and edges on the other model so that the "
+                               "map between the two surfaces stretches less; off: where the two sphere maps put them"));
   frames_ = new QSpinBox(this);
   frames_->setObjectName(QStringLiteral("frameCount"));
   frames_->setRange(2, 10000);
@@ -138,6 +144,7 @@ void OptionsPanel::layOut() {
   form->addRow(tr("Automatic pairs"), pairMethod_);
   form->addRow(tr("In-betweens"), path_);
   form->addRow(tr("Merged mesh"), maxError_);
+  form->addRow(relaxOverlay_);
   form->addRow(tr("Frames"), frames_);
   form->addRow(tr("Language"), language_);
   auto* note = new QLabel(tr("The language applies at the next start."), this);
@@ -157,6 +164,7 @@ void OptionsPanel::connectWidgets() {
     featureEpsilon_->setEnabled(index == 1);  // ε tunes only the thesis's map
     emitChanged();
   });
+  connect(relaxOverlay_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
   for (QCheckBox* box : {features_, autoPairs_})
     connect(box, &QCheckBox::toggled, this, [this] {
       enablePairWidgets();
@@ -192,6 +200,7 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   enablePairWidgets();
   path_->setCurrentIndex(o.path == core::PathMethod::Rigid ? 0 : 1);
   maxError_->setValue(o.maxError * 100.0);
+  relaxOverlay_->setChecked(o.relaxOverlay);
   frames_->setValue(o.frameCount);
   updating_ = false;
 }
@@ -207,6 +216,7 @@ PipelineOptions OptionsPanel::options() const {
   o.pairMethod = pairMethod_->currentIndex() == 1 ? core::AutoPairMethod::FeaturePoints : core::AutoPairMethod::Extremities;
   o.path = path_->currentIndex() == 1 ? core::PathMethod::Linear : core::PathMethod::Rigid;
   o.maxError = maxError_->value() / 100.0;
+  o.relaxOverlay = relaxOverlay_->isChecked();
   o.frameCount = frames_->value();
   return o;
 }

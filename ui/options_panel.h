@@ -50,6 +50,7 @@ private:
   QComboBox* pairMethod_;  // extremities or the thesis's feature points
   QComboBox* path_;
   QComboBox* map_;  // low-distortion or thesis
+  QCheckBox* relaxOverlay_;  // relax the overlay's vertices within their hosts
   QDoubleSpinBox* maxError_;  // the compact merged mesh's bound, in % of the diagonal (0: exact)
   QSpinBox* frames_;
   QComboBox* language_;

@@ -14,7 +14,7 @@ const char* kHelp =
     "                             [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
     "                             [--map low-distortion|thesis] [--path rigid|linear] [--json FILE]\n"
-    "                             [--max-error E] [--relax-overlay] [--repair [--keep-largest]]\n"
+    "                             [--max-error E] [--overlay relaxed|exact] [--repair [--keep-largest]]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -45,16 +45,17 @@ const char* kHelp =
     "  --max-error compact the merged mesh: collapse its edges while frame 0 stays within E of A\n"
     "              and the last frame within E of B, both ways (E a fraction of each model's\n"
     "              bounding-box diagonal, e.g. 0.001); 0 (default) keeps the exact overlay\n"
-    "  --relax-overlay  move the merged vertices within their triangles and edges on the other\n"
-    "              model so that the map between the two surfaces stretches less (frame 0 stays A,\n"
-    "              the last frame B); off by default\n"
+    "  --overlay   relaxed (default): the merged vertices move within their triangles and edges on\n"
+    "              the other model so that the map between the two surfaces stretches less (frame 0\n"
+    "              stays A, the last frame B); exact: every merged vertex where the two sphere maps\n"
+    "              put it (the thesis)\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --repair    repair both models first, as 'info --repair' does (the changes go in the report's\n"
     "              \"repairs\"); --keep-largest also drops all but each model's largest component\n"
     "  --json      write the report (features, merged_vertices, merged_faces, intersections,\n"
     "              timings, spheremap_a, spheremap_b, features_report, map, low_distortion_map,\n"
     "              feature_map, b_transform,\n"
-    "              compaction (with --max-error), overlay_relaxation (with --relax-overlay), peak_memory_mb, map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
+    "              compaction (with --max-error), overlay_relaxation (relaxed overlay), peak_memory_mb, map_distortion, path, path_stats, frames_quality, a_vertex_to_merged,\n"
     "              b_vertex_to_merged)\n"
     "Exit codes: 0 ok, 1 usage, 2 bad input, 3 computation failed, 4 cancelled.\n";
 
@@ -114,7 +115,9 @@ std::string readFlags(const Args& args, MorphRequest& r) {
     return "unknown --path '" + *v + "' (rigid or linear)";
   r.options.maxError = args.number("--max-error", 0);
   if (!(r.options.maxError >= 0 && r.options.maxError < 0.1)) return "--max-error must be in [0, 0.1)";
-  r.options.relaxOverlay = args.flag("--relax-overlay");
+  const std::string overlay = args.value("--overlay").value_or("relaxed");
+  if (overlay != "relaxed" && overlay != "exact") return "unknown --overlay '" + overlay + "' (relaxed or exact)";
+  r.options.relaxOverlay = overlay == "relaxed";
   r.repair = args.flag("--repair");
   r.keepLargest = args.flag("--keep-largest");
   if (r.keepLargest && !r.repair) return "--keep-largest needs --repair";
@@ -134,9 +137,9 @@ std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& ar
     return std::nullopt;
   }
   const std::optional<Args> args =
-      parseCommand("morph", kHelp, argv, {"--repair", "--keep-largest", "--relax-overlay"},
+      parseCommand("morph", kHelp, argv, {"--repair", "--keep-largest"},
                    {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver",
-                    "--path", "--map", "--max-error", "--auto-pairs"},
+                    "--path", "--map", "--max-error", "--auto-pairs", "--overlay"},
                    exitCode);
   if (!args) return std::nullopt;
   try {

@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Bumped when an algorithm's defaults change, so results stored under older keys are not reused.
-constexpr int kAlgorithmVersion = 4;  // 4: the coarse-to-fine low-distortion map
+constexpr int kAlgorithmVersion = 5;  // 4: the coarse-to-fine low-distortion map; 5: the relaxation in groups
 
 void addPairs(Hasher& h, const FeaturePairs& pairs) {
   h.add(static_cast<std::uint64_t>(pairs.pairs.size()));

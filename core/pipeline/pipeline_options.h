@@ -44,7 +44,7 @@ struct PipelineOptions {
   InterSurfaceMethod map = InterSurfaceMethod::LowDistortion;   // --map
   PathMethod path = PathMethod::Rigid;  // how the in-betweens move (--path)
   double maxError = 0;             // compact merged mesh within this fraction of the diagonals; 0: exact (--max-error)
-  bool relaxOverlay = false;       // relax the merged vertices within their hosts (--relax-overlay)
+  bool relaxOverlay = true;        // relax the merged vertices within their hosts (--overlay relaxed)
   int frameCount = 30;             // frames for export and playback
   bool operator==(const PipelineOptions&) const = default;
 };
