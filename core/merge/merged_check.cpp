@@ -137,9 +137,10 @@ Corners faceCorners(const MatX3d& V, const MatX3i& F, Eigen::Index f) {
   return {Eigen::Vector3d(V.row(F(f, 0))), Eigen::Vector3d(V.row(F(f, 1))), Eigen::Vector3d(V.row(F(f, 2)))};
 }
 
+bool mergedSideSound(const Corners& p, const Corners& q) { return !collinear(p) && normalAgreementSign(p, q) > 0; }
+
 bool mergedFaceSound(const Corners& pa, const Corners& pb, const Corners& s, const Corners& qa, const Corners& qb) {
-  return !collinear(pa) && !collinear(pb) && sphereOrientation(s[0], s[1], s[2]) > 0 && normalAgreementSign(pa, qa) > 0 &&
-         normalAgreementSign(pb, qb) > 0;
+  return sphereOrientation(s[0], s[1], s[2]) > 0 && mergedSideSound(pa, qa) && mergedSideSound(pb, qb);
 }
 
 std::string mergedFoldProblem(const MergedMesh& m, const Mesh& a, const Mesh& b) {

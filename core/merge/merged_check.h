@@ -24,6 +24,10 @@ Corners faceCorners(const MatX3d& V, const MatX3i& F, Eigen::Index f);
 // interval holds 0).
 bool mergedFaceSound(const Corners& pa, const Corners& pb, const Corners& s, const Corners& qa, const Corners& qb);
 
+// mergedFaceSound's test at one end: the merged face's corners p on a model are not collinear and
+// it faces the way the model's face q it lies over faces (exact).
+bool mergedSideSound(const Corners& p, const Corners& q);
+
 // Why the merged mesh `m` of models `a` and `b` (b as merged) is not fold-free at both ends and on
 // the sphere; "" when it is. Every face must be non-degenerate at A's and at B's positions, face
 // the way the face of A (of B) it lies over faces (faceA, faceB), and be positively oriented on the

@@ -73,7 +73,8 @@ public:
     MatX3d& P = onB ? m_.VB : m_.VA;
     const Vec3 start = P.row(v);
     Vec3 w = sp.w;
-    double best = energy(v);
+    const std::vector<CornerDots> fixed = fixedSide(v, onB);
+    double best = energy(v, onB, fixed);
     double h = 0.25 * (sp.kind == SurfacePoint::Face ? w.minCoeff() : std::min(w(0), w(1)));
     for (int it = 0; it < steps && h > 1e-9; ++it) {
       bool improved = false;
@@ -81,8 +82,8 @@ public:
         const Vec3 t = w + h * Vec3(kDirections[d][0], kDirections[d][1], kDirections[d][2]);
         if (!(t(0) > 0 && t(1) > 0 && (sp.kind != SurfacePoint::Face || t(2) > 0))) continue;
         P.row(v) = (t(0) * c[0] + t(1) * c[1] + t(2) * c[2]).transpose();
-        const double e = energy(v);
-        if (e < best && sound(v)) {
+        const double e = energy(v, onB, fixed);
+        if (e < best && sound(v, onB)) {
           best = e;
           w = t;
           improved = true;
@@ -103,23 +104,33 @@ public:
 
 private:
   // Σ over v's merged faces of their symmetric Dirichlet energy (B scaled to A's area).
-  [[nodiscard]] double energy(int v) const {
+  [[nodiscard]] double energy(int v, bool onB, const std::vector<CornerDots>& fixed) const {
     double e = 0;
-    for (int f : facesOf_[static_cast<std::size_t>(v)]) {
-      const CornerDots A = cornerDots(m_.VA.row(m_.F(f, 0)), m_.VA.row(m_.F(f, 1)), m_.VA.row(m_.F(f, 2)));
-      const CornerDots B = cornerDots(m_.VB.row(m_.F(f, 0)), m_.VB.row(m_.F(f, 1)), m_.VB.row(m_.F(f, 2)));
-      e += symmetricDirichlet(A, B, scale2_);
+    const MatX3d& P = onB ? m_.VB : m_.VA;
+    const auto& faces = facesOf_[static_cast<std::size_t>(v)];
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const int f = faces[i];
+      const CornerDots moving = cornerDots(P.row(m_.F(f, 0)), P.row(m_.F(f, 1)), P.row(m_.F(f, 2)));
+      e += onB ? symmetricDirichlet(fixed[i], moving, scale2_) : symmetricDirichlet(moving, fixed[i], scale2_);
     }
     return e;
   }
 
-  // Every merged face around v is sound (exact predicates).
-  [[nodiscard]] bool sound(int v) const {
-    for (int f : facesOf_[static_cast<std::size_t>(v)]) {
-      const Corners qa = faceCorners(a_.V, a_.F, m_.faceA(f)), qb = faceCorners(b_.V, b_.F, m_.faceB(f));
-      if (!mergedFaceSound(faceCorners(m_.VA, m_.F, f), faceCorners(m_.VB, m_.F, f), faceCorners(m_.sphere, m_.F, f), qa, qb))
-        return false;
-    }
+  // The corner dots of v's merged faces on the model v does not move on.
+  [[nodiscard]] std::vector<CornerDots> fixedSide(int v, bool onB) const {
+    const MatX3d& P = onB ? m_.VA : m_.VB;
+    std::vector<CornerDots> out;
+    for (int f : facesOf_[static_cast<std::size_t>(v)]) out.push_back(cornerDots(P.row(m_.F(f, 0)), P.row(m_.F(f, 1)), P.row(m_.F(f, 2))));
+    return out;
+  }
+
+  // Every merged face around v is sound on the model v moves on (exact predicates); the other
+  // end and the sphere do not change, and were sound before.
+  [[nodiscard]] bool sound(int v, bool onB) const {
+    const Mesh& model = onB ? b_ : a_;
+    const MatX3d& P = onB ? m_.VB : m_.VA;
+    for (int f : facesOf_[static_cast<std::size_t>(v)])
+      if (!mergedSideSound(faceCorners(P, m_.F, f), faceCorners(model.V, model.F, onB ? m_.faceB(f) : m_.faceA(f)))) return false;
     return true;
   }
 
