@@ -4,6 +4,7 @@
 #include "core/merge/merged_check.h"
 #include "core/common/parallel_for.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -48,6 +49,16 @@ std::vector<std::vector<int>> facesAroundVertices(const MatX3i& F, int vertices)
   return out;
 }
 
+// The corners of a surface point's host on `model`: its face's three, or its edge's two with the
+// second repeated (the point's third weight is then 0).
+std::array<Vec3, 3> hostCorners(const SurfacePoint& sp, const Mesh& model) {
+  if (sp.kind == SurfacePoint::Face)
+    return {model.V.row(model.F(sp.index, 0)), model.V.row(model.F(sp.index, 1)), model.V.row(model.F(sp.index, 2))};
+  const int f = sp.index / 3, k = sp.index % 3;
+  const Vec3 second = model.V.row(model.F(f, (k + 1) % 3));
+  return {model.V.row(model.F(f, k)), second, second};
+}
+
 // The relaxation's state: the merged mesh being moved and what its energy needs.
 class Relaxer {
 public:
@@ -59,15 +70,7 @@ public:
   // Moves vertex v on model B (onB) or A; true when it moved.
   bool relax(int v, bool onB, int steps) {
     SurfacePoint& sp = onB ? m_.onB[v] : m_.onA[v];
-    const Mesh& model = onB ? b_ : a_;
-    Vec3 c[3];
-    if (sp.kind == SurfacePoint::Face) {
-      for (int k = 0; k < 3; ++k) c[k] = model.V.row(model.F(sp.index, k));
-    } else {
-      const int f = sp.index / 3, k = sp.index % 3;
-      c[0] = model.V.row(model.F(f, k));
-      c[1] = c[2] = model.V.row(model.F(f, (k + 1) % 3));
-    }
+    const std::array<Vec3, 3> c = hostCorners(sp, onB ? b_ : a_);
     static const double kDirections[6][3] = {{1, -1, 0}, {-1, 1, 0}, {1, 0, -1}, {-1, 0, 1}, {0, 1, -1}, {0, -1, 1}};
     const int directions = sp.kind == SurfacePoint::Face ? 6 : 2;
     MatX3d& P = onB ? m_.VB : m_.VA;

@@ -33,7 +33,8 @@ struct OverlayRelaxResult {
 // of X: anywhere in it; on an edge of X: along it) to lower the A-area-weighted symmetric
 // Dirichlet energy of its merged faces' affine maps A -> B (B scaled to A's area). A's own
 // vertices stay on A and B's on B, so frame 0 is still A and the last frame B. A move is kept only
-// if every merged face around the vertex stays sound (mergedFaceSound: exact predicates).
+// if every merged face around the vertex stays sound at the end it moves on (mergedSideSound:
+// exact predicates).
 // Pattern search in the host's barycentric coordinates, Gauss–Seidel over groups of vertices that
 // share no face (each group in parallel; the result does not depend on the threads); the
 // attributes are carried to the new surface points at the end.
