@@ -7,6 +7,7 @@
 #include "core/export/morph_export.h"
 #include "core/features/feature_correspondence.h"
 #include "core/merge/merge_maps.h"
+#include "core/merge/overlay_relaxation.h"
 #include "core/sphere/sphere_map.h"
 
 #include <QtTest>
@@ -182,6 +183,19 @@ private slots:
 
     const auto merged = core::mergeSphereMaps(a, sa.sphere, b, sb.sphere, {});
     QCOMPARE(merged.status, core::Status::Ok);
+
+    // The overlay's relaxation (on by default) cancelled half-way stops within 0.5 s, with no result.
+    core::Status relaxStatus = core::Status::Ok;
+    const double relaxLatency = cancelLatency(
+        [&](core::Progress& p) {
+          const auto r = core::relaxOverlay(merged.merged, a, b, {}, p);
+          return r.merged.vertexCount() == 0 ? r.status : core::Status::Failed;
+        },
+        std::chrono::milliseconds(150), relaxStatus);
+    QVERIFY2(relaxLatency >= 0, "the relaxation finished before it could be cancelled");
+    QCOMPARE(relaxStatus, core::Status::Cancelled);
+    qInfo("relaxation of camel + bear: cancelled after %.3f s", relaxLatency);
+    QVERIFY(test::withinCancelBound(relaxLatency));
     const std::string dir = test::makeTempDir("cancel-export");
     core::Status status = core::Status::Ok;
     std::size_t written = 0;
