@@ -115,9 +115,8 @@ std::string readFlags(const Args& args, MorphRequest& r) {
     return "unknown --path '" + *v + "' (rigid or linear)";
   r.options.maxError = args.number("--max-error", 0);
   if (!(r.options.maxError >= 0 && r.options.maxError < 0.1)) return "--max-error must be in [0, 0.1)";
-  const std::string overlay = args.value("--overlay").value_or("relaxed");
-  if (overlay != "relaxed" && overlay != "exact") return "unknown --overlay '" + overlay + "' (relaxed or exact)";
-  r.options.relaxOverlay = overlay == "relaxed";
+  if (auto v = args.value("--overlay"); v && !core::parseOverlay(*v, r.options.relaxOverlay))
+    return "unknown --overlay '" + *v + "' (relaxed or exact)";
   r.repair = args.flag("--repair");
   r.keepLargest = args.flag("--keep-largest");
   if (r.keepLargest && !r.repair) return "--keep-largest needs --repair";

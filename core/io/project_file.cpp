@@ -98,7 +98,7 @@ std::string encodeProject(const ProjectFile& p) {
                         {"path", pathMethodName(p.options.path)},
                         {"map", interSurfaceMethodName(p.options.map)},
                         {"max_error", p.options.maxError},
-                        {"overlay", p.options.relaxOverlay ? "relaxed" : "exact"},
+                        {"overlay", overlayName(p.options.relaxOverlay)},
                         {"frame_count", p.options.frameCount}};
   Json pairs = Json::array();
   for (const auto& pair : p.pairs.pairs) pairs.push_back(encodePair(pair));
@@ -145,9 +145,8 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
     if (!parseInterSurfaceMethod(map, p.options.map)) opt.fail("unknown 'map' \"" + map + "\" (low-distortion or thesis)");
     p.options.maxError = opt.number("max_error", p.options.maxError);
     if (!(p.options.maxError >= 0 && p.options.maxError < 0.1)) opt.fail("'max_error' must lie in [0, 0.1)");
-    const std::string overlay = opt.string("overlay", p.options.relaxOverlay ? "relaxed" : "exact");
-    if (overlay != "relaxed" && overlay != "exact") opt.fail("unknown 'overlay' \"" + overlay + "\" (relaxed or exact)");
-    p.options.relaxOverlay = overlay == "relaxed";
+    const std::string overlay = opt.string("overlay", overlayName(p.options.relaxOverlay));
+    if (!parseOverlay(overlay, p.options.relaxOverlay)) opt.fail("unknown 'overlay' \"" + overlay + "\" (relaxed or exact)");
     p.options.frameCount = opt.integer("frame_count", p.options.frameCount, 2, 100000);
   }
   p.pairsEdited = r.boolean("pairs_edited", false);

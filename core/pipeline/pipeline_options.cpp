@@ -24,4 +24,12 @@ bool parseInterSurfaceMethod(const std::string& name, InterSurfaceMethod& out) {
   return false;
 }
 
+const char* overlayName(bool relaxed) { return relaxed ? "relaxed" : "exact"; }
+
+bool parseOverlay(const std::string& text, bool& relaxed) {
+  if (text != "relaxed" && text != "exact") return false;
+  relaxed = text == "relaxed";
+  return true;
+}
+
 } // namespace spheremorph::core

@@ -21,6 +21,11 @@ const char* pathMethodName(PathMethod method);
 // Parses "rigid" or "linear"; false for anything else (method unchanged).
 bool parsePathMethod(const std::string& text, PathMethod& method);
 
+// "relaxed" / "exact": the merged mesh's overlay, relaxed or not (--overlay).
+const char* overlayName(bool relaxed);
+// Parses "relaxed" or "exact"; false for anything else (relaxed unchanged).
+bool parseOverlay(const std::string& text, bool& relaxed);
+
 // How the inter-surface map stage makes B's map agree with A's (--map).
 enum class InterSurfaceMethod {
   LowDistortion,  // distortion between the two surfaces minimised, every pair exact (low_distortion_map.h)
