@@ -46,7 +46,7 @@ struct MergeResult {
   MergedMesh merged;
   MergeStats stats;
   std::optional<CompactStats> compaction;  // set when the pipeline compacted the overlay (--max-error)
-  std::optional<OverlayRelaxStats> relaxation;  // set when the pipeline relaxed it (--relax-overlay)
+  std::optional<OverlayRelaxStats> relaxation;  // set when the pipeline relaxed it (--overlay relaxed)
 };
 
 // Sets the merged vertices' positions, normals, texture coordinates and tangents on both models
