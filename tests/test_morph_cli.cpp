@@ -181,9 +181,9 @@ private slots:
     QVERIFY2(err.contains("--max-error must be in [0, 0.1)"), qPrintable(err));
   }
 
-  // Issue 13: the relaxed overlay (the default) reports its moves, keeps both ends exactly (frame 0 is A and the
-  // last frame B at every model vertex) and lowers the map distortion against the same run
-  // with --overlay exact.
+  // Issue 13: the relaxed overlay (the default) reports its moves, keeps both ends exactly (frame
+  // 0 is A and the last frame B at every model vertex) and lowers the map distortion against the
+  // same run with --overlay exact.
   void relaxedOverlay() {
     const std::string dir = spheremorph::test::makeTempDir("morph-cli-relax");
     const QString a = QString::fromStdString(spheremorph::test::samplePath("hand.off"));

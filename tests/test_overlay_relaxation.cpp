@@ -53,7 +53,7 @@ private slots:
     QVERIFY(mergedFoldProblem(hc.merged, hc.a, hc.b).empty());
     const OverlayRelaxResult r = relaxOverlay(hc.merged, hc.a, hc.b, {}, nullProgress());
     QCOMPARE(r.status, Status::Ok);
-    QVERIFY(r.moves > 0);
+    QVERIFY(r.stats.moves > 0);
     const MergedMesh& m = r.merged;
     QVERIFY(m.F == hc.merged.F);
     QVERIFY(m.sphere == hc.merged.sphere);
@@ -66,7 +66,7 @@ private slots:
     const MapDistortion before = measureMapDistortion(hc.merged.VA, hc.merged.VB, hc.merged.F);
     const MapDistortion after = measureMapDistortion(m.VA, m.VB, m.F);
     qInfo("distortion mean %.3f -> %.3f, p95 %.2f -> %.2f; %d moves in %.2f s", before.mean, after.mean, before.p95,
-          after.p95, r.moves, r.seconds);
+          after.p95, r.stats.moves, r.stats.seconds);
     QVERIFY(after.mean < before.mean);
   }
 
@@ -79,7 +79,7 @@ private slots:
     two.threads = 2;
     const OverlayRelaxResult r1 = relaxOverlay(hc.merged, hc.a, hc.b, one, nullProgress());
     const OverlayRelaxResult r2 = relaxOverlay(hc.merged, hc.a, hc.b, two, nullProgress());
-    QCOMPARE(r1.moves, r2.moves);
+    QCOMPARE(r1.stats.moves, r2.stats.moves);
     QVERIFY(r1.merged.VA == r2.merged.VA && r1.merged.VB == r2.merged.VB);
   }
 

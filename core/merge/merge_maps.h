@@ -5,6 +5,7 @@
 #include "core/common/status.h"
 #include "core/merge/compact_merged.h"
 #include "core/merge/merged_mesh.h"
+#include "core/merge/overlay_relaxation.h"
 #include "core/mesh/mesh.h"
 
 #include <optional>
@@ -31,12 +32,6 @@ struct MergeStats {
                                   // oriented (exact test; only near-degenerate inputs produce any)
   long long walkSteps = 0;      // faces and vertices visited by both walks (grows as E_A + E_B + I)
   double walkSeconds = 0, buildSeconds = 0, attributeSeconds = 0, checkSeconds = 0, totalSeconds = 0;
-};
-
-// What the overlay's relaxation did (relaxOverlay).
-struct OverlayRelaxStats {
-  int moves = 0;
-  double seconds = 0;
 };
 
 // The merged mesh, or a status and a message naming the stage that failed.

@@ -3,11 +3,13 @@
 #include "core/merge/merge_maps.h"
 #include "core/merge/merged_check.h"
 #include "core/common/parallel_for.h"
+#include "core/sphere/sphere_geometry.h"
 
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace spheremorph::core {
 
@@ -41,12 +43,11 @@ double symmetricDirichlet(const CornerDots& A, const CornerDots& B, double s2) {
   return s2 * A.dot.dot(B.opposite) / (2.0 * A.twiceArea) + areaRatio * B.dot.dot(A.opposite) / (2.0 * B.twiceArea);
 }
 
-// The merged faces around every merged vertex.
-std::vector<std::vector<int>> facesAroundVertices(const MatX3i& F, int vertices) {
-  std::vector<std::vector<int>> out(static_cast<std::size_t>(vertices));
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(F(f, k))].push_back(static_cast<int>(f));
-  return out;
+// The merged faces around vertex v (in increasing order).
+std::span<const int> facesAround(const VertexStars& stars, int v) {
+  const auto first = static_cast<std::size_t>(stars.start[static_cast<std::size_t>(v)]);
+  const auto last = static_cast<std::size_t>(stars.start[static_cast<std::size_t>(v) + 1]);
+  return {stars.face.data() + first, last - first};
 }
 
 // The corners of a surface point's host on `model`: its face's three, or its edge's two with the
@@ -62,8 +63,8 @@ std::array<Vec3, 3> hostCorners(const SurfacePoint& sp, const Mesh& model) {
 // The relaxation's state: the merged mesh being moved and what its energy needs.
 class Relaxer {
 public:
-  Relaxer(const MergedMesh& merged, const Mesh& a, const Mesh& b, const std::vector<std::vector<int>>& facesOf)
-      : m_(merged), a_(a), b_(b), facesOf_(facesOf) {
+  Relaxer(const MergedMesh& merged, const Mesh& a, const Mesh& b, const VertexStars& stars)
+      : m_(merged), a_(a), b_(b), stars_(stars) {
     scale2_ = faceAreas(m_.VA, m_.F).sum() / faceAreas(m_.VB, m_.F).sum();
   }
 
@@ -110,7 +111,7 @@ private:
   [[nodiscard]] double energy(int v, bool onB, const std::vector<CornerDots>& fixed) const {
     double e = 0;
     const MatX3d& P = onB ? m_.VB : m_.VA;
-    const auto& faces = facesOf_[static_cast<std::size_t>(v)];
+    const std::span<const int> faces = facesAround(stars_, v);
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const int f = faces[i];
       const CornerDots moving = cornerDots(P.row(m_.F(f, 0)), P.row(m_.F(f, 1)), P.row(m_.F(f, 2)));
@@ -123,7 +124,7 @@ private:
   [[nodiscard]] std::vector<CornerDots> fixedSide(int v, bool onB) const {
     const MatX3d& P = onB ? m_.VA : m_.VB;
     std::vector<CornerDots> out;
-    for (int f : facesOf_[static_cast<std::size_t>(v)]) out.push_back(cornerDots(P.row(m_.F(f, 0)), P.row(m_.F(f, 1)), P.row(m_.F(f, 2))));
+    for (int f : facesAround(stars_, v)) out.push_back(cornerDots(P.row(m_.F(f, 0)), P.row(m_.F(f, 1)), P.row(m_.F(f, 2))));
     return out;
   }
 
@@ -132,7 +133,7 @@ private:
   [[nodiscard]] bool sound(int v, bool onB) const {
     const Mesh& model = onB ? b_ : a_;
     const MatX3d& P = onB ? m_.VB : m_.VA;
-    for (int f : facesOf_[static_cast<std::size_t>(v)])
+    for (int f : facesAround(stars_, v))
       if (!mergedSideSound(faceCorners(P, m_.F, f), faceCorners(model.V, model.F, onB ? m_.faceB(f) : m_.faceA(f)))) return false;
     return true;
   }
@@ -140,7 +141,7 @@ private:
   MergedMesh m_;
   const Mesh &a_, &b_;
   double scale2_ = 1;
-  const std::vector<std::vector<int>>& facesOf_;
+  const VertexStars& stars_;
 };
 
 // Whether merged vertex v may move on model B (onB) or A: it is not one of that model's vertices.
@@ -152,14 +153,14 @@ bool movable(const MergedMesh& m, int v, bool onB) {
 // The movable vertices grouped so that no two of a group share a face (greedy colouring in vertex
 // order): a group's vertices move independently, in parallel, with a result that does not depend
 // on the threads.
-std::vector<std::vector<int>> independentGroups(const MergedMesh& m, const std::vector<std::vector<int>>& facesOf) {
+std::vector<std::vector<int>> independentGroups(const MergedMesh& m, const VertexStars& stars) {
   const int nv = m.vertexCount();
   std::vector<int> colour(static_cast<std::size_t>(nv), -1);
   std::vector<int> seenBy;  // seenBy[c] == v: colour c is taken by a neighbour of v
   std::vector<std::vector<int>> groups;
   for (int v = 0; v < nv; ++v) {
     if (!movable(m, v, true) && !movable(m, v, false)) continue;
-    for (int f : facesOf[static_cast<std::size_t>(v)])
+    for (int f : facesAround(stars, v))
       for (int k = 0; k < 3; ++k)
         if (const int c = colour[static_cast<std::size_t>(m.F(f, k))]; c >= 0) seenBy[static_cast<std::size_t>(c)] = v;
     int c = 0;
@@ -174,43 +175,53 @@ std::vector<std::vector<int>> independentGroups(const MergedMesh& m, const std::
   return groups;
 }
 
+// Relaxes one group's vertices on both models, in chunks in parallel; the number of moves, or -1
+// on a cancel.
+int relaxGroup(Relaxer& relaxer, const MergedMesh& merged, const std::vector<int>& group, int steps, int threads,
+               Progress& progress) {
+  constexpr int kChunk = 512;
+  const int chunks = static_cast<int>((group.size() + kChunk - 1) / kChunk);
+  std::vector<int> moves(static_cast<std::size_t>(chunks), 0);
+  parallelFor(chunks, threads, [&](int c, int) {
+    if (progress.cancelled()) return;
+    const std::size_t end = std::min(group.size(), static_cast<std::size_t>(c + 1) * kChunk);
+    for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
+      for (const bool onB : {true, false})
+        if (movable(merged, group[i], onB) && relaxer.relax(group[i], onB, steps)) ++moves[static_cast<std::size_t>(c)];
+  });
+  if (progress.cancelled()) return -1;
+  int total = 0;
+  for (const int m : moves) total += m;
+  return total;
+}
+
 } // namespace
 
 OverlayRelaxResult relaxOverlay(const MergedMesh& merged, const Mesh& a, const Mesh& b,
                                 const OverlayRelaxOptions& options, Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   OverlayRelaxResult r;
-  const std::vector<std::vector<int>> facesOf = facesAroundVertices(merged.F, merged.vertexCount());
-  Relaxer relaxer(merged, a, b, facesOf);
-  const std::vector<std::vector<int>> groups = independentGroups(merged, facesOf);
-  std::size_t total = 0;
+  const VertexStars stars = buildVertexStars(merged.F, merged.vertexCount());
+  Relaxer relaxer(merged, a, b, stars);
+  const std::vector<std::vector<int>> groups = independentGroups(merged, stars);
+  std::size_t total = 0, done = 0;
   for (const auto& g : groups) total += g.size();
   const int threads = options.threads > 0 ? options.threads : parallelThreads();
-  constexpr int kChunk = 512;
-  std::size_t done = 0;
   for (int sweep = 0; sweep < options.sweeps; ++sweep)
     for (const auto& group : groups) {
-      const int chunks = static_cast<int>((group.size() + kChunk - 1) / kChunk);
-      std::vector<int> moves(static_cast<std::size_t>(chunks), 0);
-      parallelFor(chunks, threads, [&](int c, int) {
-        if (progress.cancelled()) return;
-        const std::size_t end = std::min(group.size(), static_cast<std::size_t>(c + 1) * kChunk);
-        for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-          for (const bool onB : {true, false})
-            if (movable(merged, group[i], onB) && relaxer.relax(group[i], onB, options.searchSteps)) ++moves[static_cast<std::size_t>(c)];
-      });
-      if (progress.cancelled()) {
+      const int moves = relaxGroup(relaxer, merged, group, options.searchSteps, threads, progress);
+      if (moves < 0) {
         r.status = Status::Cancelled;
         r.message = "cancelled";
         return r;
       }
-      for (const int m : moves) r.moves += m;
+      r.stats.moves += moves;
       done += group.size();
       progress.report(static_cast<double>(done) / static_cast<double>(total * static_cast<std::size_t>(options.sweeps)), "relaxing the overlay");
     }
   r.merged = std::move(relaxer.merged());
   carryAttributes(r.merged, a, b);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

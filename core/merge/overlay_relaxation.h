@@ -20,13 +20,18 @@ struct OverlayRelaxOptions {
   int threads = 0;       // 0: all cores
 };
 
+// What the relaxation did.
+struct OverlayRelaxStats {
+  int moves = 0;  // vertex positions changed, over all sweeps and both models
+  double seconds = 0;
+};
+
 // The relaxed merged mesh and what the relaxation did.
 struct OverlayRelaxResult {
   Status status = Status::Ok;
   std::string message;
   MergedMesh merged;
-  int moves = 0;         // vertex positions changed, over all sweeps and both models
-  double seconds = 0;
+  OverlayRelaxStats stats;
 };
 
 // Moves every merged vertex that is not a vertex of model X within its host on X (inside a face

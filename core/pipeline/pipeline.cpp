@@ -218,18 +218,20 @@ std::shared_ptr<const MergeResult> Pipeline::merge(Progress& progress) {
   const bool relax = inputs_.options.relaxOverlay;
   const double overlayEnd = maxError > 0 ? 0.3 : 1.0, mergeEnd = relax ? 0.5 * overlayEnd : overlayEnd;
   SubProgress overlay(progress, 0, mergeEnd), relaxing(progress, mergeEnd, overlayEnd), compaction(progress, overlayEnd, 1.0);
-  MergeResult exact = mergeSphereMaps(*inputs_.models[0].mesh, inter->sphereA, *alignedB(progress), inter->sphereB, {}, overlay);
+  const Mesh& a = *inputs_.models[0].mesh;
+  const auto b = alignedB(progress);
+  MergeResult exact = mergeSphereMaps(a, inter->sphereA, *b, inter->sphereB, {}, overlay);
   if (exact.status == Status::Ok && relax) {
-    OverlayRelaxResult relaxed = relaxOverlay(exact.merged, *inputs_.models[0].mesh, *alignedB(progress), {}, relaxing);
+    OverlayRelaxResult relaxed = relaxOverlay(exact.merged, a, *b, {}, relaxing);
     exact.status = relaxed.status;
     exact.message = relaxed.message;
     if (relaxed.status == Status::Ok) exact.merged = std::move(relaxed.merged);
-    exact.relaxation = OverlayRelaxStats{relaxed.moves, relaxed.seconds};
+    exact.relaxation = relaxed.stats;
   }
   if (exact.status == Status::Ok && maxError > 0) {
     CompactOptions co;
     co.maxError = maxError;
-    CompactResult c = compactMergedMesh(exact.merged, *inputs_.models[0].mesh, *alignedB(progress), co, compaction);
+    CompactResult c = compactMergedMesh(exact.merged, a, *b, co, compaction);
     exact.status = c.status;
     exact.message = c.message;
     if (c.status == Status::Ok) exact.merged = std::move(c.merged);
