@@ -107,6 +107,58 @@ private slots:
     }
   }
 
+  // The closed-form Hessian is the exact one with its negative eigenvalues clamped: compared with
+  // the finite-difference Hessian of E over J's columns (x1, x2), projected by an eigensolve and
+  // pulled back to the corners, on stretched, squeezed, nearly isometric and nearly singular maps.
+  void symmetricDirichletHessianIsTheProjectedExactOne() {
+    using Vec6 = Eigen::Matrix<double, 6, 1>;
+    using Mat6 = Eigen::Matrix<double, 6, 6>;
+    auto energy = [](const Vec6& X) {
+      const Eigen::Vector3d x1 = X.head<3>(), x2 = X.tail<3>();
+      const double S = X.squaredNorm(), q = x1.cross(x2).squaredNorm();
+      return S + S / q;
+    };
+    std::mt19937 rng(11);
+    std::normal_distribution<double> n(0, 1);
+    const double scales[] = {1.0, 0.3, 3.0, 1e-2};
+    int clamped = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      Eigen::Matrix<double, 9, 1> q, x;
+      for (int i = 0; i < 9; ++i) q(i) = n(rng);
+      const RestTriangle rest = restTriangle(corner(q, 0), corner(q, 1), corner(q, 2));
+      // Corners: the rest triangle turned, one edge direction scaled, plus noise.
+      const Eigen::Matrix3d R = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+      const double s = scales[trial % 4];
+      for (int i = 0; i < 3; ++i) {
+        Eigen::Vector3d p = corner(q, i);
+        p.x() *= s;
+        x.segment<3>(3 * i) = R * p + (trial % 3 == 0 ? 0.0 : 0.05) * Eigen::Vector3d(n(rng), n(rng), n(rng));
+      }
+      const SymmetricDirichletTerm t = symmetricDirichletTerm(rest, corner(x, 0), corner(x, 1), corner(x, 2));
+      // J's columns and the linear map C (6 x 9) from corners to them.
+      const Eigen::Matrix2d& D = rest.inverseEdges;
+      const double coef[2][3] = {{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}};
+      Eigen::Matrix<double, 6, 9> C = Eigen::Matrix<double, 6, 9>::Zero();
+      for (int k = 0; k < 2; ++k)
+        for (int i = 0; i < 3; ++i) C.block<3, 3>(3 * k, 3 * i) = coef[k][i] * Eigen::Matrix3d::Identity();
+      const Vec6 X = C * x;
+      Mat6 H;
+      const double h = 1e-5 * X.norm();
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) {
+          const Vec6 ea = Vec6::Unit(a) * h, eb = Vec6::Unit(b) * h;
+          H(a, b) = (energy(X + ea + eb) - energy(X + ea - eb) - energy(X - ea + eb) + energy(X - ea - eb)) / (4 * h * h);
+        }
+      const Eigen::SelfAdjointEigenSolver<Mat6> eig(0.5 * (H + H.transpose()));
+      clamped += eig.eigenvalues().minCoeff() < 0;
+      const Mat6 projected = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+      const Eigen::Matrix<double, 9, 9> expected = C.transpose() * projected * C;
+      const double error = (t.hessian - expected).norm() / expected.norm();
+      QVERIFY2(error < 1e-4, qPrintable(QString("trial %1: relative error %2").arg(trial).arg(error)));
+    }
+    QVERIFY(clamped > 10);  // the cases clamp eigenvalues, so the projection itself is tested
+  }
+
   void pairsExactOnCertifiedMaps() {
     const HandCactus hc;
     const LowDistortionMapResult r = hc.run(hc.pairs);

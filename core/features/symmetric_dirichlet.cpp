@@ -28,6 +28,44 @@ std::array<std::array<double, 3>, 2> cornerCoefficients(const RestTriangle& rest
   return {{{-(D(0, 0) + D(1, 0)), D(0, 0), D(1, 0)}, {-(D(0, 1) + D(1, 1)), D(0, 1), D(1, 1)}}};
 }
 
+// The Hessian of the symmetric Dirichlet energy σ1² + σ2² + σ1⁻² + σ2⁻² over the columns
+// (x1, x2) of a 3 x 2 Jacobian J = U Σ Vᵀ, with its negative eigenvalues clamped to 0, in closed
+// form (the eigensystem of Smith, de Goes, Kim 2019, "Analytic eigensystems for isotropic distortion
+// energies", extended from 2 x 2 to 3 x 2): the stretches u_i v_iᵀ (2 + 6σ_i⁻⁴), the twist and the
+// flip (u2 v1ᵀ ∓ u1 v2ᵀ)/√2 ((ψ1 ± ψ2)/(σ1 ± σ2)), and the out-of-plane directions n v_iᵀ, which
+// only add wwᵀ to JᵀJ (ψ_i/σ_i = 2 − 2σ_i⁻⁴). Replaces a 6 x 6 eigensolve per face.
+Eigen::Matrix<double, 6, 6> projectedHessian(const Vec3& x1, const Vec3& x2) {
+  Eigen::Matrix<double, 3, 2> J;
+  J << x1, x2;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+  eig.computeDirect(J.transpose() * J);
+  const Eigen::Vector2d s2 = eig.eigenvalues().cwiseMax(std::numeric_limits<double>::min());
+  const Eigen::Matrix2d V = eig.eigenvectors();
+  const double s[2] = {std::sqrt(s2(0)), std::sqrt(s2(1))};
+  const Vec3 u[2] = {J * V.col(0) / s[0], J * V.col(1) / s[1]};
+  const Vec3 n = u[0].cross(u[1]);
+  // vec of the 3 x 2 matrix a bᵀ, by columns (x1 first).
+  auto vec = [](const Vec3& a, const Eigen::Vector2d& b) {
+    Eigen::Matrix<double, 6, 1> e;
+    e << a * b(0), a * b(1);
+    return e;
+  };
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  auto add = [&H](double lambda, const Eigen::Matrix<double, 6, 1>& e) {
+    if (lambda > 0) H += lambda * e * e.transpose();
+  };
+  const double p3 = std::pow(s[0] * s[1], 3);
+  for (int i = 0; i < 2; ++i) {
+    const double inv4 = 1 / (s2(i) * s2(i));
+    add(2 + 6 * inv4, vec(u[i], V.col(i)));
+    add(2 - 2 * inv4, vec(n, V.col(i)));
+  }
+  const Eigen::Matrix<double, 6, 1> a = vec(u[1], V.col(0)), b = vec(u[0], V.col(1));
+  add(2 - 2 * (s2(0) - s[0] * s[1] + s2(1)) / p3, (a - b) / std::sqrt(2.0));
+  add(2 + 2 * (s2(0) + s[0] * s[1] + s2(1)) / p3, (a + b) / std::sqrt(2.0));
+  return H;
+}
+
 } // namespace
 
 RestTriangle restTriangle(const Vec3& q0, const Vec3& q1, const Vec3& q2) {
@@ -72,17 +110,7 @@ SymmetricDirichletTerm symmetricDirichletTerm(const RestTriangle& rest, const Ve
   const double f = 1 + 1 / q;
   const Eigen::Matrix<double, 6, 1> gS = 2 * X, gf = -gq / (q * q);
   const Eigen::Matrix<double, 6, 1> gx = f * gS + S * gf;
-  Eigen::Matrix<double, 6, 6> Hq;
-  const Mat3 I = Mat3::Identity();
-  Hq.block<3, 3>(0, 0) = 2 * n2 * I - 2 * x2 * x2.transpose();
-  Hq.block<3, 3>(3, 3) = 2 * n1 * I - 2 * x1 * x1.transpose();
-  Hq.block<3, 3>(3, 0) = 4 * x2 * x1.transpose() - 2 * x1 * x2.transpose() - 2 * c * I;
-  Hq.block<3, 3>(0, 3) = Hq.block<3, 3>(3, 0).transpose();
-  const Eigen::Matrix<double, 6, 6> Hf = -Hq / (q * q) + 2 * gq * gq.transpose() / (q * q * q);
-  Eigen::Matrix<double, 6, 6> Hx = f * 2 * Eigen::Matrix<double, 6, 6>::Identity() + gS * gf.transpose() +
-                                   gf * gS.transpose() + S * Hf;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(Hx);
-  Hx = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen::Matrix<double, 6, 6> Hx = projectedHessian(x1, x2);
   // The chain rule through the (constant) linear map from corners to columns.
   const auto coef = cornerCoefficients(rest);
   for (int i = 0; i < 3; ++i) {
