@@ -163,6 +163,32 @@ private slots:
     for (const FeaturePair& p : r.pairs.pairs) QVERIFY(p.name != "extremity");
   }
 
+  // A pose turned round that fits the surface almost as well makes the alignment uncertain, and
+  // the report and the log say so: hand -> cactus (its runner-up turned ~173° scores within 1.5 %),
+  // not cow -> triceratops (19 % apart).
+  void ambiguousAlignmentIsReported() {
+    const std::pair<const char*, const char*> cases[] = {{"hand.off", "cactus.off"}, {"cow.off", "triceratops.off"}};
+    for (const auto& [na, nb] : cases) {
+      const Mesh a = test::loadSample(na), b = test::loadSample(nb);
+      std::vector<std::string> warnings;
+      FeatureCorrespondenceOptions o;
+      o.log = [&](LogLevel level, const std::string& m) {
+        if (level == LogLevel::Warning && m.find("alignment is uncertain") != std::string::npos) warnings.push_back(m);
+      };
+      const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, o, nullProgress());
+      QVERIFY2(r.status == Status::Ok, r.message.c_str());
+      const Json& al = r.report.at("alignment");
+      const double ratio = al.at("runner_up_score").get<double>() / al.at("score").get<double>();
+      const double turn = al.at("runner_up_turn_deg").get<double>();
+      qInfo("%s -> %s: runner-up %.4f x the chosen score, turned %.0f deg", na, nb, ratio, turn);
+      QVERIFY(ratio >= 1.0 && turn > 20);
+      const bool expected = std::string(na) == "hand.off";
+      QCOMPARE(al.at("ambiguous").get<bool>(), expected);
+      QCOMPARE(r.alignment.ambiguous, expected && turn >= 90 && ratio <= AlignmentOptions{}.ambiguityRatio);
+      QCOMPARE(warnings.size(), std::size_t(expected ? 1 : 0));
+    }
+  }
+
   // The thesis's pairing (§3.2.3): feature points inside matched regions, one to one.
   void realPairsHavePairsInMatchedRegions() {
     const std::pair<const char*, const char*> cases[] = {{"cow.off", "bull.off"}, {"cow.off", "triceratops.off"}, {"camel.off", "elephant.off"}, {"head.off", "mannequin-devil.off"}};

@@ -218,6 +218,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>The alignment is uncertain: B turned %1° fits almost as well; if B looks turned round, add a few pairs.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Spheremorph</source>
         <translation type="unfinished"></translation>
     </message>

@@ -117,6 +117,11 @@ void MainWindow::onResultsChanged(Stage stage) {
                           .arg(d.p95, 0, 'f', 1);
     if (merge.compaction && !merge.compaction->compacted)
       message += QLatin1Char(' ') + tr("The compact mesh missed its bound; the exact overlay is shown.");
+    const auto correspondence = controller_->correspondence();
+    if (correspondence && correspondence->alignment.ambiguous)
+      message += QLatin1Char(' ') + tr("The alignment is uncertain: B turned %1° fits almost as well; if B looks turned "
+                                       "round, add a few pairs.")
+                                        .arg(correspondence->alignment.runnerUpTurnDeg, 0, 'f', 0);
     statusBar()->showMessage(message);
   }
   if (!userChoseView_ && stage == Stage::Morph && controller_->morph()) {

@@ -71,6 +71,7 @@ int runMorph(const std::vector<std::string>& argv) {
   for (const auto& [name, mb] : pipeline.peakMemory()) memory[name] = mb;
   core::addPipelineReport(report, pipeline);
   warnUnreachable(pipeline);
+  warnUncertainAlignment(pipeline);
   if (outcome.outOfMemory) markOutOfMemory();
   if (outcome.status != core::Status::Ok) {
     const bool invalid = outcome.stage == core::StageId::Validate && outcome.status == core::Status::BadInput;

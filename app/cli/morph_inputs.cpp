@@ -60,6 +60,16 @@ void warnUnreachable(core::Pipeline& pipeline) {
                inter->featureMap.unreachable.size(), core::featureOptions(pipeline.inputs().options).map.reachDeg);
 }
 
+void warnUncertainAlignment(core::Pipeline& pipeline) {
+  const auto c = pipeline.store()->find<core::FeatureCorrespondenceResult>(core::StageId::Correspondence,
+                                                                           pipeline.keys().correspondence);
+  if (!c || !c->alignment.ambiguous) return;
+  std::fprintf(stderr, "%s: the alignment is uncertain: B turned %.0f degrees fits the surface almost as well "
+               "(%.1f %% apart); if the morph turns B round, give a few pairs (--landmarks or PAIRS.csv)\n",
+               pipeline.inputs().models[1].mesh->name.c_str(), c->alignment.runnerUpTurnDeg,
+               100 * (c->alignment.runnerUpScore / c->alignment.score - 1));
+}
+
 std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline) {
   if (!request.repair) return " (try --repair)";
   core::RepairOptions used;

@@ -16,6 +16,9 @@ core::PipelineInputs readInputs(const MorphRequest& request, core::Json& report)
 // Tells the user (stderr) which given pairs the inter-surface map could not make meet.
 void warnUnreachable(core::Pipeline& pipeline);
 
+// Tells on stderr when the automatic alignment had a turned-round rival almost as good.
+void warnUncertainAlignment(core::Pipeline& pipeline);
+
 // What to try after a model failed validation: --repair, or the repair's own advice after it.
 std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline);
 

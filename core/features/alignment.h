@@ -22,6 +22,9 @@ struct AlignmentOptions {
   double tolerance = 1e-10;       // stop when an ICP step moves less than this (relative to A's size)
   double trim = 3.0;              // correspondences farther than trim x median are ignored
   RegionMatchOptions matching;    // region matching used for the centroid fit and the final match
+  // The alignment is reported ambiguous when a pose turned at least 90° from the chosen one scores
+  // within this factor of it (homer -> man: 1.029, the man upside down; cow -> triceratops: 1.19).
+  double ambiguityRatio = 1.03;
   LogSink log;
 };
 
@@ -36,6 +39,12 @@ struct AlignmentResult {
   double rmsDistance = 0;        // symmetric RMS surface distance after alignment / A's diagonal
   int hypotheses = 0;            // rotation hypotheses tried
   int chosenHypothesis = -1;
+  double score = 0;              // the chosen hypothesis' mean distance after its short ICP / A's diagonal
+  // The best score of a hypothesis whose pose is turned more than 20° from the chosen one (0 when
+  // there is none): close to `score`, surface distance alone cannot choose between the two poses.
+  double runnerUpScore = 0;
+  double runnerUpTurnDeg = 0;    // ... and how far that pose is turned from the chosen one
+  bool ambiguous = false;        // a pose turned >= 90° scores within ambiguityRatio of the chosen one
   bool fromRegionCentroids = false;  // the chosen start came from the matched-centroid fit
   int iterations = 0;            // ICP iterations of the final refinement
   double matchingSeconds = 0;    // time spent in region matching (every hypothesis and the final match), summed over threads

@@ -186,6 +186,11 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
     r.bTransform = r.alignment.transform;
     matching = r.alignment.matching;
     logTo(options.log, LogLevel::Info, "features: " + r.alignment.message);
+    if (r.alignment.ambiguous)
+      logTo(options.log, LogLevel::Warning,
+            "features: the alignment is uncertain: a pose of B turned " +
+                std::to_string(static_cast<int>(std::lround(r.alignment.runnerUpTurnDeg))) +
+                " degrees fits the surface almost as well; if the morph turns B round, give a few pairs by hand");
   } else {
     matching = computeRegionMatching(ga, gb, Eigen::Matrix4d::Identity(), {}, options.alignment.matching);
     r.alignment.matching = matching;
@@ -239,6 +244,10 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
                 {"rms_distance", r.alignment.rmsDistance},
                 {"hypotheses", r.alignment.hypotheses},
                 {"chosen_hypothesis", r.alignment.chosenHypothesis},
+                {"score", r.alignment.score},
+                {"runner_up_score", r.alignment.runnerUpScore},
+                {"runner_up_turn_deg", r.alignment.runnerUpTurnDeg},
+                {"ambiguous", r.alignment.ambiguous},
                 {"from_region_centroids", r.alignment.fromRegionCentroids}}},
               {"seconds",
                {{"concavity", r.analysisA.concavitySeconds + r.analysisB.concavitySeconds},
