@@ -15,6 +15,7 @@
 #include <QElapsedTimer>
 #include <QCheckBox>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <fstream>
 
@@ -71,6 +72,7 @@ class GuiMorphTest : public QObject {
   Q_OBJECT
 private slots:
   void initTestCase();
+  void uncertainAlignmentShowsInTheStatusBar();
   void everyViewDrawsItsLayers();
   void sliderChangesImageWithoutUpload();
   void scrubbingTheRigidPathStaysLive();
@@ -94,6 +96,19 @@ void GuiMorphTest::initTestCase() {
   QTRY_VERIFY_WITH_TIMEOUT(pipelineDone(*window_), 600000);
   QVERIFY2(window_->controller()->lastError().isEmpty(), qPrintable(window_->controller()->lastError()));
   QCOMPARE(window_->currentView(), ui::View::Morph);  // the window shows the morph once it exists
+}
+
+// cactus -> hand: a pose of the hand turned ~176° fits within 1.5 % as well as the chosen one; the
+// status bar says so with the morph's figures.
+void GuiMorphTest::uncertainAlignmentShowsInTheStatusBar() {
+  const auto c = window_->controller()->correspondence();
+  QVERIFY(c);
+  qInfo("runner-up %.4f x the chosen score, turned %.0f deg", c->alignment.runnerUpScore / c->alignment.score,
+        c->alignment.runnerUpTurnDeg);
+  QVERIFY(c->alignment.ambiguous);
+  const QString message = window_->statusBar()->currentMessage();
+  QVERIFY2(message.startsWith(QStringLiteral("Morph ready")) && message.contains(QStringLiteral("The alignment is uncertain")),
+           qPrintable(message));
 }
 
 // Issue 16: the window's pipeline store keeps sphere maps on disk, so a second window (a later
