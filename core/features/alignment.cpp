@@ -306,7 +306,7 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
   }
   res.score = bestScore;
   for (const Outcome& o : outcomes) {
-    const double turn = std::acos(std::clamp((o.T.R * best.R.transpose()).trace() * 0.5 - 0.5, -1.0, 1.0)) * 180 / M_PI;
+    const double turn = Eigen::AngleAxisd(o.T.R * best.R.transpose()).angle() * 180 / M_PI;
     if (turn > 20 && o.score < 1e300 && (res.runnerUpScore == 0 || o.score < res.runnerUpScore))
       res.runnerUpScore = o.score, res.runnerUpTurnDeg = turn;
     res.ambiguous = res.ambiguous || (turn >= 90 && o.score <= options.ambiguityRatio * bestScore);
