@@ -329,6 +329,11 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
   std::vector<Eigen::Vector3d> ringNormals;
   const double totalRecords = static_cast<double>(s.records_.size());
   for (int r = static_cast<int>(s.records_.size()) - 1; r >= 0; --r) {
+    if (r % 4096 == 0 && progress.cancelled()) {  // between levels, too (0.8 s of insertions at 1.2M faces)
+      out.cancelled = true;
+      out.message = "cancelled";
+      return out;
+    }
     const CollapseRecord& rec = s.records_[r];
     const int v = rec.v, u = rec.u;
     // Restore the faces.
@@ -396,7 +401,9 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       improveVertex(x, rowOf(P, w), normals.data(), margins.data(), static_cast<int>(normals.size()), mu, 4);
       X.row(w) = x.transpose();
     }
-    if (alive >= nextLevel || r == 0) {
+    // (No level at the full mesh: the fine optimisation follows with the same objective and its
+    // own phase one; those sweeps were 30 % of the start on bunny00@2 and changed no quantile.)
+    if (alive >= nextLevel && r > 0) {
       // Smoothing sweeps over all vertices present, at this level's barrier weight and margin.
       nextLevel = alive * 1.8;
       ++out.levels;

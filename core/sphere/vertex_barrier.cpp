@@ -300,6 +300,10 @@ BarrierStats optimizeBarrier(MatX3d& X, const MatX3i& F, const MatX3d& P, const 
     }
     mu = std::max(muEnd, mu * s.muFactor);
   }
+  if (progress.cancelled()) {  // a cancel during the last sweep, which it cut short
+    stats.cancelled = true;
+    return stats;
+  }
   updateScale();
   stats.marginReached = t;
   stats.objective = sphereObjective(X, P);
