@@ -24,30 +24,20 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// One-line reason why `mesh` cannot be mapped, or "".
+// One-line reason why `mesh` cannot be mapped, or "". (The connectivity finds a boundary edge
+// and one used twice in the same direction, an inconsistent orientation; a separate check of the
+// directed edges took 0.7 s more at 1.2M faces.)
 std::string meshProblem(const Mesh& mesh) {
   const std::string name = mesh.name.empty() ? "the mesh" : mesh.name;
   const int nV = mesh.vertexCount(), nF = mesh.faceCount();
   if (nV < 4 || nF < 4) return name + ": too small to map onto a sphere (needs at least a tetrahedron)";
   if (!mesh.V.allFinite()) return name + ": has non-finite vertex coordinates";
   if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= nV) return name + ": a face refers to a vertex that does not exist";
-  {
-    // Boundary edges first: a directed edge whose reverse is missing.
-    std::vector<std::uint64_t> directed;
-    directed.reserve(3 * static_cast<std::size_t>(nF));
-    for (int f = 0; f < nF; ++f)
-      for (int k = 0; k < 3; ++k) directed.push_back(directedEdgeKey(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
-    std::sort(directed.begin(), directed.end());
-    for (int f = 0; f < nF; ++f)
-      for (int k = 0; k < 3; ++k)
-        if (!std::binary_search(directed.begin(), directed.end(), directedEdgeKey(mesh.F(f, (k + 1) % 3), mesh.F(f, k))))
-          return name + ": the surface has a boundary (it is not closed) or inconsistent orientation; repair it first";
-  }
   Connectivity c;
   try {
     c = buildConnectivity(mesh.F, nV);
   } catch (const Error& e) {
-    return name + ": " + e.what();
+    return name + ": " + e.what() + "; repair it first";
   }
   for (int t : c.twin)
     if (t < 0) return name + ": the surface has a boundary (it is not closed); repair it first";
@@ -215,11 +205,20 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   r.solver = options.solver;
   const int nF = mesh.faceCount();
   r.epsilon = options.epsilon >= 0 ? options.epsilon : automaticEpsilon(nF);
+  // Each step before the solver's own polls is polled after (1.2M faces: 2.1 s without).
+  auto cancelledHere = [&] {
+    if (!progress.cancelled()) return false;
+    r.status = Status::Cancelled;
+    r.message = "cancelled";
+    r.totalSeconds = secondsSince(t0);
+    return true;
+  };
   if (const std::string problem = meshProblem(mesh); !problem.empty()) {
     r.status = Status::BadInput;
     r.message = problem;
     return r;
   }
+  if (cancelledHere()) return r;
   r.areaMargin = options.areaMargin;
   const std::string name = mesh.name.empty() ? "mesh" : mesh.name;
 
@@ -243,7 +242,9 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   // those are mostly in cache (bunny00 subdivided to 300k faces: 11.0–11.4 s in all against
   // 13.0–14.2 s in the file's order, run back to back).
   const std::vector<int> order = spatialVertexOrder(mesh.V);
-  if (!mapValidated(reorderedMesh(mesh, order), options, name, r, progress)) {
+  const Mesh ordered = reorderedMesh(mesh, order);
+  if (cancelledHere()) return r;
+  if (!mapValidated(ordered, options, name, r, progress)) {
     r.totalSeconds = secondsSince(t0);
     return r;
   }
