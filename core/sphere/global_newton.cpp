@@ -1,10 +1,11 @@
 #include "core/sphere/global_newton.h"
 
+#include "core/common/parallel_for.h"
+#include "core/common/supernodal_cholesky.h"
 #include "core/sphere/sphere_geometry.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/Eigenvalues>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -116,6 +117,8 @@ std::vector<int> movingVertices(const MatX3d& X, const MatX3i& F, const Eigen::V
 BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, const Eigen::VectorXd& margin,
                                  const BarrierNewtonSettings& settings, const Progress& progress) {
   BarrierNewtonStats stats;
+  // Polled between the parts of the set-up and of each step, so that a cancel waits for one part.
+  auto stop = [&] { return stats.cancelled = stats.cancelled || progress.cancelled(); };
   const auto t0 = std::chrono::steady_clock::now();
   const int nV = static_cast<int>(X.rows()), nF = static_cast<int>(F.rows());
   const double mu = settings.mu;
@@ -137,11 +140,16 @@ BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, co
   for (int i = 0; i < n; ++i) local[moving[i]] = i;
   for (int f = 0; f < nF; ++f)
     if (local[F(f, 0)] >= 0 || local[F(f, 1)] >= 0 || local[F(f, 2)] >= 0) faces.push_back(f);
+  if (stop()) return stats;
   HessianPattern pat = buildPattern(F, faces, local, n);
+  if (stop()) return stats;
   const std::size_t nnz = static_cast<std::size_t>(pat.A.nonZeros());
   std::vector<double> values(nnz);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  // (Our supernodal factorisation: Eigen's SimplicialLDLT took most of each step on man refined
+  // to 560k faces, whose patch is large.)
+  SupernodalCholesky solver;
   solver.analyzePattern(pat.A);
+  const int threads = parallelThreads(2);
   std::vector<Eigen::Matrix<double, 3, 2>> T(n);
   Eigen::VectorXd g(2 * n), lambda(n), trace(n);
   MatX3d Y = X, step(n, 3);
@@ -152,10 +160,7 @@ BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, co
   };
   double rho = -1;
   for (int it = 0; it < settings.maxSteps && n > 0; ++it) {
-    if (progress.cancelled()) {
-      stats.cancelled = true;
-      break;
-    }
+    if (stop()) break;
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > settings.maxSeconds) break;
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d x = rowOf(X, moving[i]);
@@ -223,9 +228,7 @@ BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, co
       values[pat.diagonal[i][1]] += shift;
     }
     std::copy(values.begin(), values.end(), pat.A.valuePtr());
-    solver.factorize(pat.A);
-    const bool ok = solver.info() == Eigen::Success && solver.vectorD().minCoeff() > 0;
-    if (!ok) break;
+    if (stop() || !solver.factorize(pat.A, threads) || stop()) break;
     const Eigen::VectorXd d = solver.solve(g);
     if (!d.allFinite()) break;
     const double slope = g.dot(d);
