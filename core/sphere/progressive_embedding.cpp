@@ -271,7 +271,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
     return out;
   }
   Simplifier s(F0, nV, P);
-  if (!s.run(progress)) {
+  if (progress.cancelled() || !s.run(progress)) {
     out.cancelled = progress.cancelled();
     out.message = out.cancelled ? "cancelled" : "mesh simplification got stuck before reaching a tetrahedron";
     return out;

@@ -59,7 +59,7 @@ std::string meshProblem(const Mesh& mesh) {
 std::string cacheSalt(const SphereMapOptions& o) {
   std::ostringstream os;
   os.precision(17);
-  os << "spheremap-v6|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
+  os << "spheremap-v7|" << initialMapName(o.init) << '|' << sphereSolverName(o.solver) << '|' << o.epsilon << '|'
      << o.maxIterations << '|' << o.initIterations << '|' << o.areaMargin;
   if (o.solver == SphereSolver::Brechbuhler) os << '|' << o.brechbuhlerAreaTolerance;
   return os.str();
