@@ -135,7 +135,7 @@ BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, co
   const std::vector<int> moving = movingVertices(X, F, margin, settings.patchRings);
   const int n = static_cast<int>(moving.size());
   stats.movingVertices = n;
-  if (n == 0) return stats;  // every face already holds its margin: nothing to solve
+  if (n == 0 || stop()) return stats;  // n = 0: every face already holds its margin, nothing to solve
   std::vector<int> local(nV, -1), faces;
   for (int i = 0; i < n; ++i) local[moving[i]] = i;
   for (int f = 0; f < nF; ++f)
