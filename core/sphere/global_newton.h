@@ -34,7 +34,7 @@ struct BarrierNewtonStats {
 // Maximises Σ P·X + mu Σ_f w_f log(det_f − margin'_f) over unit rows X (#V x 3) of faces F, from a
 // fold-free X. Riemannian Newton steps in tangent-plane coordinates (2 per vertex): each face's
 // 6 x 6 block of the exact Hessian (the triple product's mixed second derivatives and the sphere's
-// curvature) made positive semidefinite by clamping its eigenvalues, a sparse LDLᵀ solve whose
+// curvature) made positive semidefinite by clamping its eigenvalues, a sparse Cholesky solve whose
 // pattern is analysed once, adaptive Levenberg–Marquardt damping, and a backtracking line search
 // that keeps det_f > margin'_f (and ≥ kMinSafeDet) on every face. A face below its margin starts
 // with margin'_f = det_f/2 and a weight w_f that doubles after every step until det_f reaches

@@ -1,7 +1,6 @@
 #include "core/sphere/sphere_map.h"
 
 #include "core/mesh/connectivity.h"
-#include "core/mesh/edge_key.h"
 #include "core/mesh/vertex_order.h"
 #include "core/sphere/certify.h"
 #include "core/sphere/initial_maps.h"
