@@ -39,7 +39,11 @@ void row(const std::string& label, const std::string& path, const Json& r, doubl
   std::printf(" %6.3f", q.at(2).at("edge_stretch_p99").get<double>());
   const Mesh mid = loadMesh(out + "/frame_0002.obj").mesh;
   const double extent = extentRatio(loadMesh(out + "/frame_0000.obj").mesh, mid, loadMesh(out + "/frame_0004.obj").mesh);
-  std::printf(" %6.3f %8lld %7.1f\n", extent, static_cast<long long>(countSelfIntersections(mid.V, mid.F)), wall);
+  std::printf(" %6.3f %8lld", extent, static_cast<long long>(countSelfIntersections(mid.V, mid.F)));
+  // The share of A's area the path turns by more than half a turn (the map's twists; rigid only).
+  if (r.contains("path_stats")) std::printf(" %7.2f", 100 * r.at("path_stats").at("over_half_turn_area").get<double>());
+  else std::printf(" %7s", "-");
+  std::printf(" %7.1f\n", wall);
   std::fflush(stdout);
 }
 
@@ -61,9 +65,9 @@ int main(int argc, char** argv) {
   }
   std::printf("morph path benchmark (spheremorph-cli morph --features %s --frames 5; flipped and collapsed in %%)\n",
               features.c_str());
-  std::printf("%-22s %-6s %8s %7s %9s %7s %7s %7s %6s %6s %6s %7s %6s %6s %8s %7s\n", "pair", "path", "merged_F", "setup_s",
+  std::printf("%-22s %-6s %8s %7s %9s %7s %7s %7s %6s %6s %6s %7s %6s %6s %8s %7s %7s\n", "pair", "path", "merged_F", "setup_s",
               "s/fr/100k", "flip.25", "flip.5", "flip.75", "vol.25", "vol.5", "vol.75", "coll.5", "str.5", "ext.5",
-              "selfX.5", "wall_s");
+              "selfX.5", "turn180", "wall_s");
   const std::string out = "/tmp/spheremorph-bench-path";
   for (std::size_t i = 0; i + 1 < names.size(); i += 2) {
     const std::string label = names[i].substr(0, names[i].find('.')) + "->" + names[i + 1].substr(0, names[i + 1].find('.'));

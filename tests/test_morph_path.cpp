@@ -138,7 +138,19 @@ private slots:
     const MergedMesh m = selfMerged(body, [&](const Eigen::Vector3d& p) {
       return Eigen::Vector3d(Eigen::AngleAxisd(twist(p.z(), 1.0), Eigen::Vector3d::UnitZ()) * p);
     });
-    const auto path = buildOrFail(m);
+    MorphPathStats stats;
+    const auto path = buildOrFail(m, &stats);
+    // The report names the part turned over half a turn: about the faces beyond z = 3.2, where
+    // the twist passes 180° (each face's own rotation adds the twist's shear, so the border moves).
+    double beyond = 0, whole = 0;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+      const Eigen::Vector3d a = m.VA.row(m.F(f, 0)), b = m.VA.row(m.F(f, 1)), c = m.VA.row(m.F(f, 2));
+      const double area = 0.5 * (b - a).cross(c - a).norm();
+      whole += area;
+      if ((a.z() + b.z() + c.z()) / 3.0 > 3.2) beyond += area;
+    }
+    qInfo("over half a turn: %.4f of the area (beyond z = 3.2: %.4f)", stats.overHalfTurnArea, beyond / whole);
+    QVERIFY(stats.overHalfTurnArea > 0.5 * beyond / whole && stats.overHalfTurnArea < 1.5 * beyond / whole);
     const MatX3d mid = path->solvedPositions(0.5);
     // Vertices near the far end (z > 3.5, off the axis) turn by about +100° at t = 0.5.
     int checked = 0;
@@ -247,7 +259,9 @@ private slots:
   void selfMorphStandsStill() {
     const Mesh ball = makeIcosphere(3);
     const MergedMesh m = pipelineMerged(ball, ball);
-    const auto path = buildOrFail(m);
+    MorphPathStats stats;
+    const auto path = buildOrFail(m, &stats);
+    QCOMPARE(stats.overHalfTurnArea, 0.0);
     const double diag = boundingBoxDiagonal(m.VA);
     const double ends = (m.VB - m.VA).rowwise().norm().maxCoeff() / diag;
     for (double t : {0.25, 0.5, 0.75}) {

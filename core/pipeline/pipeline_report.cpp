@@ -54,6 +54,7 @@ Json pathStatsJson(const MorphPathStats& s) {
   return {{"rigid_faces", s.rigidFaces},
           {"following_faces", s.followingFaces},
           {"max_turn_deg", s.maxTurnDeg},
+          {"over_half_turn_area", s.overHalfTurnArea},
           {"condition_estimate", s.conditionEstimate},
           {"end_residual", s.endResidual},
           {"rotation_seconds", s.rotationSeconds},
