@@ -113,6 +113,34 @@ private slots:
     compareWithSimplicial(blockMatrix(static_cast<int>(cow.V.rows()), meshEdges(cow), 1e-6, 4), "cow");
   }
 
+  // A matrix of whole 2 x 2 blocks stored in both triangles (the sphere map's Newton systems) is
+  // ordered by its blocks: it solves as well, with about the fill of the scalar order.
+  void blockMatricesAreOrderedByBlocks() {
+    const Mesh cow = test::loadSample("cow.off");
+    const SpMat lower = blockMatrix(static_cast<int>(cow.V.rows()), meshEdges(cow), 1e-6, 4);
+    SpMat full = SpMat(lower.selfadjointView<Eigen::Lower>());
+    full.makeCompressed();
+    compareWithSimplicial(full, "cow, both triangles");
+    SupernodalCholesky scalar, blocks;
+    scalar.analyzePattern(lower);
+    blocks.analyzePattern(full);
+    qInfo("factor entries: scalar order %lld, block order %lld", static_cast<long long>(scalar.factorEntries()),
+          static_cast<long long>(blocks.factorEntries()));
+    QVERIFY(blocks.factorEntries() < 1.25 * static_cast<double>(scalar.factorEntries()));
+  }
+
+  // A cancel stops the analysis; the object then refuses to factorise until analysed again.
+  void cancelledAnalysisCannotFactorise() {
+    const SpMat A = blockMatrix(30 * 30, gridEdges(30, 30), 1.0, 8);
+    FlagProgress stop;
+    stop.cancel();
+    SupernodalCholesky chol;
+    QVERIFY(!chol.analyzePattern(A, stop));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, chol.factorize(A));
+    QVERIFY(chol.analyzePattern(A));
+    QVERIFY(chol.factorize(A));
+  }
+
   void refusesIndefiniteMatricesAndReusesThePattern() {
     const SpMat spd = blockMatrix(30 * 30, gridEdges(30, 30), 1.0, 5);
     SpMat indefinite = spd;

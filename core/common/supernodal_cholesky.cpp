@@ -17,34 +17,100 @@ namespace {
 
 using Lists = std::vector<std::vector<int>>;
 
-// The strictly lower pattern of P A Pᵀ by column: for each new column j, the rows i > j
-// (sorted, without duplicates). newIndex: the new position of each original index.
-Lists permutedLowerColumns(const Eigen::SparseMatrix<double>& A, const std::vector<int>& newIndex) {
-  Lists cols(A.cols());
+// A pattern in compressed form: the entries of list j are index[start[j] .. start[j + 1]).
+struct Compressed {
+  std::vector<int> start, index;
+  [[nodiscard]] const int* begin(int j) const { return index.data() + start[j]; }
+  [[nodiscard]] const int* end(int j) const { return index.data() + start[j + 1]; }
+};
+
+// The values value[e] gathered into lists by key[e] (0 <= key < n), in their given order.
+Compressed gather(int n, const std::vector<int>& key, const std::vector<int>& value) {
+  Compressed c;
+  c.start.assign(n + 1, 0);
+  for (int k : key) ++c.start[k + 1];
+  for (int j = 0; j < n; ++j) c.start[j + 1] += c.start[j];
+  c.index.resize(value.size());
+  std::vector<int> fill(c.start.begin(), c.start.end() - 1);
+  for (std::size_t e = 0; e < key.size(); ++e) c.index[fill[key[e]]++] = value[e];
+  return c;
+}
+
+// The strictly lower pattern of P A Pᵀ by column (for each new column j, the rows i > j) and by
+// row (for each new row i, the columns j < i), unsorted. newIndex: the new position of each original
+// index. Each unordered pair is read once, from A's lower triangle.
+struct LowerPattern {
+  Compressed byColumn, byRow;
+};
+
+LowerPattern permutedLower(const Eigen::SparseMatrix<double>& A, const std::vector<int>& newIndex) {
+  std::vector<int> col, row;
   for (int j = 0; j < A.outerSize(); ++j)
     for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
       if (it.row() <= j) continue;
       const int a = newIndex[it.row()], b = newIndex[j];
-      cols[std::min(a, b)].push_back(std::max(a, b));
+      col.push_back(std::min(a, b));
+      row.push_back(std::max(a, b));
     }
-  for (auto& c : cols) {
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
+  const int n = static_cast<int>(A.cols());
+  return {gather(n, col, row), gather(n, row, col)};
+}
+
+// The pattern of the 2 x 2 blocks of A when every column pair (2v, 2v + 1) holds whole blocks
+// (rows 2i and 2i + 1 together, the same in both columns): the systems of tangent-plane
+// unknowns. Empty otherwise.
+Eigen::SparseMatrix<double> blockPattern(const Eigen::SparseMatrix<double>& A) {
+  const int n = static_cast<int>(A.cols());
+  if (n < 2 || n % 2) return {};
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  std::vector<int> start{0}, index;
+  for (int v = 0; v < n / 2; ++v) {
+    const int a = outer[2 * v], b = outer[2 * v + 1], e = outer[2 * v + 2];
+    if (b - a != e - b || (b - a) % 2) return {};
+    for (int k = a; k < b; k += 2) {
+      const int i = inner[k];
+      if (i % 2 || inner[k + 1] != i + 1 || inner[k - a + b] != i || inner[k + 1 - a + b] != i + 1) return {};
+      index.push_back(i / 2);
+    }
+    start.push_back(static_cast<int>(index.size()));
   }
-  return cols;
+  std::vector<double> ones(index.size(), 1.0);
+  Eigen::SparseMatrix<double> B(n / 2, n / 2);
+  B = Eigen::Map<const Eigen::SparseMatrix<double>>(n / 2, n / 2, static_cast<Eigen::Index>(index.size()), start.data(),
+                                                     index.data(), ones.data());
+  return B;
+}
+
+// A fill-reducing order of A (approximate minimum degree of A + Aᵀ): the new position of each
+// column. A matrix of 2 x 2 blocks is ordered by its blocks, each block's two columns kept
+// together: a graph a quarter the size (the sphere map's Newton system of man refined to 560k
+// faces: 0.24–0.36 s of AMD before).
+std::vector<int> minimumDegreeOrder(const Eigen::SparseMatrix<double>& A) {
+  const int n = static_cast<int>(A.cols());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+  Eigen::AMDOrdering<int> amd;
+  const Eigen::SparseMatrix<double> blocks = blockPattern(A);
+  std::vector<int> order(n);
+  if (blocks.cols() > 0) {
+    amd(blocks, inverse);
+    for (int k = 0; k < n / 2; ++k)
+      for (int r = 0; r < 2; ++r) order[2 * inverse.indices()[k] + r] = 2 * k + r;
+  } else {
+    amd(A, inverse);
+    for (int k = 0; k < n; ++k) order[inverse.indices()[k]] = k;
+  }
+  return order;
 }
 
 // The elimination tree of the pattern (Liu's algorithm with path compression): parent of each
 // column, -1 for roots.
-std::vector<int> eliminationTree(const Lists& cols) {
-  const int n = static_cast<int>(cols.size());
-  Lists rowEntries(n);  // for each row i, the columns j < i with an entry (i, j)
-  for (int j = 0; j < n; ++j)
-    for (int i : cols[j]) rowEntries[i].push_back(j);
+std::vector<int> eliminationTree(const LowerPattern& p) {
+  const int n = static_cast<int>(p.byRow.start.size()) - 1;
   std::vector<int> parent(n, -1), ancestor(n, -1);
   for (int i = 0; i < n; ++i)
-    for (int j : rowEntries[i]) {
-      int r = j;
+    for (const int* j = p.byRow.begin(i); j != p.byRow.end(i); ++j) {
+      int r = *j;
       while (ancestor[r] != -1 && ancestor[r] != i) {
         const int next = ancestor[r];
         ancestor[r] = i;
@@ -56,6 +122,22 @@ std::vector<int> eliminationTree(const Lists& cols) {
       }
     }
   return parent;
+}
+
+// The number of entries of L below the diagonal in each column: row i of L is the union of the
+// paths up the elimination tree from the columns of row i of A, stopping at i (its row subtree).
+std::vector<int> columnCounts(const LowerPattern& p, const std::vector<int>& parent) {
+  const int n = static_cast<int>(parent.size());
+  std::vector<int> count(n, 0), mark(n, -1);
+  for (int i = 0; i < n; ++i) {
+    mark[i] = i;
+    for (const int* k = p.byRow.begin(i); k != p.byRow.end(i); ++k)
+      for (int j = *k; mark[j] != i; j = parent[j]) {
+        ++count[j];
+        mark[j] = i;
+      }
+  }
+  return count;
 }
 
 // The children of every node of a forest given by its parents, in increasing order.
@@ -100,49 +182,35 @@ std::int64_t trapezoid(std::int64_t k, std::int64_t m) { return k * m - k * (k -
 
 } // namespace
 
-void SupernodalCholesky::analyzePattern(const SpMat& A) {
+bool SupernodalCholesky::analyzePattern(const SpMat& A, const Progress& progress) {
   if (A.rows() != A.cols()) throw std::invalid_argument("SupernodalCholesky: the matrix is not square");
   if (!A.isCompressed()) throw std::invalid_argument("SupernodalCholesky: the matrix is not compressed");
-  n_ = static_cast<int>(A.rows());
-  const int n = n_;
+  n_ = -1;  // unusable until the analysis is complete
+  const int n = static_cast<int>(A.rows());
   // Fill-reducing order (of the pattern of A + Aᵀ), then a postorder of its elimination tree, which
-  // keeps the fill and makes every subtree a contiguous range of columns.
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
-  Eigen::AMDOrdering<int> amd;
-  amd(A, inverse);
+  // keeps the fill and makes every subtree a contiguous range of columns. A postorder is a
+  // topological order of the tree, so the tree is the same one, relabelled.
+  const std::vector<int> order = minimumDegreeOrder(A);
+  if (progress.cancelled()) return false;
+  const std::vector<int> amdTree = eliminationTree(permutedLower(A, order));
+  const std::vector<int> rank = postorderRank(amdTree);
   newIndex_.assign(n, 0);
-  for (int k = 0; k < n; ++k) newIndex_[inverse.indices()[k]] = k;
-  const std::vector<int> rank = postorderRank(eliminationTree(permutedLowerColumns(A, newIndex_)));
-  for (int& i : newIndex_) i = rank[i];
-  const Lists cols = permutedLowerColumns(A, newIndex_);
-  const std::vector<int> etree = eliminationTree(cols);
-  const Lists etreeChildren = childLists(etree);
-
-  // Row pattern of every column of L below the diagonal: its own entries and its children's rows.
-  Lists pattern(n);
-  std::vector<int> mark(n, -1);
-  for (int j = 0; j < n; ++j) {
-    std::vector<int>& p = pattern[j];
-    mark[j] = j;
-    auto add = [&](int i) {
-      if (mark[i] != j) {
-        mark[i] = j;
-        p.push_back(i);
-      }
-    };
-    for (int i : cols[j]) add(i);
-    for (int c : etreeChildren[j])
-      for (int i : pattern[c]) add(i);
-    std::sort(p.begin(), p.end());
-  }
+  std::vector<int> etree(n, -1), childCount(n, 0);
+  for (int v = 0; v < n; ++v) newIndex_[v] = rank[order[v]];
+  for (int j = 0; j < n; ++j)
+    if (amdTree[j] >= 0) ++childCount[etree[rank[j]] = rank[amdTree[j]]];
+  if (progress.cancelled()) return false;
+  const LowerPattern pattern = permutedLower(A, newIndex_);
+  const std::vector<int> count = columnCounts(pattern, etree);
+  if (progress.cancelled()) return false;
 
   // Fundamental supernodes (chains whose patterns nest exactly), merged with their last child while
   // the explicit zeros that adds stay few (relaxed amalgamation, with CHOLMOD's usual limits):
   // larger dense blocks run at the speed of the dense kernels.
   std::vector<Range> ranges;
   for (int j = 0; j < n; ++j) {
-    const std::int64_t nz = static_cast<std::int64_t>(pattern[j].size()) + 1;
-    if (j > 0 && etree[j - 1] == j && etreeChildren[j].size() == 1 && pattern[j - 1].size() == pattern[j].size() + 1) {
+    const std::int64_t nz = static_cast<std::int64_t>(count[j]) + 1;
+    if (j > 0 && etree[j - 1] == j && childCount[j] == 1 && count[j - 1] == count[j] + 1) {
       ranges.back().last = j + 1;
       ranges.back().nonZeros += nz;
     } else {
@@ -158,7 +226,7 @@ void SupernodalCholesky::analyzePattern(const SpMat& A) {
       const int up = etree[child.last - 1];
       if (up < top.first || up >= top.last) break;
       const std::int64_t k = top.last - child.first;
-      const std::int64_t stored = trapezoid(k, k + static_cast<std::int64_t>(pattern[top.last - 1].size()));
+      const std::int64_t stored = trapezoid(k, k + static_cast<std::int64_t>(count[top.last - 1]));
       const double zeros = static_cast<double>(stored - child.nonZeros - top.nonZeros) / static_cast<double>(stored);
       if (!(k <= 4 || (k <= 16 && zeros < 0.8) || (k <= 48 && zeros < 0.1) || zeros < 0.05)) break;
       child.last = top.last;
@@ -170,31 +238,61 @@ void SupernodalCholesky::analyzePattern(const SpMat& A) {
   const int S = static_cast<int>(merged.size());
   first_.resize(S + 1);
   std::vector<int> supernodeOf(n);
-  rows_.assign(S, {});
-  offset_.assign(S, 0);
-  parent_.assign(S, -1);
-  std::int64_t total = 0;
   for (int s = 0; s < S; ++s) {
-    const Range& r = merged[s];
-    first_[s] = r.first;
-    for (int j = r.first; j < r.last; ++j) {
-      supernodeOf[j] = s;
-      rows_[s].push_back(j);
-    }
-    const std::vector<int>& below = pattern[r.last - 1];
-    rows_[s].insert(rows_[s].end(), below.begin(), below.end());
-    offset_[s] = total;
-    total += static_cast<std::int64_t>(rows_[s].size()) * (r.last - r.first);
+    first_[s] = merged[s].first;
+    for (int j = merged[s].first; j < merged[s].last; ++j) supernodeOf[j] = s;
   }
   first_[S] = n;
-  for (int s = 0; s < S; ++s) {
-    const int k = first_[s + 1] - first_[s];
-    if (static_cast<int>(rows_[s].size()) > k) parent_[s] = supernodeOf[rows_[s][k]];
-  }
+  parent_.assign(S, -1);
+  for (int s = 0; s < S; ++s)
+    if (etree[first_[s + 1] - 1] >= 0) parent_[s] = supernodeOf[etree[first_[s + 1] - 1]];
   children_ = childLists(parent_);
+  if (!supernodeRows(pattern.byColumn.start, pattern.byColumn.index, count)) throw std::logic_error("SupernodalCholesky: a supernode's rows miss its column count");
+  if (progress.cancelled()) return false;
+  relativeRows(n);
+  entryTargets(A, supernodeOf);
+  update_.assign(S, {});
+  n_ = n;
+  return !progress.cancelled();
+}
 
+bool SupernodalCholesky::supernodeRows(const std::vector<int>& columnStart, const std::vector<int>& rowIndex,
+                                       const std::vector<int>& count) {
+  const int S = supernodeCount(), n = first_[S];
+  // Own columns first, then the rows below the last one: the union of A's entries in its
+  // columns and of its children's rows below (children come first in the postorder).
+  rows_.assign(S, {});
+  offset_.assign(S, 0);
+  std::vector<int> mark(n, -1);
+  std::int64_t total = 0;
+  for (int s = 0; s < S; ++s) {
+    const int first = first_[s], end = first_[s + 1];
+    std::vector<int>& rows = rows_[s];
+    for (int j = first; j < end; ++j) rows.push_back(j);
+    auto add = [&](int i) {
+      if (i >= end && mark[i] != s) {
+        mark[i] = s;
+        rows.push_back(i);
+      }
+    };
+    for (int j = first; j < end; ++j)
+      for (int e = columnStart[j]; e < columnStart[j + 1]; ++e) add(rowIndex[e]);
+    for (int c : children_[s])
+      for (std::size_t i = first_[c + 1] - first_[c]; i < rows_[c].size(); ++i) add(rows_[c][i]);
+    std::sort(rows.begin() + (end - first), rows.end());
+    if (static_cast<int>(rows.size()) - (end - first) != count[end - 1]) return false;
+    offset_[s] = total;
+    total += static_cast<std::int64_t>(rows.size()) * (end - first);
+  }
+  factorSize_ = total;
+  values_.clear();
+  return true;
+}
+
+void SupernodalCholesky::relativeRows(int n) {
   // Where each row below a supernode lands in its parent's rows (a subset of them: the rows below a
   // column of L appear in the pattern of its parent in the elimination tree).
+  const int S = supernodeCount();
   relative_.assign(S, {});
   std::vector<int> position(n, -1);
   for (int p = 0; p < S; ++p) {
@@ -210,29 +308,43 @@ void SupernodalCholesky::analyzePattern(const SpMat& A) {
     }
     for (int row : rows_[p]) position[row] = -1;
   }
+}
 
-  // Where each stored entry of the lower triangle of A goes in the dense blocks.
+void SupernodalCholesky::entryTargets(const SpMat& A, const std::vector<int>& supernodeOf) {
+  // Where each stored entry of the lower triangle of A goes in the dense blocks: the entries
+  // gathered by supernode, each found through the positions of that supernode's rows.
   target_.assign(A.nonZeros(), -1);
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
-  for (int j = 0; j < n; ++j)
+  std::vector<int> key, entry, columnOf(A.nonZeros());
+  for (int j = 0; j < static_cast<int>(A.cols()); ++j)
     for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      columnOf[k] = j;
       if (inner[k] < j) continue;
-      const int a = newIndex_[inner[k]], b = newIndex_[j];
-      const int col = std::min(a, b), row = std::max(a, b);
-      const int s = supernodeOf[col];
-      const std::vector<int>& rs = rows_[s];
-      const auto localRow = std::lower_bound(rs.begin(), rs.end(), row) - rs.begin();
-      target_[k] = offset_[s] + static_cast<std::int64_t>(col - first_[s]) * static_cast<std::int64_t>(rs.size()) + localRow;
+      key.push_back(supernodeOf[std::min(newIndex_[inner[k]], newIndex_[j])]);
+      entry.push_back(k);
     }
-  values_.assign(total, 0.0);
-  update_.assign(S, {});
+  const int S = supernodeCount();
+  const Compressed bySupernode = gather(S, key, entry);
+  std::vector<int> position(A.rows(), -1);
+  for (int s = 0; s < S; ++s) {
+    const std::vector<int>& rs = rows_[s];
+    for (std::size_t i = 0; i < rs.size(); ++i) position[rs[i]] = static_cast<int>(i);
+    for (const int* k = bySupernode.begin(s); k != bySupernode.end(s); ++k) {
+      const int a = newIndex_[inner[*k]], b = newIndex_[columnOf[*k]];
+      const int col = std::min(a, b), row = std::max(a, b);
+      target_[*k] = offset_[s] + static_cast<std::int64_t>(col - first_[s]) * static_cast<std::int64_t>(rs.size()) + position[row];
+    }
+    for (int row : rs) position[row] = -1;
+  }
 }
 
 bool SupernodalCholesky::factorize(const SpMat& A, int threads) {
   if (A.rows() != n_ || A.nonZeros() != static_cast<Eigen::Index>(target_.size()))
     throw std::invalid_argument("SupernodalCholesky: the matrix does not have the analysed pattern");
-  std::fill(values_.begin(), values_.end(), 0.0);
+  // (Allocated here rather than in the analysis: the first touch of a large factor's pages costs
+  // as much as the rest of the analysis, and a fill is needed anyway.)
+  values_.assign(static_cast<std::size_t>(factorSize_), 0.0);
   const double* a = A.valuePtr();
   for (std::size_t k = 0; k < target_.size(); ++k)
     if (target_[k] >= 0) values_[target_[k]] += a[k];

@@ -11,6 +11,8 @@
 //   SimplicialLDLT 0.05 / 0.075; path Laplacian (n = 37,705): 0.06 / 0.011, 0.03 / 0.10, 0.03 / 0.036;
 //   armadillo and camel in the same ratios. Solves take the same time in all three (8 ms on
 //   the map system). Our analysis is 3–4 times slower, but runs once per pattern.
+#include "core/common/progress.h"
+
 #include <Eigen/SparseCore>
 
 #include <cstdint>
@@ -25,8 +27,11 @@ public:
   using SpMat = Eigen::SparseMatrix<double>;
 
   // Orders the columns, finds the supernodes and their row patterns for the pattern of `lower`
-  // (only its lower triangle is read; the matrix must be compressed).
-  void analyzePattern(const SpMat& lower);
+  // (only its lower triangle is read; the matrix must be compressed). The column counts come from
+  // the rows' subtrees of the elimination tree and the rows from the supernodal tree, so the rows
+  // of L are never listed column by column. Polls `progress` between its parts: false when
+  // cancelled, and the object cannot factorise until analysed again.
+  bool analyzePattern(const SpMat& lower, const Progress& progress = nullProgress());
 
   // Factorises `lower`, which must have the analysed pattern. False when a pivot is not positive
   // (the matrix is not numerically positive definite); the previous factor is then unusable.
@@ -37,12 +42,20 @@ public:
   [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
   // Entries stored in the factor L (the explicit zeros of relaxed supernodes included).
-  [[nodiscard]] std::int64_t factorEntries() const { return static_cast<std::int64_t>(values_.size()); }
+  [[nodiscard]] std::int64_t factorEntries() const { return factorSize_; }
 
   // Number of supernodes.
   [[nodiscard]] int supernodeCount() const { return static_cast<int>(first_.size()) - 1; }
 
 private:
+  // The rows of every supernode (rows_, offset_) from the strict lower pattern by column
+  // (columnStart, rowIndex, in the factor's order) and the column counts; false when a supernode's
+  // rows below do not number its last column's count (a broken analysis).
+  bool supernodeRows(const std::vector<int>& columnStart, const std::vector<int>& rowIndex, const std::vector<int>& count);
+  // Where the rows below each supernode lie in its parent's rows (relative_).
+  void relativeRows(int n);
+  // Where each stored entry of A's lower triangle goes in values_ (target_).
+  void entryTargets(const SpMat& A, const std::vector<int>& supernodeOf);
   // Assembles supernode s from A's entries and its children's updates, factorises its columns and
   // leaves its own update; false when a pivot is not positive.
   bool factorizeSupernode(int s);
@@ -57,6 +70,7 @@ private:
   std::vector<std::vector<int>> relative_;   // #S: position in the parent's rows of each row below
   std::vector<std::int64_t> target_;     // nnz of the lower triangle: where each entry goes in values_
   std::vector<double> values_;           // the dense supernode blocks of L, column-major
+  std::int64_t factorSize_ = 0;          // entries of values_ (allocated by factorize())
   std::vector<std::vector<double>> update_;  // #S: the pending update (Schur complement) of each supernode
 };
 
