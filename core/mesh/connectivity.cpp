@@ -1,7 +1,6 @@
 #include "core/mesh/connectivity.h"
 
 #include "core/common/status.h"
-#include "core/mesh/edge_key.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -19,30 +18,41 @@ Connectivity buildConnectivity(const MatX3i& F, int vertexCount) {
   c.edgeOf.assign(nh, -1);
   c.outgoing.assign(vertexCount, -1);
 
-  // Twins by sorting the half-edges by their undirected edge (a hash map took 1.6 s of the 4.5 s
-  // that validating a 1.2M-face mesh cost). An edge must have one half-edge (a boundary) or two
-  // of opposite directions.
-  std::vector<std::pair<std::uint64_t, int>> byEdge(nh);
+  // Twins by gathering the half-edges by their smaller end vertex (a counting sort), then
+  // sorting each short group by the larger end: a hash map took 1.6 s of the 4.5 s that
+  // validating a 1.2M-face mesh cost, one sort of all half-edges 0.35 s. An edge must have one
+  // half-edge (a boundary) or two of opposite directions.
+  std::vector<int> start(static_cast<std::size_t>(vertexCount) + 1, 0);
   for (int h = 0; h < nh; ++h) {
     const int a = c.from(h), b = c.to(h);
     if (a < 0 || b < 0 || a >= vertexCount || b >= vertexCount)
       throw Error(Status::BadInput, "a face refers to a vertex that does not exist");
-    byEdge[h] = {undirectedEdgeKey(a, b), h};
+    ++start[std::min(a, b) + 1];
   }
-  std::sort(byEdge.begin(), byEdge.end());
-  for (int i = 0; i < nh;) {
-    int j = i + 1;
-    while (j < nh && byEdge[j].first == byEdge[i].first) ++j;
-    const int h = byEdge[i].second;
-    if (j - i > 2 || (j - i == 2 && c.from(h) == c.from(byEdge[i + 1].second)))
-      throw Error(Status::BadInput,
-                  "an edge is used twice in the same direction (non-manifold edge or inconsistent orientation)");
-    if (j - i == 2) {
-      c.twin[h] = byEdge[i + 1].second;
-      c.twin[byEdge[i + 1].second] = h;
+  for (int v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<int, int>> byEdge(nh);  // (larger end, half-edge), grouped by the smaller end
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int h = 0; h < nh; ++h) {
+      const int a = c.from(h), b = c.to(h);
+      byEdge[fill[std::min(a, b)]++] = {std::max(a, b), h};
     }
-    i = j;
   }
+  for (int v = 0; v < vertexCount; ++v) std::sort(byEdge.begin() + start[v], byEdge.begin() + start[v + 1]);
+  for (int v = 0; v < vertexCount; ++v)
+    for (int i = start[v]; i < start[v + 1];) {
+      int j = i + 1;
+      while (j < start[v + 1] && byEdge[j].first == byEdge[i].first) ++j;
+      const int h = byEdge[i].second;
+      if (j - i > 2 || (j - i == 2 && c.from(h) == c.from(byEdge[i + 1].second)))
+        throw Error(Status::BadInput,
+                    "an edge is used twice in the same direction (non-manifold edge or inconsistent orientation)");
+      if (j - i == 2) {
+        c.twin[h] = byEdge[i + 1].second;
+        c.twin[byEdge[i + 1].second] = h;
+      }
+      i = j;
+    }
   for (int h = 0; h < nh; ++h) {
     if (c.edgeOf[h] >= 0) continue;
     const int e = static_cast<int>(c.edgeHalfEdge.size());

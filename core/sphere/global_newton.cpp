@@ -50,40 +50,77 @@ struct HessianPattern {
   std::vector<std::array<int, 2>> diagonal;      // per moving vertex: offsets of (2v, 2v) and (2v+1, 2v+1)
 };
 
-int offsetOf(const Eigen::SparseMatrix<double>& A, int row, int col) {
-  const int* inner = A.innerIndexPtr();
-  const int* begin = inner + A.outerIndexPtr()[col];
-  const int* end = inner + A.outerIndexPtr()[col + 1];
-  return static_cast<int>(std::lower_bound(begin, end, row) - inner);
+// The moving neighbours of every moving vertex over the active faces, itself included, sorted:
+// the block rows of its two columns (start: #n + 1 offsets into index).
+struct BlockNeighbours {
+  std::vector<int> start, index;
+  // Position of moving vertex i among j's neighbours.
+  [[nodiscard]] int position(int j, int i) const {
+    return static_cast<int>(std::lower_bound(index.begin() + start[j], index.begin() + start[j + 1], i) - index.begin()) - start[j];
+  }
+};
+
+BlockNeighbours blockNeighbours(const MatX3i& F, const std::vector<int>& faces, const std::vector<int>& local, int n) {
+  std::vector<int> count(n + 1, 0);
+  auto pairs = [&](auto&& visit) {
+    for (int v = 0; v < n; ++v) visit(v, v);
+    for (int f : faces)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          if (a != b && local[F(f, a)] >= 0 && local[F(f, b)] >= 0) visit(local[F(f, b)], local[F(f, a)]);
+  };
+  pairs([&](int j, int) { ++count[j + 1]; });
+  for (int j = 0; j < n; ++j) count[j + 1] += count[j];
+  std::vector<int> all(count[n]), fill(count.begin(), count.end() - 1);
+  pairs([&](int j, int i) { all[fill[j]++] = i; });
+  BlockNeighbours nb;
+  nb.start.assign(n + 1, 0);
+  nb.index.reserve(all.size() / 2);
+  for (int j = 0; j < n; ++j) {
+    std::sort(all.begin() + count[j], all.begin() + count[j + 1]);
+    const auto end = std::unique(all.begin() + count[j], all.begin() + count[j + 1]);
+    nb.index.insert(nb.index.end(), all.begin() + count[j], end);
+    nb.start[j + 1] = static_cast<int>(nb.index.size());
+  }
+  return nb;
 }
 
+// The pattern written directly in compressed columns (column 2j + c holds rows 2i and 2i + 1 for
+// every neighbour i of j), each offset found in j's short neighbour list: assembling the same
+// pattern from triplets and looking the offsets up took 0.77 s on man refined to 560k faces.
 HessianPattern buildPattern(const MatX3i& F, const std::vector<int>& faces, const std::vector<int>& local, int n) {
   HessianPattern h;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<std::size_t>(36) * faces.size() + 4 * static_cast<std::size_t>(n));
-  auto block = [&](int a, int b) {
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 2; ++c) trip.emplace_back(2 * a + r, 2 * b + c, 0.0);
-  };
-  for (int v = 0; v < n; ++v) block(v, v);
-  for (int f : faces)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        if (local[F(f, a)] >= 0 && local[F(f, b)] >= 0) block(local[F(f, a)], local[F(f, b)]);
+  const BlockNeighbours nb = blockNeighbours(F, faces, local, n);
   h.A.resize(2 * n, 2 * n);
-  h.A.setFromTriplets(trip.begin(), trip.end());
-  h.A.makeCompressed();
+  h.A.resizeNonZeros(static_cast<Eigen::Index>(4 * nb.index.size()));
+  int* outer = h.A.outerIndexPtr();
+  int* inner = h.A.innerIndexPtr();
+  outer[0] = 0;
+  for (int j = 0; j < n; ++j) {
+    const int size = 2 * (nb.start[j + 1] - nb.start[j]);
+    for (int c = 0; c < 2; ++c) {
+      int* rows = inner + outer[2 * j + c];
+      for (int k = nb.start[j]; k < nb.start[j + 1]; ++k) {
+        *rows++ = 2 * nb.index[k];
+        *rows++ = 2 * nb.index[k] + 1;
+      }
+      outer[2 * j + c + 1] = outer[2 * j + c] + size;
+    }
+  }
+  std::fill(h.A.valuePtr(), h.A.valuePtr() + h.A.nonZeros(), 0.0);
+  // Offset of entry (2i, 2j + c).
+  auto offset = [&](int i, int j, int c) { return outer[2 * j + c] + 2 * nb.position(j, i); };
   h.faceOffsets.resize(faces.size());
-  for (std::size_t i = 0; i < faces.size(); ++i)
+  for (std::size_t fi = 0; fi < faces.size(); ++fi)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
-        const int la = local[F(faces[i], a)], lb = local[F(faces[i], b)];
+        const int la = local[F(faces[fi], a)], lb = local[F(faces[fi], b)];
         const bool both = la >= 0 && lb >= 0;
-        h.faceOffsets[i][2 * (3 * a + b)] = both ? offsetOf(h.A, 2 * la, 2 * lb) : -1;
-        h.faceOffsets[i][2 * (3 * a + b) + 1] = both ? offsetOf(h.A, 2 * la, 2 * lb + 1) : -1;
+        h.faceOffsets[fi][2 * (3 * a + b)] = both ? offset(la, lb, 0) : -1;
+        h.faceOffsets[fi][2 * (3 * a + b) + 1] = both ? offset(la, lb, 1) : -1;
       }
   h.diagonal.resize(n);
-  for (int v = 0; v < n; ++v) h.diagonal[v] = {offsetOf(h.A, 2 * v, 2 * v), offsetOf(h.A, 2 * v + 1, 2 * v + 1)};
+  for (int v = 0; v < n; ++v) h.diagonal[v] = {offset(v, v, 0), offset(v, v, 1) + 1};
   return h;
 }
 
@@ -148,7 +185,10 @@ BarrierNewtonStats barrierNewton(MatX3d& X, const MatX3i& F, const MatX3d& P, co
   // (Our supernodal factorisation: Eigen's SimplicialLDLT took most of each step on man refined
   // to 560k faces, whose patch is large.)
   SupernodalCholesky solver;
-  solver.analyzePattern(pat.A);
+  if (!solver.analyzePattern(pat.A, progress)) {
+    stats.cancelled = true;
+    return stats;
+  }
   const int threads = parallelThreads(2);
   std::vector<Eigen::Matrix<double, 3, 2>> T(n);
   Eigen::VectorXd g(2 * n), lambda(n), trace(n);

@@ -34,6 +34,12 @@ class Simplifier {
 public:
   Simplifier(const MatX3i& F, int nV, const MatX3d& P) : F_(F), P_(P), vf_(nV), alive_(nV, 1), version_(nV, 0), mark_(nV, 0) {
     faceAlive_.assign(F.rows(), 1);
+    // Each list reserved at its vertex's valence first: growing 740k lists one face at a time
+    // took most of the set-up's 0.5 s at 1.5M faces.
+    std::vector<int> valence(nV, 0);
+    for (int f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) ++valence[F(f, k)];
+    for (int v = 0; v < nV; ++v) vf_[v].reserve(valence[v]);
     for (int f = 0; f < F.rows(); ++f)
       for (int k = 0; k < 3; ++k) vf_[F(f, k)].push_back(f);
     aliveCount_ = 0;
@@ -140,25 +146,28 @@ public:
     records_.push_back(r);
   }
 
-  // Collapses until four vertices are left. Returns false if it got stuck.
+  // Collapses until four vertices are left. Returns false if it got stuck or was cancelled.
   bool run(const Progress& progress) {
     std::priority_queue<QueueEntry> q;
     std::vector<int> ring;
     const int nV = static_cast<int>(vf_.size());
+    // Every edge's cost (0.68 s at 1.5M faces): polled as the collapses are.
     auto pushAll = [&] {
       for (int v = 0; v < nV; ++v) {
+        if (v % 4096 == 0 && progress.cancelled()) return false;
         if (!alive_[v]) continue;
         neighbours(v, ring);
         for (int w : ring)
           if (w > v) push(q, v, w);
       }
+      return true;
     };
-    pushAll();
+    if (!pushAll()) return false;
     int sinceCheck = 0;
     while (aliveCount_ > 4) {
       if (q.empty()) {
         const int before = aliveCount_;
-        pushAll();
+        if (!pushAll()) return false;
         bool progressMade = false;
         while (!q.empty() && aliveCount_ > 4) {
           if (tryPop(q, ring)) progressMade = true;

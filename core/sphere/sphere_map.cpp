@@ -25,8 +25,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 // One-line reason why `mesh` cannot be mapped, or "". (The connectivity finds a boundary edge
 // and one used twice in the same direction, an inconsistent orientation; a separate check of the
-// directed edges took 0.7 s more at 1.2M faces.)
-std::string meshProblem(const Mesh& mesh) {
+// directed edges took 0.7 s more at 1.2M faces.) Polls `progress` after the connectivity and
+// returns "" on a cancel, which the caller's next poll reports.
+std::string meshProblem(const Mesh& mesh, const Progress& progress) {
   const std::string name = mesh.name.empty() ? "the mesh" : mesh.name;
   const int nV = mesh.vertexCount(), nF = mesh.faceCount();
   if (nV < 4 || nF < 4) return name + ": too small to map onto a sphere (needs at least a tetrahedron)";
@@ -38,6 +39,7 @@ std::string meshProblem(const Mesh& mesh) {
   } catch (const Error& e) {
     return name + ": " + e.what() + "; repair it first";
   }
+  if (progress.cancelled()) return "";
   for (int t : c.twin)
     if (t < 0) return name + ": the surface has a boundary (it is not closed); repair it first";
   for (int o : c.outgoing)
@@ -88,6 +90,11 @@ bool mapValidated(const Mesh& mesh, const SphereMapOptions& options, const std::
   const int nF = mesh.faceCount();
   const MatX3d P = normalisedTargets(mesh.V, mesh.F);
   const Eigen::VectorXd faceEps = faceMargins(mesh.V, mesh.F, r.epsilon, options.areaMargin);
+  if (progress.cancelled()) {
+    r.status = Status::Cancelled;
+    r.message = "cancelled";
+    return false;
+  }
   // 1. Initial map (thesis §2.2.1), with detection of its failures and a constructed fallback.
   SubProgress initProgress(progress, 0.0, 0.3);
   MatX3d X;
@@ -212,7 +219,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
     r.totalSeconds = secondsSince(t0);
     return true;
   };
-  if (const std::string problem = meshProblem(mesh); !problem.empty()) {
+  if (const std::string problem = meshProblem(mesh, progress); !problem.empty()) {
     r.status = Status::BadInput;
     r.message = problem;
     return r;
@@ -241,6 +248,7 @@ SphereMapResult computeSphereMap(const Mesh& mesh, const SphereMapOptions& optio
   // those are mostly in cache (bunny00 subdivided to 300k faces: 11.0–11.4 s in all against
   // 13.0–14.2 s in the file's order, run back to back).
   const std::vector<int> order = spatialVertexOrder(mesh.V);
+  if (cancelledHere()) return r;
   const Mesh ordered = reorderedMesh(mesh, order);
   if (cancelledHere()) return r;
   if (!mapValidated(ordered, options, name, r, progress)) {
