@@ -420,7 +420,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   const int nf = merged.faceCount();
   result.stats.followingFaces = static_cast<int>(path->degenerateEdgeB_.rows() / 3);
   result.stats.rigidFaces = nf - result.stats.followingFaces;
-  const Eigen::VectorXd turn = path->rotationLog_.rowwise().norm();
+  const Eigen::VectorXd turn = path->turnAngles();
   result.stats.maxTurnDeg = turn.maxCoeff() * 180.0 / kPi;
   result.stats.overHalfTurnArea = (turn.array() > kPi).select(polars.area, 0.0).sum() / std::max(polars.area.sum(), 1e-300);
   result.stats.conditionEstimate = estimateCondition(L, solver->chol);
