@@ -34,12 +34,6 @@ class Simplifier {
 public:
   Simplifier(const MatX3i& F, int nV, const MatX3d& P) : F_(F), P_(P), vf_(nV), alive_(nV, 1), version_(nV, 0), mark_(nV, 0) {
     faceAlive_.assign(F.rows(), 1);
-    // Each list reserved at its vertex's valence first: growing 740k lists one face at a time
-    // took most of the set-up's 0.5 s at 1.5M faces.
-    std::vector<int> valence(nV, 0);
-    for (int f = 0; f < F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) ++valence[F(f, k)];
-    for (int v = 0; v < nV; ++v) vf_[v].reserve(valence[v]);
     for (int f = 0; f < F.rows(); ++f)
       for (int k = 0; k < 3; ++k) vf_[F(f, k)].push_back(f);
     aliveCount_ = 0;
