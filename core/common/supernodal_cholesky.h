@@ -10,7 +10,9 @@
 //   CholmodSupernodalLLT over OpenBLAS, 1 or 2 BLAS threads alike) 0.05 / 0.19, Eigen
 //   SimplicialLDLT 0.05 / 0.075; path Laplacian (n = 37,705): 0.06 / 0.011, 0.03 / 0.10, 0.03 / 0.036;
 //   armadillo and camel in the same ratios. Solves take the same time in all three (8 ms on
-//   the map system). Our analysis is 3–4 times slower, but runs once per pattern.
+//   the map system). Since 2026-12-21 our analysis no longer lists L's rows column by column and
+//   orders block systems by their blocks: bunny00's map system 0.205 -> 0.057 s, its path
+//   Laplacian 0.059 -> 0.030 s (CHOLMOD 0.046 and 0.025 s in the same run).
 #include "core/common/progress.h"
 
 #include <Eigen/SparseCore>
