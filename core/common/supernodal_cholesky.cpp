@@ -247,7 +247,8 @@ bool SupernodalCholesky::analyzePattern(const SpMat& A, const Progress& progress
   for (int s = 0; s < S; ++s)
     if (etree[first_[s + 1] - 1] >= 0) parent_[s] = supernodeOf[etree[first_[s + 1] - 1]];
   children_ = childLists(parent_);
-  if (!supernodeRows(pattern.byColumn.start, pattern.byColumn.index, count)) throw std::logic_error("SupernodalCholesky: a supernode's rows miss its column count");
+  if (!supernodeRows(pattern.byColumn.start, pattern.byColumn.index, count))
+    throw std::logic_error("SupernodalCholesky: a supernode's rows miss its column count");
   if (progress.cancelled()) return false;
   relativeRows(n);
   entryTargets(A, supernodeOf);
