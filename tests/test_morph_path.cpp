@@ -217,9 +217,9 @@ private slots:
   // On a real pair as the pipeline maps it by default (cow -> bull, automatic extremity pairs, the
   // low-distortion map, the relaxed overlay), the rigid path folds far fewer faces than the
   // straight lines, which pass every face the map turns by more than a right angle within the
-  // surface through zero area. The map twists the cow's tail and a hind leg about their own axes
-  // by most of a turn (the extremity pairs hold their tips, not their twist): the path turns those
-  // faces over on the way, as it must, and a band of them faces against both ends around t = 0.5.
+  // surface through zero area. The map turns the cow's tail and a hind leg by most of a turn (up
+  // to 342°; why is not settled, docs/benchmarks.md): the path turns those faces over on the way,
+  // as it must, and a band of them faces against both ends around t = 0.5.
   // So the bound of half the linear figure is on the faces the path turns by at most half a turn,
   // the ones its solve answers for. Measured (t = 0.25 / 0.5 / 0.75): flipped 0.08 / 0.67 / 0.08 %
   // in all, of which 0.036 / 0.035 / 0.026 % within half a turn (the 0.2 % holds there),

@@ -38,8 +38,8 @@ struct MorphPathStats {
   int rigidFaces = 0;              // faces that turn and stretch by their own polar decomposition
   int followingFaces = 0;          // faces flat or tiny at an end: a neighbour's rotation, linear stretch
   double maxTurnDeg = 0;           // the largest rotation angle of a face, as lifted (up to 360°)
-  // Share of A's area whose faces turn by more than 180° as lifted: a part the map twists round (a
-  // limb or a head turned a whole turn about its axis) turns over on the way, and the faces whose
+  // Share of A's area whose faces turn by more than 180° as lifted: a part the map turns round (on
+  // cow -> bull the tail and a hind leg, up to 342°) turns over on the way, and the faces whose
   // normals then point against both ends are counted as flipped although the path follows the map.
   double overHalfTurnArea = 0;
   double conditionEstimate = 0;    // λ_max/λ_min estimate of the pinned Laplacian (power iterations)
