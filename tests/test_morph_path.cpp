@@ -73,18 +73,12 @@ MergedMesh pipelineMerged(const Mesh& a, const Mesh& b) {
   return p.merge(nullProgress())->merged;
 }
 
-// Share of all faces that are flipped at positions X (as measureFrame counts them: the ends
-// agree, the face at X points against both) among those whose turn angle is at most `limit`.
+// Share of all faces that are flipped at positions X (faceFlipped, as measureFrame counts them)
+// among those whose turn angle is at most `limit`.
 double flippedWithin(const MergedMesh& m, const MatX3d& X, const Eigen::VectorXd& turn, double limit) {
   int count = 0;
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    auto normal = [&](const MatX3d& V) {
-      const Eigen::Vector3d a = V.row(m.F(f, 0)), b = V.row(m.F(f, 1)), c = V.row(m.F(f, 2));
-      return Eigen::Vector3d((b - a).cross(c - a));
-    };
-    const Eigen::Vector3d na = normal(m.VA), nb = normal(m.VB), nt = normal(X);
-    if (turn(f) <= limit && na.dot(nb) > 0 && nt.dot(na) < 0 && nt.dot(nb) < 0) ++count;
-  }
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    if (turn(f) <= limit && faceFlipped(m.VA, m.VB, X, m.F, f)) ++count;
   return static_cast<double>(count) / static_cast<double>(m.F.rows());
 }
 
@@ -157,15 +151,13 @@ private slots:
     const auto path = buildOrFail(m, &stats);
     // The report names the part turned over half a turn: about the faces beyond z = 3.2, where
     // the twist passes 180° (each face's own rotation adds the twist's shear, so the border moves).
-    double beyond = 0, whole = 0;
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-      const Eigen::Vector3d a = m.VA.row(m.F(f, 0)), b = m.VA.row(m.F(f, 1)), c = m.VA.row(m.F(f, 2));
-      const double area = 0.5 * (b - a).cross(c - a).norm();
-      whole += area;
-      if ((a.z() + b.z() + c.z()) / 3.0 > 3.2) beyond += area;
-    }
-    qInfo("over half a turn: %.4f of the area (beyond z = 3.2: %.4f)", stats.overHalfTurnArea, beyond / whole);
-    QVERIFY(stats.overHalfTurnArea > 0.5 * beyond / whole && stats.overHalfTurnArea < 1.5 * beyond / whole);
+    const Eigen::VectorXd area = faceAreas(m.VA, m.F);
+    double beyond = 0;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+      if ((m.VA(m.F(f, 0), 2) + m.VA(m.F(f, 1), 2) + m.VA(m.F(f, 2), 2)) / 3.0 > 3.2) beyond += area(f);
+    beyond /= area.sum();
+    qInfo("over half a turn: %.4f of the area (beyond z = 3.2: %.4f)", stats.overHalfTurnArea, beyond);
+    QVERIFY(stats.overHalfTurnArea > 0.5 * beyond && stats.overHalfTurnArea < 1.5 * beyond);
     const MatX3d mid = path->solvedPositions(0.5);
     // Vertices near the far end (z > 3.5, off the axis) turn by about +100° at t = 0.5.
     int checked = 0;

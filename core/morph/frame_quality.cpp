@@ -28,6 +28,11 @@ void edgeStretch(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const Mat
 
 } // namespace
 
+bool faceFlipped(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, Eigen::Index f) {
+  const Eigen::Vector3d nA = faceNormal(VA, F, f), nB = faceNormal(VB, F, f), nT = faceNormal(Vt, F, f);
+  return nA.dot(nB) > 0 && nT.dot(nA) < 0 && nT.dot(nB) < 0;
+}
+
 double percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
   const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
@@ -47,7 +52,7 @@ FrameQuality measureFrame(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, 
   Eigen::Index flipped = 0, collapsed = 0;
   for (Eigen::Index f = 0; f < nf; ++f) {
     const Eigen::Vector3d nA = faceNormal(VA, F, f), nB = faceNormal(VB, F, f), nT = faceNormal(Vt, F, f);
-    if (nA.dot(nB) > 0 && nT.dot(nA) < 0 && nT.dot(nB) < 0) ++flipped;
+    if (faceFlipped(VA, VB, Vt, F, f)) ++flipped;
     if (0.5 * nT.norm() < 0.1 * ((1.0 - t) * 0.5 * nA.norm() + t * 0.5 * nB.norm())) ++collapsed;
   }
   q.flipped = static_cast<double>(flipped) / static_cast<double>(nf);

@@ -14,6 +14,10 @@ struct FrameQuality {
   double edgeStretchP99 = 0;   // 99th percentile over edges of |len_t / ((1−t)·len_A + t·len_B) − 1|
 };
 
+// True when face f of the frame Vt is flipped as METRICS.md counts it: its two ends agree
+// (n_A·n_B > 0) and its normal in Vt points against both.
+bool faceFlipped(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, Eigen::Index f);
+
 // Measures the frame Vt at t of a morph from VA to VB (all #V x 3 on the faces F, a closed
 // oriented manifold as every merged mesh is).
 FrameQuality measureFrame(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, double t);

@@ -85,7 +85,7 @@ public:
   // Number of merged vertices.
   [[nodiscard]] int vertexCount() const { return n_; }
   // The angle each face turns on the way (#M, radians, up to 2π): its rotation as lifted. Faces
-  // beyond π turn over on the way (the map twists them round), wherever the solve puts them.
+  // beyond π turn over on the way (the map turns them round), wherever the solve puts them.
   [[nodiscard]] Eigen::VectorXd turnAngles() const { return rotationLog_.rowwise().norm(); }
 
 private:
