@@ -149,7 +149,7 @@ private:
       std::vector<Vec3> P(nv);
       parallelFor(nv, pb_.threads, [&](int v, int) {
         (*T)[v] = tangentBasis(s->X.row(v).transpose());
-        const SurfacePoint sp = surfacePoint(pb_.locA, pb_.VA, s->X.row(v).transpose(), s->hint[v]);
+        const MappedPoint sp = surfacePoint(pb_.locA, pb_.VA, s->X.row(v).transpose(), s->hint[v]);
         P[v] = sp.p;
         K[v] = sp.dp * (*T)[v].transpose();
       });

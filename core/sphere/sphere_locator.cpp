@@ -58,7 +58,7 @@ Eigen::Vector3d SphereLocator::barycentric(const Eigen::Vector3d& u, int f) cons
   return l / l.sum();
 }
 
-SurfacePoint surfacePoint(const SphereLocator& locator, const MatX3d& V, const Eigen::Vector3d& u, int f) {
+MappedPoint surfacePoint(const SphereLocator& locator, const MatX3d& V, const Eigen::Vector3d& u, int f) {
   // λ_i = n_i·u / (N·u) with n_i = s_j × s_k and N = Σ n_i, so p = M u / (N·u), M = Σ P_i n_iᵀ.
   const MatX3i& F = locator.faces();
   const MatX3d& S = locator.sphere();
@@ -70,7 +70,7 @@ SurfacePoint surfacePoint(const SphereLocator& locator, const MatX3d& V, const E
     N += n;
   }
   const double d = N.dot(u);
-  SurfacePoint sp;
+  MappedPoint sp;
   sp.p = M * u / d;
   sp.dp = (M - sp.p * N.transpose()) / d;
   return sp;

@@ -37,11 +37,11 @@ private:
 
 // The model's point that sphere point u stands for, through face f of the map, and its Jacobian:
 // p(u) = Σ λ_i(u) P_i with gnomonic λ (SphereLocator::barycentric), dp/du (3 x 3, zero along u).
-struct SurfacePoint {
+struct MappedPoint {
   Eigen::Vector3d p;
   Eigen::Matrix3d dp;
 };
 // V: #V x 3 the model's positions; locator: its sphere map.
-SurfacePoint surfacePoint(const SphereLocator& locator, const MatX3d& V, const Eigen::Vector3d& u, int f);
+MappedPoint surfacePoint(const SphereLocator& locator, const MatX3d& V, const Eigen::Vector3d& u, int f);
 
 } // namespace spheremorph::core
