@@ -158,6 +158,15 @@ private slots:
     beyond /= area.sum();
     qInfo("over half a turn: %.4f of the area (beyond z = 3.2: %.4f)", stats.overHalfTurnArea, beyond);
     QVERIFY(stats.overHalfTurnArea > 0.5 * beyond && stats.overHalfTurnArea < 1.5 * beyond);
+    // ... as one part: the far end, turned about its own axis (z stays), by the twist and its shear.
+    QVERIFY(!stats.turnedPatches.empty());
+    const TurnedPatch& end = stats.turnedPatches.front();
+    qInfo("turned part: %.4f of the area, %d faces, up to %.1f deg, centre z %.3f", end.area, end.faces, end.maxTurnDeg,
+          end.centroidA.z());
+    QVERIFY(end.area > 0.9 * stats.overHalfTurnArea && end.area <= stats.overHalfTurnArea + 1e-12);
+    QVERIFY(end.centroidA.z() > 3.0);
+    QVERIFY(std::abs(end.centroidB.z() - end.centroidA.z()) < 1e-9);
+    QVERIFY(end.maxTurnDeg > 180 && end.maxTurnDeg < 240);
     const MatX3d mid = path->solvedPositions(0.5);
     // Vertices near the far end (z > 3.5, off the axis) turn by about +100° at t = 0.5.
     int checked = 0;
@@ -227,6 +236,18 @@ private slots:
     const auto path = buildOrFail(m, &stats);
     const Eigen::VectorXd turn = path->turnAngles();
     qInfo("over half a turn: %.2f %% of the area", 100 * stats.overHalfTurnArea);
+    // The parts turned over are reported largest first, each beyond half a turn, together no more
+    // than the area over half a turn.
+    double parts = 0;
+    for (std::size_t i = 0; i < stats.turnedPatches.size(); ++i) {
+      const TurnedPatch& p = stats.turnedPatches[i];
+      qInfo("turned part %zu: %.2f %% of the area, up to %.0f deg, at A (%.3f, %.3f, %.3f)", i, 100 * p.area, p.maxTurnDeg,
+            p.centroidA.x(), p.centroidA.y(), p.centroidA.z());
+      QVERIFY(p.area >= 1e-3 && p.maxTurnDeg > 180 && p.faces > 0);
+      if (i > 0) QVERIFY(p.area <= stats.turnedPatches[i - 1].area);
+      parts += p.area;
+    }
+    QVERIFY(parts <= stats.overHalfTurnArea + 1e-12);
     for (double t : {0.25, 0.5, 0.75}) {
       const MatX3d held = path->positions(t), solved = path->solvedPositions(t);
       const FrameQuality rigid = measureFrame(m.VA, m.VB, held, m.F, t);
@@ -279,6 +300,7 @@ private slots:
     MorphPathStats stats;
     const auto path = buildOrFail(m, &stats);
     QCOMPARE(stats.overHalfTurnArea, 0.0);
+    QVERIFY(stats.turnedPatches.empty());
     const double diag = boundingBoxDiagonal(m.VA);
     const double ends = (m.VB - m.VA).rowwise().norm().maxCoeff() / diag;
     for (double t : {0.25, 0.5, 0.75}) {

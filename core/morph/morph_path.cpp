@@ -423,6 +423,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   const Eigen::VectorXd turn = path->turnAngles();
   result.stats.maxTurnDeg = turn.maxCoeff() * 180.0 / kPi;
   result.stats.overHalfTurnArea = (turn.array() > kPi).select(polars.area, 0.0).sum() / std::max(polars.area.sum(), 1e-300);
+  result.stats.turnedPatches = turnedOverPatches(merged, conn, turn, polars.area, 1e-3);
   result.stats.conditionEstimate = estimateCondition(L, solver->chol);
   if (cancelled()) return result;
   path->endCorrection_[0] = merged.VA - path->solve(0.0);

@@ -6,6 +6,7 @@
 #include "core/common/progress.h"
 #include "core/common/status.h"
 #include "core/merge/merged_mesh.h"
+#include "core/morph/turned_patches.h"
 
 #include <memory>
 #include <string>
@@ -38,10 +39,12 @@ struct MorphPathStats {
   int rigidFaces = 0;              // faces that turn and stretch by their own polar decomposition
   int followingFaces = 0;          // faces flat or tiny at an end: a neighbour's rotation, linear stretch
   double maxTurnDeg = 0;           // the largest rotation angle of a face, as lifted (up to 360°)
-  // Share of A's area whose faces turn by more than 180° as lifted: a part the map turns round (on
-  // cow -> bull the tail and a hind leg, up to 342°) turns over on the way, and the faces whose
-  // normals then point against both ends are counted as flipped although the path follows the map.
+  // Share of A's area whose faces turn by more than 180° as lifted: a part turned that far (on
+  // cow -> bull the tail, which the bull holds raised and curled, and a hind leg the map twists)
+  // turns over on the way, and the faces whose normals then point against both ends are counted
+  // as flipped although the path follows the map.
   double overHalfTurnArea = 0;
+  std::vector<TurnedPatch> turnedPatches;  // those parts, each at least 0.1 % of A's area, largest first
   double conditionEstimate = 0;    // λ_max/λ_min estimate of the pinned Laplacian (power iterations)
   double endResidual = 0;          // max |solve(t) − end| / diagonal at t = 0 and 1, before the end correction
   double rotationSeconds = 0;      // polar decompositions and the lift
