@@ -215,6 +215,10 @@
         <translation>Το συμπαγές πλέγμα ξεπέρασε το όριό του· εμφανίζεται η ακριβής επικάλυψη.</translation>
     </message>
     <message>
+        <source>%1 % of A turns over on the way (up to %2°): there the in-betweens face away from both ends.</source>
+        <translation>%1 % του A αναποδογυρίζει στη διαδρομή (έως %2°): εκεί τα ενδιάμεσα καρέ κοιτούν αντίθετα από τα δύο άκρα.</translation>
+    </message>
+    <message>
         <source>The alignment is uncertain: B turned %1° fits almost as well; if B looks turned round, add a few pairs.</source>
         <translation>Η ευθυγράμμιση είναι αβέβαιη: το B στραμμένο κατά %1° ταιριάζει σχεδόν εξίσου καλά· αν το B φαίνεται αναποδογυρισμένο, προσθέστε μερικά ζεύγη.</translation>
     </message>

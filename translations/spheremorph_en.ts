@@ -218,6 +218,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>%1 % of A turns over on the way (up to %2°): there the in-betweens face away from both ends.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The alignment is uncertain: B turned %1° fits almost as well; if B looks turned round, add a few pairs.</source>
         <translation type="unfinished"></translation>
     </message>

@@ -13,6 +13,8 @@
 #include <QActionGroup>
 #include <QMenuBar>
 
+#include <algorithm>
+
 namespace spheremorph::ui {
 
 void MainWindow::createViewMenu(QAction*& fit, QAction*& reset) {
@@ -117,6 +119,14 @@ void MainWindow::onResultsChanged(Stage stage) {
                           .arg(d.p95, 0, 'f', 1);
     if (merge.compaction && !merge.compaction->compacted)
       message += QLatin1Char(' ') + tr("The compact mesh missed its bound; the exact overlay is shown.");
+    double turnedArea = 0, turnedDeg = 0;
+    for (const core::TurnedPatch& part : controller_->morph()->turnedParts)
+      if (part.area >= 5e-3) turnedArea += part.area, turnedDeg = std::max(turnedDeg, part.maxTurnDeg);
+    if (turnedArea > 0)
+      message += QLatin1Char(' ') + tr("%1 % of A turns over on the way (up to %2°): there the in-betweens face away "
+                                       "from both ends.")
+                                        .arg(100 * turnedArea, 0, 'f', 1)
+                                        .arg(turnedDeg, 0, 'f', 0);
     const auto correspondence = controller_->correspondence();
     if (correspondence && correspondence->alignment.ambiguous)
       message += QLatin1Char(' ') + tr("The alignment is uncertain: B turned %1° fits almost as well; if B looks turned "

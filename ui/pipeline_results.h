@@ -4,6 +4,7 @@
 #include "core/io/project_file.h"
 #include "core/merge/merge_maps.h"
 #include "core/morph/map_distortion.h"
+#include "core/morph/turned_patches.h"
 #include "core/pipeline/pipeline.h"
 #include "core/sphere/sphere_map.h"
 #include "ui/morph_data.h"
@@ -41,6 +42,7 @@ struct MorphState {
   std::shared_ptr<const core::MorphPath> path;  // the rigid path (null: linear)
   bool featureMapUsed = false;  // the maps were made to agree (low-distortion or thesis feature map)
   core::MapDistortion mapDistortion;  // of the merged mesh's map A -> B (METRICS.md)
+  std::vector<core::TurnedPatch> turnedParts;  // parts of A the rigid path turns over half a turn
 };
 
 // Parameters users need (side panel, QSettings, project files).

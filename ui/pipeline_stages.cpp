@@ -302,6 +302,7 @@ void PipelineController::runMerge(const Plan& plan) {
     if (const auto path = pipeline.morphPath(pathProgress)) {
       check(path->status, path->message, std::string());
       state->path = path->path;
+      state->turnedParts = path->stats.turnedPatches;
       const core::MergedMesh& m = state->merge.merged;
       const double diag = std::max(core::boundingBoxDiagonal(m.VA), core::boundingBoxDiagonal(m.VB));
       keys = core::samplePathKeyFrames(*state->path, diag, 1e-3, keyProgress);
