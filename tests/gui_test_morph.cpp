@@ -99,7 +99,8 @@ void GuiMorphTest::initTestCase() {
 }
 
 // cactus -> hand: a pose of the hand turned ~176° fits within 1.5 % as well as the chosen one; the
-// status bar says so with the morph's figures.
+// status bar says so with the morph's figures, and how much of the cactus turns over on the way
+// (two arms, 1.4 % and 1.1 % of its area, measured with the CLI).
 void GuiMorphTest::uncertainAlignmentShowsInTheStatusBar() {
   const auto c = window_->controller()->correspondence();
   QVERIFY(c);
@@ -109,6 +110,11 @@ void GuiMorphTest::uncertainAlignmentShowsInTheStatusBar() {
   const QString message = window_->statusBar()->currentMessage();
   QVERIFY2(message.startsWith(QStringLiteral("Morph ready")) && message.contains(QStringLiteral("The alignment is uncertain")),
            qPrintable(message));
+  double turned = 0;
+  for (const auto& part : window_->controller()->morph()->turnedParts)
+    if (part.area >= 5e-3) turned += part.area;
+  QVERIFY(turned > 0.01);
+  QVERIFY2(message.contains(QStringLiteral("%1 % of A turns over on the way").arg(100 * turned, 0, 'f', 1)), qPrintable(message));
 }
 
 // Issue 16: the window's pipeline store keeps sphere maps on disk, so a second window (a later
