@@ -40,7 +40,7 @@ struct MorphPathStats {
   int followingFaces = 0;          // faces flat or tiny at an end: a neighbour's rotation, linear stretch
   double maxTurnDeg = 0;           // the largest rotation angle of a face, as lifted (up to 360°)
   // Share of A's area whose faces turn by more than 180° as lifted: a part turned that far (on
-  // cow -> bull the tail, which the bull holds raised and curled, and a hind leg the map twists)
+  // cow -> bull the tail, which the bull holds raised and curled, and a hind leg)
   // turns over on the way, and the faces whose normals then point against both ends are counted
   // as flipped although the path follows the map.
   double overHalfTurnArea = 0;
