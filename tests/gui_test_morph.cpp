@@ -112,7 +112,7 @@ void GuiMorphTest::uncertainAlignmentShowsInTheStatusBar() {
            qPrintable(message));
   double turned = 0;
   for (const auto& part : window_->controller()->morph()->turnedParts)
-    if (part.area >= 5e-3) turned += part.area;
+    if (part.area >= core::kNotableTurnedArea) turned += part.area;
   QVERIFY(turned > 0.01);
   QVERIFY2(message.contains(QStringLiteral("%1 % of A turns over on the way").arg(100 * turned, 0, 'f', 1)), qPrintable(message));
 }

@@ -121,7 +121,7 @@ void MainWindow::onResultsChanged(Stage stage) {
       message += QLatin1Char(' ') + tr("The compact mesh missed its bound; the exact overlay is shown.");
     double turnedArea = 0, turnedDeg = 0;
     for (const core::TurnedPatch& part : controller_->morph()->turnedParts)
-      if (part.area >= 5e-3) turnedArea += part.area, turnedDeg = std::max(turnedDeg, part.maxTurnDeg);
+      if (part.area >= core::kNotableTurnedArea) turnedArea += part.area, turnedDeg = std::max(turnedDeg, part.maxTurnDeg);
     if (turnedArea > 0)
       message += QLatin1Char(' ') + tr("%1 % of A turns over on the way (up to %2°): there the in-betweens face away "
                                        "from both ends.")

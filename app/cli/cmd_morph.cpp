@@ -22,11 +22,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// A note on the parts of A (each at least 0.5 % of its area) that turn more than half a turn on
+// A note on the parts of A (each at least kNotableTurnedArea of its area) that turn more than half a turn on
 // the rigid path: their in-betweens face away from both ends (METRICS.md counts them as flipped).
 void printTurnedParts(const core::MorphPathStats& stats) {
   for (const core::TurnedPatch& p : stats.turnedPatches) {
-    if (p.area < 5e-3) break;  // largest first
+    if (p.area < core::kNotableTurnedArea) break;  // largest first
     std::printf("note: %.1f %% of A's area around (%.3f, %.3f, %.3f) turns up to %.0f degrees on the way "
                 "(the poses differ that much there, or the map twists the part): its in-betweens face away "
                 "from both ends\n",

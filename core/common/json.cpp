@@ -20,4 +20,6 @@ Json parseJson(const std::string& text) {
   }
 }
 
+Json jsonVector(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
 } // namespace spheremorph::core

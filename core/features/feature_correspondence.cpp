@@ -11,8 +11,6 @@ double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
 } // namespace
 
 FeatureAnalysis computeFeatureAnalysis(const Mesh& mesh, const FeatureAnalysisOptions& options, Progress& progress) {
@@ -70,7 +68,7 @@ Json featureAnalysisJson(const FeatureAnalysis& a, const Mesh& mesh) {
     regions.push_back({{"id", static_cast<int>(i)},
                        {"area_fraction", n.areaFraction},
                        {"vertex_count", n.vertexCount},
-                       {"centroid", vec3(n.centroid)},
+                       {"centroid", jsonVector(n.centroid)},
                        {"degree", n.degree}});
   }
   j["regions"] = regions;
@@ -85,13 +83,13 @@ Json featureAnalysisJson(const FeatureAnalysis& a, const Mesh& mesh) {
                    {"kind", p.kind == FeaturePointKind::Convex ? "convex" : "concave"},
                    {"intensity", p.intensity},
                    {"region", region},
-                   {"position", vec3(mesh.V.row(p.vertex).transpose())}});
+                   {"position", jsonVector(mesh.V.row(p.vertex).transpose())}});
   }
   j["feature_points"] = pts;
   Json tips = Json::array();
   for (std::size_t i = 0; i < a.extremities.vertices.size(); ++i) {
     const int v = a.extremities.vertices[i];
-    tips.push_back({{"vertex", v}, {"persistence", a.extremities.persistence[i]}, {"position", vec3(mesh.V.row(v).transpose())}});
+    tips.push_back({{"vertex", v}, {"persistence", a.extremities.persistence[i]}, {"position", jsonVector(mesh.V.row(v).transpose())}});
   }
   j["extremities"] = tips;
   j["seconds"] = {{"concavity", a.concavitySeconds},

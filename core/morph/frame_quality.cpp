@@ -26,11 +26,15 @@ void edgeStretch(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const Mat
     }
 }
 
+// The flip test of METRICS.md on a face's normals at A, at B and at t.
+bool normalsFlipped(const Eigen::Vector3d& nA, const Eigen::Vector3d& nB, const Eigen::Vector3d& nT) {
+  return nA.dot(nB) > 0 && nT.dot(nA) < 0 && nT.dot(nB) < 0;
+}
+
 } // namespace
 
 bool faceFlipped(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, const MatX3i& F, Eigen::Index f) {
-  const Eigen::Vector3d nA = faceNormal(VA, F, f), nB = faceNormal(VB, F, f), nT = faceNormal(Vt, F, f);
-  return nA.dot(nB) > 0 && nT.dot(nA) < 0 && nT.dot(nB) < 0;
+  return normalsFlipped(faceNormal(VA, F, f), faceNormal(VB, F, f), faceNormal(Vt, F, f));
 }
 
 double percentile(std::vector<double> values, double q) {
@@ -52,7 +56,7 @@ FrameQuality measureFrame(const MatX3d& VA, const MatX3d& VB, const MatX3d& Vt, 
   Eigen::Index flipped = 0, collapsed = 0;
   for (Eigen::Index f = 0; f < nf; ++f) {
     const Eigen::Vector3d nA = faceNormal(VA, F, f), nB = faceNormal(VB, F, f), nT = faceNormal(Vt, F, f);
-    if (faceFlipped(VA, VB, Vt, F, f)) ++flipped;
+    if (normalsFlipped(nA, nB, nT)) ++flipped;
     if (0.5 * nT.norm() < 0.1 * ((1.0 - t) * 0.5 * nA.norm() + t * 0.5 * nB.norm())) ++collapsed;
   }
   q.flipped = static_cast<double>(flipped) / static_cast<double>(nf);

@@ -19,6 +19,9 @@ struct TurnedPatch {
   Eigen::Vector3d centroidB = Eigen::Vector3d::Zero();  // ... and where that part lies on B
 };
 
+// The share of A's area from which a turned part is worth a note to the user (CLI, status bar).
+constexpr double kNotableTurnedArea = 5e-3;
+
 // The patches of faces with turn > π, connected across edges, of at least minArea of A's area,
 // largest first. conn: the merged faces' connectivity; turn: #M rotation angles
 // (MorphPath::turnAngles()); areaA: #M face areas on A.

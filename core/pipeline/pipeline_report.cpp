@@ -50,15 +50,12 @@ Json distortionJson(const MergedMesh& m) {
   return {{"mean", d.mean}, {"p50", d.p50}, {"p95", d.p95}, {"p99", d.p99}, {"area_over_10", d.areaOver10}};
 }
 
-// [x, y, z].
-Json vectorJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
-
 // One object per part turned over half a turn (turned_patches.h).
 Json turnedPatchesJson(const std::vector<TurnedPatch>& patches) {
   Json out = Json::array();
   for (const TurnedPatch& p : patches)
     out.push_back({{"area", p.area}, {"faces", p.faces}, {"max_turn_deg", p.maxTurnDeg},
-                   {"centroid_a", vectorJson(p.centroidA)}, {"centroid_b", vectorJson(p.centroidB)}});
+                   {"centroid_a", jsonVector(p.centroidA)}, {"centroid_b", jsonVector(p.centroidB)}});
   return out;
 }
 
