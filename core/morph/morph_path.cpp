@@ -188,50 +188,89 @@ Eigen::VectorXd edgeWeights(const MergedMesh& m, const MeanAreas& mean, double f
 }
 
 // Lower triangle of the normal equations Σ_h w_h (x_to − x_from − g_h)² over the half-edges, with
-// vertex 0 pinned (unknown i is vertex i + 1).
-SupernodalCholesky::SpMat pinnedLaplacian(const MatX3i& F, const Eigen::VectorXd& w, int n) {
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<std::size_t>(F.rows()) * 9);
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int i = F(f, k) - 1, j = F(f, (k + 1) % 3) - 1;
-      const double wh = w(3 * f + k);
-      if (i >= 0) trip.emplace_back(i, i, wh);
-      if (j >= 0) trip.emplace_back(j, j, wh);
-      if (i >= 0 && j >= 0) trip.emplace_back(std::max(i, j), std::min(i, j), -wh);
+// vertex 0 pinned (unknown i is vertex i + 1). Written straight into compressed columns from the
+// undirected edges (triplets took 144 bytes per face and a sorted copy on top).
+SupernodalCholesky::SpMat pinnedLaplacian(const Connectivity& conn, const Eigen::VectorXd& w, int n) {
+  const int m = n - 1;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(m);
+  for (int h = 0; h < static_cast<int>(conn.twin.size()); ++h) {
+    const int i = conn.from(h) - 1, j = conn.to(h) - 1;
+    if (i >= 0) diagonal(i) += w(h);
+    if (j >= 0) diagonal(j) += w(h);
+  }
+  // Column c holds its diagonal, then the unknowns above c joined to it by an edge, in order.
+  std::vector<int> start(static_cast<std::size_t>(m) + 1, 0);
+  for (int e = 0; e < conn.edgeCount(); ++e) {
+    const int h = conn.edgeHalfEdge[static_cast<std::size_t>(e)];
+    const int i = conn.from(h) - 1, j = conn.to(h) - 1;
+    if (i >= 0 && j >= 0) ++start[static_cast<std::size_t>(std::min(i, j)) + 1];
+  }
+  for (int c = 0; c < m; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)] + 1;
+  SupernodalCholesky::SpMat L(m, m);
+  L.resizeNonZeros(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  auto put = [&](int column, int row, double value) {
+    const int k = fill[static_cast<std::size_t>(column)]++;
+    L.innerIndexPtr()[k] = row;
+    L.valuePtr()[k] = value;
+  };
+  for (int c = 0; c < m; ++c) put(c, c, diagonal(c));
+  for (int e = 0; e < conn.edgeCount(); ++e) {
+    const int h = conn.edgeHalfEdge[static_cast<std::size_t>(e)];
+    const int i = conn.from(h) - 1, j = conn.to(h) - 1;
+    const int twin = conn.twin[static_cast<std::size_t>(h)];
+    if (i >= 0 && j >= 0) put(std::min(i, j), std::max(i, j), -(w(h) + (twin >= 0 ? w(twin) : 0.0)));
+  }
+  // Sort each column's rows; two edges between the same vertices (none in a valid merged mesh)
+  // would be summed into one entry.
+  std::vector<std::pair<int, double>> column;
+  int out = 0;
+  for (int c = 0; c < m; ++c) {
+    const int b = start[static_cast<std::size_t>(c)], e = start[static_cast<std::size_t>(c) + 1];
+    column.clear();
+    for (int k = b; k < e; ++k) column.emplace_back(L.innerIndexPtr()[k], L.valuePtr()[k]);
+    std::sort(column.begin() + 1, column.end());
+    L.outerIndexPtr()[c] = out;
+    for (std::size_t k = 0; k < column.size(); ++k) {
+      if (k > 1 && column[k].first == column[k - 1].first) {
+        L.valuePtr()[out - 1] += column[k].second;
+        continue;
+      }
+      L.innerIndexPtr()[out] = column[k].first;
+      L.valuePtr()[out++] = column[k].second;
     }
-  SupernodalCholesky::SpMat L(n - 1, n - 1);
-  L.setFromTriplets(trip.begin(), trip.end());
-  L.makeCompressed();
+  }
+  L.outerIndexPtr()[m] = out;
+  L.data().resize(out);
   return L;
 }
 
 // What a face aims at, apart from its rotation: its stretch, or for a face degenerate at an end
 // its B edges rotated back.
 struct FaceStretches {
-  MatX3d halfEdgeA;                    // 3#M x 3
-  std::vector<Eigen::Matrix3d> frame;  // #M: V (identity for a degenerate face)
-  MatX3d scale;                        // #M x 3: s (ones for a degenerate face)
-  std::vector<int> degenerateSlot;     // #M: row block in degenerateEdgeB, or -1
-  MatX3d degenerateEdgeB;              // 3 rows per degenerate face
+  std::vector<Eigen::Quaterniond> frame;  // #M: V as a rotation (identity for a degenerate face)
+  MatX3d scale;                           // #M x 3: s (ones for a degenerate face)
+  std::vector<int> degenerateSlot;        // #M: row block in degenerateEdgeB, or -1
+  MatX3d degenerateEdgeB;                 // 3 rows per degenerate face
 };
 
 FaceStretches faceStretches(const MergedMesh& m, const FacePolars& polars, const MatX3d& rotationLog) {
   const int nf = m.faceCount();
   FaceStretches r;
-  r.halfEdgeA.resize(3 * nf, 3);
-  r.frame.assign(static_cast<std::size_t>(nf), Eigen::Matrix3d::Identity());
+  r.frame.assign(static_cast<std::size_t>(nf), Eigen::Quaterniond::Identity());
   r.scale = MatX3d::Ones(nf, 3);
   r.degenerateSlot.assign(static_cast<std::size_t>(nf), -1);
   int degenerate = 0;
   for (int f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k) r.halfEdgeA.row(3 * f + k) = m.VA.row(m.F(f, (k + 1) % 3)) - m.VA.row(m.F(f, k));
     const auto fi = static_cast<std::size_t>(f);
     if (!polars.own[fi]) {
       r.degenerateSlot[fi] = degenerate++;
       continue;
     }
-    r.frame[fi] = polars.polar[fi].frame;
+    // V·diag(s)·Vᵀ does not change when a column of V changes sign: V is kept as a rotation.
+    Eigen::Matrix3d V = polars.polar[fi].frame;
+    if (V.determinant() < 0) V.col(2) *= -1.0;
+    r.frame[fi] = Eigen::Quaterniond(V);
     r.scale.row(f) = polars.polar[fi].scale.transpose();
   }
   r.degenerateEdgeB.resize(3 * degenerate, 3);
@@ -288,35 +327,47 @@ void checkT(double t) {
 
 } // namespace
 
+void MorphPath::faceTargets(Eigen::Index f, double t, Eigen::Ref<MatX3d> out) const {
+  Eigen::Vector3d edgeA[3];
+  for (int k = 0; k < 3; ++k) edgeA[k] = (VA_.row(F_(f, (k + 1) % 3)) - VA_.row(F_(f, k))).transpose();
+  const Eigen::Matrix3d R = rotationOf(t * rotationLog_.row(f).transpose());
+  const int slot = degenerateSlot_[static_cast<std::size_t>(f)];
+  if (slot >= 0) {
+    for (int k = 0; k < 3; ++k)
+      out.row(k) = (R * ((1.0 - t) * edgeA[k] + t * degenerateEdgeB_.row(3 * slot + k).transpose())).transpose();
+    return;
+  }
+  const Eigen::Matrix3d V = stretchFrame_[static_cast<std::size_t>(f)].toRotationMatrix();
+  // The stretch goes geometrically, s^t: on the real pairs of the benchmark (distortion means
+  // 3–6) the linear (1 − t) + t·s swelled the in-betweens by up to 27 % in volume.
+  const Eigen::Vector3d s = stretchScale_.row(f).transpose().array().pow(t);
+  const Eigen::Matrix3d M = R * V * s.asDiagonal() * V.transpose();
+  for (int k = 0; k < 3; ++k) out.row(k) = (M * edgeA[k]).transpose();
+}
+
 MatX3d MorphPath::solve(double t) const {
   const Eigen::Index nf = F_.rows();
-  MatX3d target(3 * nf, 3);
-  const int chunk = 8192, chunks = static_cast<int>((nf + chunk - 1) / chunk);
-  parallelFor(chunks, threads_, [&](int c, int) {
-    for (Eigen::Index f = static_cast<Eigen::Index>(c) * chunk; f < std::min<Eigen::Index>(nf, (c + 1) * chunk); ++f) {
-      const Eigen::Matrix3d R = rotationOf(t * rotationLog_.row(f).transpose());
-      const int slot = degenerateSlot_[static_cast<std::size_t>(f)];
-      if (slot >= 0) {
-        for (int k = 0; k < 3; ++k)
-          target.row(3 * f + k) = (R * ((1.0 - t) * halfEdgeA_.row(3 * f + k) + t * degenerateEdgeB_.row(3 * slot + k)).transpose()).transpose();
-        continue;
-      }
-      const Eigen::Matrix3d& V = stretchFrame_[static_cast<std::size_t>(f)];
-      // The stretch goes geometrically, s^t: on the real pairs of the benchmark (distortion means
-      // 3–6) the linear (1 − t) + t·s swelled the in-betweens by up to 27 % in volume.
-      const Eigen::Vector3d s = stretchScale_.row(f).transpose().array().pow(t);
-      const Eigen::Matrix3d M = R * V * s.asDiagonal() * V.transpose();
-      for (int k = 0; k < 3; ++k) target.row(3 * f + k) = (M * halfEdgeA_.row(3 * f + k).transpose()).transpose();
-    }
-  });
+  // The faces' target edges, a block of faces at a time (computed in parallel, then added to the
+  // right-hand side in face order, so the sums do not depend on the threads).
+  constexpr Eigen::Index kBlock = 1 << 16;
+  MatX3d target(3 * std::min(nf, kBlock), 3);
   MatX3d rhs = MatX3d::Zero(n_ - 1, 3);
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int i = F_(f, k) - 1, j = F_(f, (k + 1) % 3) - 1;
-      const Eigen::RowVector3d g = weight_(3 * f + k) * target.row(3 * f + k);
-      if (j >= 0) rhs.row(j) += g;
-      if (i >= 0) rhs.row(i) -= g;
-    }
+  for (Eigen::Index first = 0; first < nf; first += kBlock) {
+    const Eigen::Index count = std::min(kBlock, nf - first);
+    const int chunk = 8192, chunks = static_cast<int>((count + chunk - 1) / chunk);
+    parallelFor(chunks, threads_, [&](int c, int) {
+      for (Eigen::Index b = static_cast<Eigen::Index>(c) * chunk; b < std::min<Eigen::Index>(count, (c + 1) * chunk); ++b)
+        faceTargets(first + b, t, target.middleRows<3>(3 * b));
+    });
+    for (Eigen::Index b = 0; b < count; ++b)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Index f = first + b;
+        const int i = F_(f, k) - 1, j = F_(f, (k + 1) % 3) - 1;
+        const Eigen::RowVector3d g = weight_(3 * f + k) * target.row(3 * b + k);
+        if (j >= 0) rhs.row(j) += g;
+        if (i >= 0) rhs.row(i) -= g;
+      }
+  }
   MatX3d X = MatX3d::Zero(n_, 3);
   parallelFor(3, std::min(3, threads_), [&](int c, int) {
     X.col(c).tail(n_ - 1) = solver_->chol.solve(rhs.col(c));
@@ -374,10 +425,10 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   const auto start = std::chrono::steady_clock::now();
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   progress.report(0.0, "morph path: rotations");
-  const Connectivity conn = buildConnectivity(merged.F, n);
+  Connectivity conn = buildConnectivity(merged.F, n);
   if (cancelled()) return result;
   const MeanAreas mean = meanAreas(merged);
-  const FacePolars polars = facePolars(merged, mean, options.minShapeQuality, threads, progress);
+  FacePolars polars = facePolars(merged, mean, options.minShapeQuality, threads, progress);
   if (cancelled()) return result;
   auto path = std::make_shared<MorphPath>();
   path->threads_ = threads;
@@ -385,7 +436,7 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   if (cancelled()) return result;
   FaceStretches stretches = faceStretches(merged, polars, path->rotationLog_);
   path->F_ = merged.F;
-  path->halfEdgeA_ = std::move(stretches.halfEdgeA);
+  path->VA_ = merged.VA;
   path->stretchFrame_ = std::move(stretches.frame);
   path->stretchScale_ = std::move(stretches.scale);
   path->degenerateSlot_ = std::move(stretches.degenerateSlot);
@@ -402,11 +453,21 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
   path->holdVolume_ = options.holdVolume;
   path->endCorrection_[0] = path->endCorrection_[1] = MatX3d::Zero(n, 3);
   if (cancelled()) return result;
+  const int nf = merged.faceCount();
+  result.stats.followingFaces = static_cast<int>(path->degenerateEdgeB_.rows() / 3);
+  result.stats.rigidFaces = nf - result.stats.followingFaces;
+  const Eigen::VectorXd turn = path->turnAngles();
+  result.stats.maxTurnDeg = turn.maxCoeff() * 180.0 / kPi;
+  result.stats.overHalfTurnArea = (turn.array() > kPi).select(polars.area, 0.0).sum() / std::max(polars.area.sum(), 1e-300);
+  result.stats.turnedPatches = turnedOverPatches(merged, conn, turn, polars.area, 1e-3);
   result.stats.rotationSeconds = seconds();
   progress.report(0.3, "morph path: factorisation");
   auto solver = std::make_shared<MorphPath::Solver>();
   path->weight_ = edgeWeights(merged, mean, options.edgeWeightFloor);
-  const SupernodalCholesky::SpMat L = pinnedLaplacian(merged.F, path->weight_, n);
+  const SupernodalCholesky::SpMat L = pinnedLaplacian(conn, path->weight_, n);
+  // The factorisation is the stage's peak: what only the rotations needed goes first.
+  conn = {};
+  polars = {};
   solver->chol.analyzePattern(L);
   if (cancelled()) return result;
   if (!solver->chol.factorize(L, threads))
@@ -417,13 +478,6 @@ MorphPathResult buildMorphPath(const MergedMesh& merged, const MorphPathOptions&
 
   const double built = seconds();
   progress.report(0.8, "morph path: checks");
-  const int nf = merged.faceCount();
-  result.stats.followingFaces = static_cast<int>(path->degenerateEdgeB_.rows() / 3);
-  result.stats.rigidFaces = nf - result.stats.followingFaces;
-  const Eigen::VectorXd turn = path->turnAngles();
-  result.stats.maxTurnDeg = turn.maxCoeff() * 180.0 / kPi;
-  result.stats.overHalfTurnArea = (turn.array() > kPi).select(polars.area, 0.0).sum() / std::max(polars.area.sum(), 1e-300);
-  result.stats.turnedPatches = turnedOverPatches(merged, conn, turn, polars.area, 1e-3);
   result.stats.conditionEstimate = estimateCondition(L, solver->chol);
   if (cancelled()) return result;
   path->endCorrection_[0] = merged.VA - path->solve(0.0);

@@ -8,6 +8,8 @@
 #include "core/merge/merged_mesh.h"
 #include "core/morph/turned_patches.h"
 
+#include <Eigen/Geometry>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,7 +49,7 @@ struct MorphPathStats {
   std::vector<TurnedPatch> turnedPatches;  // those parts, each at least 0.1 % of A's area, largest first
   double conditionEstimate = 0;    // λ_max/λ_min estimate of the pinned Laplacian (power iterations)
   double endResidual = 0;          // max |solve(t) − end| / diagonal at t = 0 and 1, before the end correction
-  double rotationSeconds = 0;      // polar decompositions and the lift
+  double rotationSeconds = 0;      // polar decompositions, the lift and the turned parts
   double factorSeconds = 0;        // the Laplacian's analysis and factorisation
   double checkSeconds = 0;         // the condition estimate and the end residuals
 };
@@ -96,11 +98,13 @@ private:
   struct Solver;
   // The least-squares solve at t, before the end correction.
   [[nodiscard]] MatX3d solve(double t) const;
+  // Face f's three target edges at t (3 x 3, one per row).
+  void faceTargets(Eigen::Index f, double t, Eigen::Ref<MatX3d> out) const;
   std::shared_ptr<const Solver> solver_;
   MatX3i F_;
-  MatX3d halfEdgeA_;               // 3#M x 3: edge vectors on A
+  MatX3d VA_;                      // #Mv x 3: the positions on A (the faces' edges on A, taken per frame)
   MatX3d rotationLog_;             // #M x 3: lifted rotation vectors (angle · axis, angle in [0, 2π])
-  std::vector<Eigen::Matrix3d> stretchFrame_;  // #M: V of the face's stretch
+  std::vector<Eigen::Quaterniond> stretchFrame_;  // #M: V of the face's stretch, as a rotation
   MatX3d stretchScale_;            // #M x 3: s of the face's stretch
   std::vector<int> degenerateSlot_;  // #M: for a face flat or tiny at an end, its row block in ...
   MatX3d degenerateEdgeB_;           // ... these B edges rotated back by its R (3 rows each); else -1
