@@ -341,6 +341,39 @@ private slots:
     for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
     QCOMPARE(files, 1);  // no temporary left behind
   }
+  // The OBJ text goes to the file as it is written (a megabyte at a time, not the whole text in
+  // memory first). Cancelled part-way, after several megabytes went out, the old file stays as it
+  // was, with no temporary and no new .mtl beside it; uncancelled it reads back exactly.
+  void streamedObjIsAtomicWhenCancelled() {
+    struct CancelAtPoll : core::Progress {
+      explicit CancelAtPoll(int at) : at_(at) {}
+      [[nodiscard]] bool cancelled() const override { return ++polls_ >= at_; }
+      int at_;
+      mutable int polls_ = 0;
+    };
+    core::Mesh m = core::makeIcosphere(6);  // 81,920 faces: about 4 MB of text
+    m.N = m.V;
+    core::Material skin;
+    skin.name = "skin";
+    m.materials = {skin};
+    m.faceMaterial = Eigen::VectorXi::Zero(m.faceCount());
+    const std::string dir = test::makeTempDir("io-obj-cancel");
+    writeText(dir + "/m.obj", "old\n");
+    CancelAtPoll late(40);  // in the faces, after the vertices and normals went out
+    QVERIFY_THROWS_EXCEPTION(core::Error, core::saveMesh(m, dir + "/m.obj", late));
+    QCOMPARE(late.polls_, 40);
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    QCOMPARE(names, std::vector<std::string>{"m.obj"});
+    std::ifstream old(dir + "/m.obj");
+    std::string line;
+    QVERIFY(std::getline(old, line));
+    QCOMPARE(line, std::string("old"));
+    core::saveMesh(m, dir + "/m.obj");
+    QVERIFY(std::filesystem::file_size(dir + "/m.obj") > (std::uintmax_t{3} << 20));
+    QVERIFY(std::filesystem::exists(dir + "/m.mtl"));
+    expectSameGeometry(m, core::loadMesh(dir + "/m.obj").mesh, 0.0);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestMeshIo)

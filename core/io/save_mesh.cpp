@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 
 namespace spheremorph::core {
@@ -17,6 +18,10 @@ namespace spheremorph::core {
 namespace fs = std::filesystem;
 
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
+  writeFileAtomically(path, [&bytes](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const fs::path target(path);
   std::random_device rd;
   // (Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + std::string.)
@@ -28,7 +33,14 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(Status::Failed, "cannot write " + path + " (is the folder writable?)");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    try {
+      write(out);
+    } catch (...) {
+      out.close();
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw;
+    }
     out.flush();
     if (!out) {
       out.close();
@@ -69,21 +81,34 @@ void appendRow(std::string& out, const char* prefix, const double* v, int n) {
 // The message of a write cancelled during its encoding.
 constexpr const char* kCancelled = "writing was cancelled";
 
-std::string encodeObj(const Mesh& m, const std::string& mtlName, Progress& progress) {
+// Writes the OBJ text of `m` to `os`, a megabyte at a time (the whole text of a million-face
+// frame took 100 MB more than the frame itself).
+void writeObj(std::ostream& os, const Mesh& m, const std::string& mtlName, Progress& progress) {
+  constexpr std::size_t kChunk = 1 << 20;
   std::string out = "# written by Spheremorph\n";
+  out.reserve(kChunk + 4096);
+  const auto spill = [&](bool always = false) {
+    if (!always && out.size() < kChunk) return;
+    os.write(out.data(), static_cast<std::streamsize>(out.size()));
+    out.clear();
+  };
   if (!mtlName.empty()) out += "mtllib " + mtlName + "\n";
-  out.reserve(static_cast<std::size_t>(m.V.rows()) * 60 + static_cast<std::size_t>(m.F.rows()) * 30);
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
     checkCancel(progress, i, kCancelled);
     appendRow(out, "v", m.V.row(i).data(), 3);
+    spill();
   }
   const bool uv = m.hasUV(), n = m.hasNormals();
   if (uv)
-    for (Eigen::Index i = 0; i < m.UV.rows(); ++i) appendRow(out, "vt", m.UV.row(i).data(), 2);
+    for (Eigen::Index i = 0; i < m.UV.rows(); ++i) {
+      appendRow(out, "vt", m.UV.row(i).data(), 2);
+      spill();
+    }
   if (n)
     for (Eigen::Index i = 0; i < m.N.rows(); ++i) {
       checkCancel(progress, i, kCancelled);
       appendRow(out, "vn", m.N.row(i).data(), 3);
+      spill();
     }
   const bool mats = !mtlName.empty() && m.faceMaterial.size() == m.F.rows();
   int current = -1;
@@ -105,8 +130,9 @@ std::string encodeObj(const Mesh& m, const std::string& mtlName, Progress& progr
       else if (n) out += "//" + i;
     }
     out += "\n";
+    spill();
   }
-  return out;
+  spill(true);
 }
 
 std::string encodeMtl(const Mesh& m) {
@@ -161,12 +187,10 @@ void saveMesh(const Mesh& mesh, const std::string& path, Progress& progress) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".obj") {
-    // Both files are encoded before either is written: a cancel during the (long) OBJ encoding
-    // must not leave a new .mtl beside the old .obj.
+    // The OBJ first: a cancel during its (long) writing must not leave a new .mtl beside the old .obj.
     const std::string mtl = mesh.materials.empty() ? std::string() : fs::path(path).stem().string() + ".mtl";
-    const std::string obj = encodeObj(mesh, mtl, progress);
+    writeFileAtomically(path, [&](std::ostream& os) { writeObj(os, mesh, mtl, progress); });
     if (!mtl.empty()) writeFileAtomically((fs::path(path).parent_path() / mtl).string(), encodeMtl(mesh));
-    writeFileAtomically(path, obj);
   } else if (ext == ".ply") {
     writeFileAtomically(path, encodePly(mesh, progress));
   } else if (ext == ".off") {

@@ -3,6 +3,8 @@
 #include "core/common/progress.h"
 #include "core/mesh/mesh.h"
 
+#include <functional>
+#include <iosfwd>
 #include <string>
 
 namespace spheremorph::core {
@@ -16,5 +18,9 @@ void saveMesh(const Mesh& mesh, const std::string& path, Progress& progress = nu
 
 // Writes `bytes` to `path` through a temporary file in the same folder and an atomic rename.
 void writeFileAtomically(const std::string& path, const std::string& bytes);
+
+// The same for what `write` puts into the stream, as it goes; when `write` throws, no file is left
+// and the exception passes on.
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 } // namespace spheremorph::core
