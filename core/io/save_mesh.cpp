@@ -81,8 +81,8 @@ void appendRow(std::string& out, const char* prefix, const double* v, int n) {
 // The message of a write cancelled during its encoding.
 constexpr const char* kCancelled = "writing was cancelled";
 
-// Writes the OBJ text of `m` to `os`, a megabyte at a time (the whole text of a million-face
-// frame took 100 MB more than the frame itself).
+// Writes the OBJ text of `m` to `os`, a megabyte at a time (the whole text of a 1.2M-face mesh
+// with normals took 141 MB more than the mesh itself).
 void writeObj(std::ostream& os, const Mesh& m, const std::string& mtlName, Progress& progress) {
   constexpr std::size_t kChunk = 1 << 20;
   std::string out = "# written by Spheremorph\n";
