@@ -39,6 +39,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
+# METIS (libmetis-dev): the nested-dissection order of the sparse Cholesky factorisations.
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+add_library(spheremorph_metis INTERFACE)
+target_include_directories(spheremorph_metis SYSTEM INTERFACE ${METIS_INCLUDE_DIR})
+target_link_libraries(spheremorph_metis INTERFACE ${METIS_LIBRARY})
 
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test LinguistTools)
 qt_standard_project_setup()

@@ -3,7 +3,10 @@
 // Debian libsuitesparse-dev) and Eigen's SimplicialLDLT, on the systems Spheremorph solves:
 //  - "path": the pinned graph Laplacian of the morph path's Poisson solves (one unknown per vertex);
 //  - "map": the 2 x 2-block pattern of the feature and low-distortion maps' Newton steps (two
-//    tangent unknowns per vertex; values: Laplacian ⊗ I₂ plus a diagonal shift, SPD like theirs).
+//    tangent unknowns per vertex, coupled; values: Laplacian ⊗ [1 0.1; 0.1 1] plus a diagonal
+//    shift, SPD like theirs).
+// Ours runs with both fill orderings: approximate minimum degree ("amd") and METIS nested
+// dissection ("nd").
 // For each mesh and system: analysis once, then the median of 5 factorisations and of 5 solves,
 // and the relative residual |Ax − b| / |b|. Usage: bench_cholesky [--threads N] [MESH ...]
 #include "core/common/supernodal_cholesky.h"
@@ -39,13 +42,15 @@ double median5(const std::function<void()>& f) {
 }
 
 // The full symmetric matrix of a system with `block` unknowns per vertex (vertex 0 pinned when
-// pin): the graph Laplacian of F, each entry times I_block, plus shift on the diagonal.
+// pin): the graph Laplacian of F, each entry times the block×block matrix with 1 on its diagonal
+// and 0.1 elsewhere, plus shift on the diagonal.
 SpMat systemMatrix(const MatX3i& F, int nV, int block, bool pin, double shift) {
   std::vector<Eigen::Triplet<double>> trip;
   const int off = pin ? 1 : 0;
   auto add = [&](int i, int j, double v) {
     if (i < off || j < off) return;
-    for (int b = 0; b < block; ++b) trip.emplace_back(block * (i - off) + b, block * (j - off) + b, v);
+    for (int b = 0; b < block; ++b)
+      for (int c = 0; c < block; ++c) trip.emplace_back(block * (i - off) + b, block * (j - off) + c, b == c ? v : 0.1 * v);
   };
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
@@ -71,20 +76,29 @@ void run(const std::string& mesh, const std::string& system, const SpMat& A, int
     std::printf("%-10s %-5s %8lld %-22s %9.3f %9.3f %9.4f %9.1e\n", mesh.c_str(), system.c_str(),
                 static_cast<long long>(A.rows()), solver, analyse, factor, solve, res);
   };
-  // Analysis once, then the median of 5 factorisations and of 5 solves, for any of the three.
-  auto measure = [&](const std::string& solver, auto& c, auto&& factorize) {
-    const double a = seconds([&] { c.analyzePattern(lower); });
+  // Analysis once, then the median of 5 factorisations and of 5 solves, for any of them.
+  auto measure = [&](const std::string& solver, auto& c, auto&& analyse, auto&& factorize) {
+    const double a = seconds([&] { analyse(c); });
     const double f = median5([&] { factorize(c); });
     Eigen::VectorXd x;
     const double s = median5([&] { x = c.solve(b); });
     row(solver.c_str(), a, f, s, residual(x));
   };
-  SupernodalCholesky ours;
-  measure("supernodal x" + std::to_string(threads), ours, [&](SupernodalCholesky& c) { c.factorize(lower, threads); });
+  auto analyse = [&](auto& c) { c.analyzePattern(lower); };
+  auto factorize = [&](auto& c) { c.factorize(lower); };
+  for (FillOrdering ordering : {FillOrdering::MinimumDegree, FillOrdering::NestedDissection}) {
+    SupernodalCholesky ours;
+    const std::string name = std::string(ordering == FillOrdering::NestedDissection ? "ours nd" : "ours amd") + " x" +
+                             std::to_string(threads);
+    measure(name, ours, [&](auto& c) { c.analyzePattern(lower, nullProgress(), ordering); },
+            [&](auto& c) { c.factorize(lower, threads); });
+    std::printf("%-10s %-5s %8s   (factor entries %lld, %d supernodes)\n", "", "", "",
+                static_cast<long long>(ours.factorEntries()), ours.supernodeCount());
+  }
   Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> cholmod;
-  measure("cholmod supernodal", cholmod, [&](auto& c) { c.factorize(lower); });
+  measure("cholmod supernodal", cholmod, analyse, factorize);
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower> simplicial;
-  measure("eigen simplicial ldlt", simplicial, [&](auto& c) { c.factorize(lower); });
+  measure("eigen simplicial ldlt", simplicial, analyse, factorize);
   std::fflush(stdout);
 }
 

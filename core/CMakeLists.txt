@@ -8,7 +8,7 @@ add_library(spheremorph_core STATIC ${SPHEREMORPH_CORE_SOURCES})
 target_include_directories(spheremorph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(spheremorph_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL Boost::graph assimp::assimp PkgConfig::IPOPT)
+  PRIVATE CGAL::CGAL Boost::graph assimp::assimp PkgConfig::IPOPT spheremorph_metis)
 target_compile_definitions(spheremorph_core PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK CGAL_EIGEN3_ENABLED)
 set_target_properties(spheremorph_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 

@@ -74,17 +74,19 @@ double residual(const SpMat& lower, const Eigen::VectorXd& x, const Eigen::Vecto
   return (Ax - b).norm() / b.norm();
 }
 
-// Factorises with both solvers and compares the solutions of one right-hand side.
+// Factorises with both solvers (ours in either order) and compares the solutions of one
+// right-hand side.
 void compareWithSimplicial(const SpMat& A, const char* what) {
+  for (FillOrdering ordering : {FillOrdering::MinimumDegree, FillOrdering::NestedDissection}) {
   SupernodalCholesky chol;
-  chol.analyzePattern(A);
+  QVERIFY(chol.analyzePattern(A, nullProgress(), ordering));
   QVERIFY2(chol.factorize(A), what);
   Eigen::SimplicialLLT<SpMat, Eigen::Lower> ref(A);
   QCOMPARE(ref.info(), Eigen::Success);
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
   const Eigen::VectorXd x = chol.solve(b), xr = ref.solve(b);
-  qInfo("%s: n %d, %d supernodes, %lld factor entries, residual %.2e, difference to simplicial %.2e", what,
-        static_cast<int>(A.rows()), chol.supernodeCount(), static_cast<long long>(chol.factorEntries()),
+  qInfo("%s, %s: n %d, %d supernodes, %lld factor entries, residual %.2e, difference to simplicial %.2e", what,
+        ordering == FillOrdering::MinimumDegree ? "minimum degree" : "nested dissection", static_cast<int>(A.rows()), chol.supernodeCount(), static_cast<long long>(chol.factorEntries()),
         residual(A, x, b), (x - xr).norm() / xr.norm());
   QVERIFY(residual(A, x, b) < 1e-12);
   QVERIFY((x - xr).norm() < 1e-10 * xr.norm());
@@ -92,6 +94,7 @@ void compareWithSimplicial(const SpMat& A, const char* what) {
   for (int threads : {2, 3}) {
     QVERIFY(chol.factorize(A, threads));
     QCOMPARE((chol.solve(b) - x).cwiseAbs().maxCoeff(), 0.0);
+  }
   }
 }
 
@@ -113,20 +116,35 @@ private slots:
     compareWithSimplicial(blockMatrix(static_cast<int>(cow.V.rows()), meshEdges(cow), 1e-6, 4), "cow");
   }
 
-  // A matrix of whole 2 x 2 blocks stored in both triangles (the sphere map's Newton systems) is
-  // ordered by its blocks: it solves as well, with about the fill of the scalar order.
+  // A matrix of whole 2 x 2 blocks is ordered by its blocks, whether stored in both triangles (the
+  // sphere map's Newton systems) or in the lower one (the maps' Newton systems, whose diagonal
+  // blocks then lose their upper entry): both storages get the same order, hence the same factor
+  // size, with about the fill of the scalar order of the same matrix.
   void blockMatricesAreOrderedByBlocks() {
     const Mesh cow = test::loadSample("cow.off");
     const SpMat lower = blockMatrix(static_cast<int>(cow.V.rows()), meshEdges(cow), 1e-6, 4);
     SpMat full = SpMat(lower.selfadjointView<Eigen::Lower>());
     full.makeCompressed();
     compareWithSimplicial(full, "cow, both triangles");
-    SupernodalCholesky scalar, blocks;
-    scalar.analyzePattern(lower);
-    blocks.analyzePattern(full);
-    qInfo("factor entries: scalar order %lld, block order %lld", static_cast<long long>(scalar.factorEntries()),
-          static_cast<long long>(blocks.factorEntries()));
-    QVERIFY(blocks.factorEntries() < 1.25 * static_cast<double>(scalar.factorEntries()));
+    // The same pattern with one diagonal block's off-diagonal entry left out: no longer whole
+    // blocks, so ordered as a scalar matrix.
+    SpMat scalarLower = lower;
+    scalarLower.coeffRef(1, 0) = 0.0;
+    scalarLower.prune(0.0, 0.0);
+    scalarLower.makeCompressed();
+    QVERIFY(scalarLower.nonZeros() == lower.nonZeros() - 1);
+    for (FillOrdering ordering : {FillOrdering::MinimumDegree, FillOrdering::NestedDissection}) {
+      SupernodalCholesky fromLower, fromFull, scalar;
+      QVERIFY(fromLower.analyzePattern(lower, nullProgress(), ordering));
+      QVERIFY(fromFull.analyzePattern(full, nullProgress(), ordering));
+      QVERIFY(scalar.analyzePattern(scalarLower, nullProgress(), ordering));
+      qInfo("factor entries: block order %lld (lower), %lld (both triangles), scalar order %lld",
+            static_cast<long long>(fromLower.factorEntries()), static_cast<long long>(fromFull.factorEntries()),
+            static_cast<long long>(scalar.factorEntries()));
+      QCOMPARE(fromLower.factorEntries(), fromFull.factorEntries());
+      QCOMPARE(fromLower.supernodeCount(), fromFull.supernodeCount());
+      QVERIFY(fromLower.factorEntries() < 1.25 * static_cast<double>(scalar.factorEntries()));
+    }
   }
 
   // A cancel stops the analysis; the object then refuses to factorise until analysed again.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/OrderingMethods>
+#include <metis.h>
 
 #include <algorithm>
 #include <condition_variable>
@@ -56,23 +57,35 @@ LowerPattern permutedLower(const Eigen::SparseMatrix<double>& A, const std::vect
   return {gather(n, col, row), gather(n, row, col)};
 }
 
+// Whether column `col` of A (entries from..to) holds exactly rows 2r and 2r + 1 of each block row r
+// in `blocks` (sorted), less the upper part of the diagonal block where A is a lower triangle.
+bool holdsWholeBlocks(const int* inner, int from, int to, int col, const std::vector<int>& blocks) {
+  int k = from;
+  for (int r : blocks)
+    for (int i = 2 * r; i < 2 * r + 2; ++i) {
+      if (k < to && inner[k] == i) ++k;
+      else if (!(i < col && r == col / 2)) return false;
+    }
+  return k == to;
+}
+
 // The pattern of the 2 x 2 blocks of A when every column pair (2v, 2v + 1) holds whole blocks
-// (rows 2i and 2i + 1 together, the same in both columns): the systems of tangent-plane
-// unknowns. Empty otherwise.
+// (rows 2i and 2i + 1 together in both columns; in a lower triangle the diagonal block's lower
+// part): the systems of tangent-plane unknowns. Empty otherwise.
 Eigen::SparseMatrix<double> blockPattern(const Eigen::SparseMatrix<double>& A) {
   const int n = static_cast<int>(A.cols());
   if (n < 2 || n % 2) return {};
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
-  std::vector<int> start{0}, index;
+  std::vector<int> start{0}, index, blocks;
   for (int v = 0; v < n / 2; ++v) {
     const int a = outer[2 * v], b = outer[2 * v + 1], e = outer[2 * v + 2];
-    if (b - a != e - b || (b - a) % 2) return {};
-    for (int k = a; k < b; k += 2) {
-      const int i = inner[k];
-      if (i % 2 || inner[k + 1] != i + 1 || inner[k - a + b] != i || inner[k + 1 - a + b] != i + 1) return {};
-      index.push_back(i / 2);
-    }
+    blocks.clear();
+    for (int k = a; k < e; ++k) blocks.push_back(inner[k] / 2);
+    std::sort(blocks.begin(), blocks.end());
+    blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+    if (!holdsWholeBlocks(inner, a, b, 2 * v, blocks) || !holdsWholeBlocks(inner, b, e, 2 * v + 1, blocks)) return {};
+    index.insert(index.end(), blocks.begin(), blocks.end());
     start.push_back(static_cast<int>(index.size()));
   }
   std::vector<double> ones(index.size(), 1.0);
@@ -82,23 +95,57 @@ Eigen::SparseMatrix<double> blockPattern(const Eigen::SparseMatrix<double>& A) {
   return B;
 }
 
-// A fill-reducing order of A (approximate minimum degree of A + Aᵀ): the new position of each
-// column. A matrix of 2 x 2 blocks is ordered by its blocks, each block's two columns kept
-// together: a graph a quarter the size (the sphere map's Newton system of man refined to 560k
-// faces: 0.24–0.36 s of AMD before).
-std::vector<int> minimumDegreeOrder(const Eigen::SparseMatrix<double>& A) {
+// METIS nested dissection of the symmetric pattern of P (P + Pᵀ, diagonal dropped): the old index
+// of each new position, or empty when METIS fails. The seed is fixed: the same pattern always
+// gets the same order.
+std::vector<int> nestedDissection(const Eigen::SparseMatrix<double>& P) {
+  const int n = static_cast<int>(P.cols());
+  const Eigen::SparseMatrix<double> S = P + Eigen::SparseMatrix<double>(P.transpose());  // each edge once per column
+  std::vector<idx_t> xadj{0}, adjncy;
+  adjncy.reserve(static_cast<std::size_t>(S.nonZeros()));
+  for (int j = 0; j < n; ++j) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(S, j); it; ++it)
+      if (it.row() != j) adjncy.push_back(static_cast<idx_t>(it.row()));
+    xadj.push_back(static_cast<idx_t>(adjncy.size()));
+  }
+  idx_t nv = n;
+  idx_t options[METIS_NOPTIONS];
+  METIS_SetDefaultOptions(options);
+  options[METIS_OPTION_SEED] = 1;
+  std::vector<idx_t> perm(n), iperm(n);
+  if (n == 0 || METIS_NodeND(&nv, xadj.data(), adjncy.data(), nullptr, options, perm.data(), iperm.data()) != METIS_OK)
+    return {};
+  return {perm.begin(), perm.end()};
+}
+
+// The old index of each new position under `ordering` (of A + Aᵀ; nested dissection falls back
+// to minimum degree where METIS fails).
+std::vector<int> fillOrder(const Eigen::SparseMatrix<double>& A, FillOrdering ordering) {
+  std::vector<int> perm;
+  if (ordering == FillOrdering::NestedDissection) perm = nestedDissection(A);
+  if (perm.empty()) {
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    Eigen::AMDOrdering<int> amd;
+    amd(A, inverse);
+    perm.assign(inverse.indices().data(), inverse.indices().data() + inverse.size());
+  }
+  return perm;
+}
+
+// A fill-reducing order of A: the new position of each column. A matrix of 2 x 2 blocks is
+// ordered by its blocks, each block's two columns kept together: a graph a quarter the size (the
+// sphere map's Newton system of man refined to 560k faces: 0.24–0.36 s of AMD before).
+std::vector<int> fillReducingOrder(const Eigen::SparseMatrix<double>& A, FillOrdering ordering) {
   const int n = static_cast<int>(A.cols());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
-  Eigen::AMDOrdering<int> amd;
   const Eigen::SparseMatrix<double> blocks = blockPattern(A);
   std::vector<int> order(n);
   if (blocks.cols() > 0) {
-    amd(blocks, inverse);
+    const std::vector<int> perm = fillOrder(blocks, ordering);
     for (int k = 0; k < n / 2; ++k)
-      for (int r = 0; r < 2; ++r) order[2 * inverse.indices()[k] + r] = 2 * k + r;
+      for (int r = 0; r < 2; ++r) order[2 * perm[k] + r] = 2 * k + r;
   } else {
-    amd(A, inverse);
-    for (int k = 0; k < n; ++k) order[inverse.indices()[k]] = k;
+    const std::vector<int> perm = fillOrder(A, ordering);
+    for (int k = 0; k < n; ++k) order[perm[k]] = k;
   }
   return order;
 }
@@ -182,7 +229,7 @@ std::int64_t trapezoid(std::int64_t k, std::int64_t m) { return k * m - k * (k -
 
 } // namespace
 
-bool SupernodalCholesky::analyzePattern(const SpMat& A, const Progress& progress) {
+bool SupernodalCholesky::analyzePattern(const SpMat& A, const Progress& progress, FillOrdering ordering) {
   if (A.rows() != A.cols()) throw std::invalid_argument("SupernodalCholesky: the matrix is not square");
   if (!A.isCompressed()) throw std::invalid_argument("SupernodalCholesky: the matrix is not compressed");
   n_ = -1;  // unusable until the analysis is complete
@@ -190,7 +237,7 @@ bool SupernodalCholesky::analyzePattern(const SpMat& A, const Progress& progress
   // Fill-reducing order (of the pattern of A + Aᵀ), then a postorder of its elimination tree, which
   // keeps the fill and makes every subtree a contiguous range of columns. A postorder is a
   // topological order of the tree, so the tree is the same one, relabelled.
-  const std::vector<int> order = minimumDegreeOrder(A);
+  const std::vector<int> order = fillReducingOrder(A, ordering);
   if (progress.cancelled()) return false;
   const std::vector<int> amdTree = eliminationTree(permutedLower(A, order));
   const std::vector<int> rank = postorderRank(amdTree);

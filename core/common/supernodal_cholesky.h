@@ -1,9 +1,9 @@
 #pragma once
 // A supernodal sparse Cholesky factorisation for solvers that factorise one sparsity pattern many
 // times (the Newton steps of the feature-constrained map). Multifrontal: the columns are ordered by
-// approximate minimum degree, grouped into relaxed supernodes, and each supernode is factorised as a
-// dense block with Eigen's blocked kernels, which run several times faster than the column-by-column
-// updates of Eigen's simplicial factorisations on the same fill.
+// approximate minimum degree or nested dissection, grouped into relaxed supernodes, and each
+// supernode is factorised as a dense block with Eigen's blocked kernels, which run several times
+// faster than the column-by-column updates of Eigen's simplicial factorisations on the same fill.
 // Kept rather than CHOLMOD because it is faster where it counts, the repeated factorisation
 // (bench_cholesky, 2026-12-17, 2 threads, median of 5; seconds for analysis / factorisation):
 //   bunny00, 2 x 2-block map system (n = 75,412): ours 0.22 / 0.022, CHOLMOD supernodal LLᵀ (Eigen's
@@ -22,6 +22,15 @@
 
 namespace spheremorph::core {
 
+// How analyzePattern() orders the columns to limit the fill. Nested dissection (METIS) costs
+// more to compute and pays where one analysis serves many factorisations: on the 2 x 2-block
+// Newton systems of homer and man refined to 630k / 560k faces it cut L's entries 91M -> 65M and
+// 58M -> 50M and a factorisation 4.3–5.7 s -> 1.9–2.3 s and 1.0–1.8 s -> 1.0–1.4 s, for
+// 2.1–3.2 s more analysis (2026-12-22, 2 threads, the coupled block system bench_cholesky builds;
+// two runs each, the spread shown). For one factorisation of a
+// path Laplacian of 4.5M vertices minimum degree wins: 13 + 18 s against 55 + 7 s.
+enum class FillOrdering { MinimumDegree, NestedDissection };
+
 // Factorises symmetric positive definite matrices given by their lower triangle (n x n, compressed
 // column storage). analyzePattern() once, then factorize() for each new set of values.
 class SupernodalCholesky {
@@ -33,7 +42,8 @@ public:
   // the rows' subtrees of the elimination tree and the rows from the supernodal tree, so the rows
   // of L are never listed column by column. Polls `progress` between its parts: false when
   // cancelled, and the object cannot factorise until analysed again.
-  bool analyzePattern(const SpMat& lower, const Progress& progress = nullProgress());
+  bool analyzePattern(const SpMat& lower, const Progress& progress = nullProgress(),
+                      FillOrdering ordering = FillOrdering::MinimumDegree);
 
   // Factorises `lower`, which must have the analysed pattern. False when a pivot is not positive
   // (the matrix is not numerically positive definite); the previous factor is then unusable.

@@ -70,7 +70,7 @@ public:
       for (int r = 0; r < 2; ++r)
         for (int c = 0; c < 2; ++c) edgeAt_[e][2 * r + c] = at(2 * hi + r, 2 * lo + c);
     }
-    chol_.analyzePattern(H_);
+    chol_.analyzePattern(H_, nullProgress(), FillOrdering::NestedDissection);  // one analysis, many factorisations
     D_.resize(nv);
     E_.resize(edges.size());
     T_.resize(nv);
