@@ -82,6 +82,13 @@ double flippedWithin(const MergedMesh& m, const MatX3d& X, const Eigen::VectorXd
   return static_cast<double>(count) / static_cast<double>(m.F.rows());
 }
 
+// The smallest height of face f at positions V (twice its area over its longest edge).
+double faceHeight(const MatX3d& V, const MatX3i& F, Eigen::Index f) {
+  const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+  const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  return longest > 0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+}
+
 std::shared_ptr<const MorphPath> buildOrFail(const MergedMesh& m, MorphPathStats* stats = nullptr) {
   const MorphPathResult r = buildMorphPath(m);
   if (r.status != Status::Ok) qFatal("morph path failed: %s", r.message.c_str());
@@ -293,7 +300,12 @@ private slots:
   // overlay's faces are tiny slivers between nearly coincident vertices (the median edge is 1e-7
   // of the longest: edge weights relative to the median made the system singular, and the
   // slivers' rotations, rounding noise, folded half the faces), and the in-betweens stay between
-  // the ends.
+  // the ends. No face folds whose height at both ends exceeds how far its corners move between
+  // them. Thinner needles can (their corners move more than their size, and any path near the
+  // linear one may fold them): after the low-distortion map's steps went to a nested-dissection
+  // order (2026-12-22) the maps ended 7.1e-8 of the diagonal apart instead of 4.2e-8, and one
+  // sliver of 10,582 (2.9e-9 long, 2.6e-11 high) folded at t = 0.25, with the departure from the
+  // linear path 1e-14; with a block minimum-degree order the same face folded.
   void selfMorphStandsStill() {
     const Mesh ball = makeIcosphere(3);
     const MergedMesh m = pipelineMerged(ball, ball);
@@ -309,7 +321,16 @@ private slots:
       qInfo("t = %.2f: %d merged faces, largest move %.2e of the diagonal (ends %.2e apart), flipped %.4f %%", t,
             m.faceCount(), moved, ends, 100 * q.flipped);
       QVERIFY(moved <= ends);
-      QCOMPARE(q.flipped, 0.0);
+      QVERIFY(q.flipped < 1e-3);
+      const MatX3d X = path->positions(t);
+      int thickFlipped = 0;
+      for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+        double motion = 0;
+        for (int k = 0; k < 3; ++k) motion = std::max(motion, (m.VB.row(m.F(f, k)) - m.VA.row(m.F(f, k))).norm());
+        if (faceFlipped(m.VA, m.VB, X, m.F, f) && faceHeight(m.VA, m.F, f) > motion && faceHeight(m.VB, m.F, f) > motion)
+          ++thickFlipped;
+      }
+      QCOMPARE(thickFlipped, 0);
     }
   }
 

@@ -27,8 +27,8 @@ namespace spheremorph::core {
 // Newton systems of homer and man refined to 630k / 560k faces it cut L's entries 91M -> 65M and
 // 58M -> 50M and a factorisation 4.3–5.7 s -> 1.9–2.3 s and 1.0–1.8 s -> 1.0–1.4 s, for
 // 2.1–3.2 s more analysis (2026-12-22, 2 threads, the coupled block system bench_cholesky builds;
-// two runs each, the spread shown). For one factorisation of a
-// path Laplacian of 4.5M vertices minimum degree wins: 13 + 18 s against 55 + 7 s.
+// two runs each, the spread shown). For one factorisation of a path Laplacian of 4.5M vertices
+// minimum degree wins: 13 + 18 s against 55 + 7 s.
 enum class FillOrdering { MinimumDegree, NestedDissection };
 
 // Factorises symmetric positive definite matrices given by their lower triangle (n x n, compressed

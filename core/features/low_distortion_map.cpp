@@ -84,12 +84,19 @@ double evaluate(const Problem& pb, State& s) {
   return s.energy = std::isfinite(e) ? e : kInf;
 }
 
+// The factorisation of a pass's fine Newton systems, analysed for the free set `var` (their
+// pattern depends on it alone): the phases between which no pair is set reuse the analysis.
+struct FineFactor {
+  SupernodalCholesky chol;
+  std::vector<int> var;  // empty: not analysed
+};
+
 // Newton's method on the free vertices with a sparsity pattern fixed for the phase.
 class NewtonPhase {
 public:
-  NewtonPhase(const Problem& pb, const std::vector<int>& var, int threads) : pb_(pb), var_(var), threads_(threads) {
+  NewtonPhase(const Problem& pb, const std::vector<int>& var, FineFactor& fine) : pb_(pb), var_(var), fine_(fine) {
     nfree_ = static_cast<int>(std::count_if(var.begin(), var.end(), [](int i) { return i >= 0; }));
-    assemble(nullptr);
+    buildPattern();
   }
 
   // One damped Newton step from s (evaluated), line-searched to stay fold-free and lower the energy
@@ -99,7 +106,7 @@ public:
   bool step(State& s, Progress& progress, double maxStep, const CoarseSphereBasis* coarse = nullptr) {
     Eigen::VectorXd g;
     std::vector<Mat23> T;
-    assemble(&s, &g, &T);
+    assemble(s, g, T);
     Eigen::VectorXd d;
     if (coarse) {
       const SpMat P = coarseProlongation(*coarse, var_, nfree_, T);
@@ -112,9 +119,13 @@ public:
       if (!solve(reduced, coarseChol_, P.transpose() * g, dc)) return false;
       d = P * dc;
     } else {
-      if (!analyzed_) chol_.analyzePattern(H_);
-      analyzed_ = true;
-      if (!solve(H_, chol_, g, d)) return false;
+      if (fine_.var != var_) {
+        // Nested dissection: one analysis serves every fine step of the pass's phases.
+        fine_.var.clear();
+        if (!fine_.chol.analyzePattern(H_, progress, FillOrdering::NestedDissection)) return false;
+        fine_.var = var_;
+      }
+      if (!solve(H_, fine_.chol, g, d)) return false;
     }
     double alpha = 1;
     for (Eigen::Index v = 0; v < s.X.rows(); ++v)
@@ -136,39 +147,77 @@ public:
   }
 
 private:
-  // Builds the lower triangle of the Gauss–Newton Hessian in tangent coordinates (2 per free
-  // vertex) and the gradient at s; with s null only the pattern (the same entries every time).
-  // The faces' terms are computed in parallel and summed in face order (thread-count independent).
-  void assemble(const State* s, Eigen::VectorXd* g = nullptr, std::vector<Mat23>* T = nullptr) {
-    const int nv = static_cast<int>(var_.size()), nf = static_cast<int>(pb_.FB.rows());
-    std::vector<FaceTerm> terms(nf);
-    if (s) {
-      T->resize(nv);
-      g->setZero(2 * nfree_);
-      std::vector<Eigen::Matrix<double, 3, 2>> K(nv);
-      std::vector<Vec3> P(nv);
-      parallelFor(nv, pb_.threads, [&](int v, int) {
-        (*T)[v] = tangentBasis(s->X.row(v).transpose());
-        const MappedPoint sp = surfacePoint(pb_.locA, pb_.VA, s->X.row(v).transpose(), s->hint[v]);
-        P[v] = sp.p;
-        K[v] = sp.dp * (*T)[v].transpose();
-      });
-      parallelFor(nf, pb_.threads, [&](int f, int) { terms[f] = faceTerm(f, *s, *T, K, P); });
-    }
-    trip_.clear();
+  // Calls entry(i, j, row, col) for every entry face f adds to the lower triangle of H: corners i,
+  // j (0..2) of f, both free, and (row, col) its place (tangent unknowns 2 per free vertex), in
+  // the same order every time.
+  template <typename Entry>
+  void forEachEntry(int f, Entry&& entry) const {
+    int vi[3];
+    for (int i = 0; i < 3; ++i) vi[i] = var_[pb_.FB(f, i)];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (vi[i] < 0 || vi[j] < 0 || vi[i] < vi[j]) continue;
+        for (int r = 0; r < 2; ++r)
+          for (int c = 0; c < 2; ++c)
+            if (vi[i] > vi[j] || c <= r) entry(2 * i + r, 2 * j + c, 2 * vi[i] + r, 2 * vi[j] + c);
+      }
+  }
+
+  // The lower triangle's pattern (the same for every step of the phase: the diagonal blocks of the
+  // free vertices and the faces' entries) and where each face's entries go in its values.
+  void buildPattern() {
+    const int nf = static_cast<int>(pb_.FB.rows());
+    std::vector<Eigen::Triplet<double>> trip;
     for (int v = 0; v < nfree_; ++v)
       for (int r = 0; r < 2; ++r)
-        for (int c = 0; c <= r; ++c) trip_.emplace_back(2 * v + r, 2 * v + c, 0.0);
-    for (int f = 0; f < nf; ++f) scatter(f, terms[f], g);
-    if (s)
-      for (const auto& [v, t] : pb_.pull)
-        if (var_[v] >= 0) {
-          g->segment<2>(2 * var_[v]) += (*T)[v] * (2 * pb_.kappa * (Vec3(s->X.row(v)) - t));
-          for (int r = 0; r < 2; ++r) trip_.emplace_back(2 * var_[v] + r, 2 * var_[v] + r, 2 * pb_.kappa);
-        }
+        for (int c = 0; c <= r; ++c) trip.emplace_back(2 * v + r, 2 * v + c, 0.0);
+    for (int f = 0; f < nf; ++f) forEachEntry(f, [&](int, int, int row, int col) { trip.emplace_back(row, col, 0.0); });
     H_.resize(2 * nfree_, 2 * nfree_);
-    H_.setFromTriplets(trip_.begin(), trip_.end());
+    H_.setFromTriplets(trip.begin(), trip.end());
     H_.makeCompressed();
+    auto slot = [&](int row, int col) {
+      const int* begin = H_.innerIndexPtr() + H_.outerIndexPtr()[col];
+      const int* end = H_.innerIndexPtr() + H_.outerIndexPtr()[col + 1];
+      return static_cast<int>(std::lower_bound(begin, end, row) - H_.innerIndexPtr());
+    };
+    slots_.clear();
+    slots_.reserve(trip.size() - 3 * static_cast<std::size_t>(nfree_));
+    for (int f = 0; f < nf; ++f) forEachEntry(f, [&](int, int, int row, int col) { slots_.push_back(slot(row, col)); });
+    diagonal_.resize(2 * nfree_);
+    for (int i = 0; i < 2 * nfree_; ++i) diagonal_[i] = slot(i, i);
+  }
+
+  // The lower triangle of the Gauss–Newton Hessian in tangent coordinates (2 per free vertex, the
+  // pattern's values overwritten), the gradient g and the tangent bases T at s. The faces' terms
+  // are computed in parallel and summed in face order (thread-count independent).
+  void assemble(const State& s, Eigen::VectorXd& g, std::vector<Mat23>& T) {
+    const int nv = static_cast<int>(var_.size()), nf = static_cast<int>(pb_.FB.rows());
+    T.resize(nv);
+    g.setZero(2 * nfree_);
+    std::vector<Eigen::Matrix<double, 3, 2>> K(nv);
+    std::vector<Vec3> P(nv);
+    parallelFor(nv, pb_.threads, [&](int v, int) {
+      T[v] = tangentBasis(s.X.row(v).transpose());
+      const MappedPoint sp = surfacePoint(pb_.locA, pb_.VA, s.X.row(v).transpose(), s.hint[v]);
+      P[v] = sp.p;
+      K[v] = sp.dp * T[v].transpose();
+    });
+    terms_.resize(nf);
+    parallelFor(nf, pb_.threads, [&](int f, int) { terms_[f] = faceTerm(f, s, T, K, P); });
+    double* value = H_.valuePtr();
+    std::fill(value, value + H_.nonZeros(), 0.0);
+    const int* slot = slots_.data();
+    for (int f = 0; f < nf; ++f) {
+      const FaceTerm& t = terms_[f];
+      for (int i = 0; i < 3; ++i)
+        if (const int vi = var_[pb_.FB(f, i)]; vi >= 0) g.segment<2>(2 * vi) += t.g.segment<2>(2 * i);
+      forEachEntry(f, [&](int i, int j, int, int) { value[*slot++] += t.H(i, j); });
+    }
+    for (const auto& [v, t] : pb_.pull)
+      if (var_[v] >= 0) {
+        g.segment<2>(2 * var_[v]) += T[v] * (2 * pb_.kappa * (Vec3(s.X.row(v)) - t));
+        for (int r = 0; r < 2; ++r) value[diagonal_[2 * var_[v] + r]] += 2 * pb_.kappa;
+      }
   }
 
   // One face's gradient and Hessian in its corners' tangent coordinates.
@@ -214,21 +263,6 @@ private:
     return t;
   }
 
-  // Adds a face's terms to the gradient and the triplets of the free corners' blocks.
-  void scatter(int f, const FaceTerm& t, Eigen::VectorXd* g) {
-    int vi[3];
-    for (int i = 0; i < 3; ++i) vi[i] = var_[pb_.FB(f, i)];
-    for (int i = 0; i < 3; ++i) {
-      if (g && vi[i] >= 0) g->segment<2>(2 * vi[i]) += t.g.segment<2>(2 * i);
-      for (int j = 0; j < 3; ++j) {
-        if (vi[i] < 0 || vi[j] < 0 || vi[i] < vi[j]) continue;
-        for (int r = 0; r < 2; ++r)
-          for (int c = 0; c < 2; ++c)
-            if (vi[i] > vi[j] || c <= r) trip_.emplace_back(2 * vi[i] + r, 2 * vi[j] + c, t.H(2 * i + r, 2 * j + c));
-      }
-    }
-  }
-
   // Solves (H + damping·diag H) d = −g (Levenberg–Marquardt: the damping grows after steps that
   // had to be cut and shrinks after full ones), shifting further until the factorisation succeeds.
   // H: the lower triangle; chol: analysed for its pattern.
@@ -237,7 +271,7 @@ private:
     for (double shift = 1e-10; shift < 1e2; shift *= 100) {
       SpMat A = H;
       for (int i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += damping_ * A.coeffRef(i, i) + shift * scale;
-      if (chol.factorize(A, threads_)) {
+      if (chol.factorize(A, pb_.threads)) {
         d = chol.solve(-g);
         if (d.allFinite()) return true;
       }
@@ -247,13 +281,14 @@ private:
 
   const Problem& pb_;
   const std::vector<int>& var_;
-  int threads_;
+  FineFactor& fine_;
   int nfree_ = 0;
   double damping_ = 1e-3;
-  std::vector<Eigen::Triplet<double>> trip_;
-  SpMat H_;
-  SupernodalCholesky chol_, coarseChol_;
-  bool analyzed_ = false;  // chol_ has H_'s pattern
+  SpMat H_;                       // the lower triangle, its pattern fixed for the phase
+  std::vector<int> slots_;        // per face, in forEachEntry() order: where each entry goes in H_'s values
+  std::vector<int> diagonal_;     // where each diagonal entry is in H_'s values
+  std::vector<FaceTerm> terms_;   // the faces' terms of the last assembly (kept: no reallocation per step)
+  SupernodalCholesky coarseChol_;
 };
 
 // The enabled pairs as (B vertex, A vertex, index); `why` names the first pair (by its row, from
@@ -368,6 +403,7 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
   if (pb.pull.empty()) weights.assign(plan.ownPhase ? 1 : 0, 0.0);
   weights.push_back(weights.empty() ? 0.0 : weights.back());  // the free phase keeps the last pull on unmet pairs
   const int phases = static_cast<int>(weights.size());
+  FineFactor fine;
   for (int phase = 0; phase < phases && !progress.cancelled(); ++phase) {
     const bool last = phase == phases - 1;
     if (last) snapPairs(pb, s, var, facesOf);
@@ -375,7 +411,7 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
     pb.inter = last ? 1.0 : 0.0;  // pull on the map alone (well posed, strongly barriered), then relax
     pb.lambda = last ? options.sphereWeight : 1.0;
     evaluate(pb, s);
-    NewtonPhase newton(pb, var, options.threads);
+    NewtonPhase newton(pb, var, fine);
     // The relaxation runs coarse to fine: Newton steps within each coarse basis, then free ones.
     std::vector<int> levels;
     // (Only there: coarse steps in the phases that pull the pairs measured worse, camel -> bear_bis
