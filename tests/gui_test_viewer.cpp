@@ -11,6 +11,7 @@
 #include "ui/pipeline_controller.h"
 #include "ui/screenshot_runner.h"
 
+#include <QFileInfo>
 #include <QMimeData>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -349,6 +350,23 @@ void GuiViewerTest::screenshotRunnerWritesPng() {
   QTRY_COMPARE_WITH_TIMEOUT(done2.count(), 1, 60000);
   QCOMPARE(done2.at(0).at(0).toInt(), 2);
   QVERIFY(done2.at(0).at(1).toString().contains(QStringLiteral("none.off")));
+
+  // A model that loads but has handles (CGAL's 3torus, genus 3): the morph view says which model
+  // and why, exit code 3.
+  ui::GuiOptions torus = o;
+  torus.models = {sample("cow.off"), sample("3torus.off")};
+  torus.views = {QStringLiteral("morph")};
+  ui::MainWindow w3;
+  ui::ScreenshotRunner runner3(w3, torus);
+  QSignalSpy done3(&runner3, &ui::ScreenshotRunner::finished);
+  w3.show();
+  runner3.start();
+  QTRY_COMPARE_WITH_TIMEOUT(done3.count(), 1, 60000);
+  QCOMPARE(done3.at(0).at(0).toInt(), 3);
+  const QString why = done3.at(0).at(1).toString();
+  qInfo("%s", qPrintable(why));
+  QVERIFY(why.contains(QStringLiteral("model B (3torus.off)")) && why.contains(QStringLiteral("genus 3")));
+  QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("shot-morph.png"))));
 }
 
 SPHEREMORPH_GUI_TEST_MAIN(GuiViewerTest)

@@ -880,6 +880,10 @@
         <translation>η όψη '%1' δεν έχει τίποτα να δείξει για αυτά τα μοντέλα</translation>
     </message>
     <message>
+        <source>the view '%1' needs both models morphable, and model %2 (%3) is not: %4</source>
+        <translation>η όψη '%1' χρειάζεται και τα δύο μοντέλα μορφοποιήσιμα, και το μοντέλο %2 (%3) δεν είναι: %4</translation>
+    </message>
+    <message>
         <source>could not write %1</source>
         <translation>δεν ήταν δυνατή η εγγραφή του %1</translation>
     </message>

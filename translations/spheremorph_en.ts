@@ -869,6 +869,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>the view '%1' needs both models morphable, and model %2 (%3) is not: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>could not write %1</source>
         <translation type="unfinished"></translation>
     </message>

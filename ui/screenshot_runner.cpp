@@ -39,6 +39,20 @@ void ScreenshotRunner::start() {
   window_.openModels(options_.models);
 }
 
+QString ScreenshotRunner::emptyViewReason(const QString& key) const {
+  const QString error = window_.controller()->lastError();
+  if (!error.isEmpty()) return error;
+  // A model that loaded but cannot be morphed (a torus, an open surface) stops every stage.
+  for (int slot = 0; slot < 2; ++slot) {
+    const std::shared_ptr<const ModelState> m = window_.controller()->model(slot);
+    if (m && !morphable(m->report))
+      return tr("the view '%1' needs both models morphable, and model %2 (%3) is not: %4")
+          .arg(key, slot == 0 ? QStringLiteral("A") : QStringLiteral("B"), QFileInfo(m->path).fileName(),
+               QString::fromStdString(core::morphabilityProblem(m->report)));
+  }
+  return tr("the view '%1' has nothing to show for these models").arg(key);
+}
+
 void ScreenshotRunner::onIdle() {
   if (done_) return;
   done_ = true;
@@ -56,8 +70,7 @@ void ScreenshotRunner::onIdle() {
   for (const QString& key : keys) {
     window_.setView(*viewFromKey(key));
     if (window_.viewer()->layerNames().isEmpty()) {
-      const QString error = window_.controller()->lastError();
-      emit finished(3, !error.isEmpty() ? error : tr("the view '%1' has nothing to show for these models").arg(key));
+      emit finished(3, emptyViewReason(key));
       return;
     }
     QString path = options_.screenshot;

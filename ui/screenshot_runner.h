@@ -22,6 +22,8 @@ signals:
 
 private:
   void onIdle();
+  // Why a view has no layer to save: the pipeline's last error or the model that cannot be morphed.
+  [[nodiscard]] QString emptyViewReason(const QString& key) const;
   MainWindow& window_;
   GuiOptions options_;
   bool failed_ = false;
