@@ -239,13 +239,13 @@ bool SupernodalCholesky::analyzePattern(const SpMat& A, const Progress& progress
   // topological order of the tree, so the tree is the same one, relabelled.
   const std::vector<int> order = fillReducingOrder(A, ordering);
   if (progress.cancelled()) return false;
-  const std::vector<int> amdTree = eliminationTree(permutedLower(A, order));
-  const std::vector<int> rank = postorderRank(amdTree);
+  const std::vector<int> orderTree = eliminationTree(permutedLower(A, order));
+  const std::vector<int> rank = postorderRank(orderTree);
   newIndex_.assign(n, 0);
   std::vector<int> etree(n, -1), childCount(n, 0);
   for (int v = 0; v < n; ++v) newIndex_[v] = rank[order[v]];
   for (int j = 0; j < n; ++j)
-    if (amdTree[j] >= 0) ++childCount[etree[rank[j]] = rank[amdTree[j]]];
+    if (orderTree[j] >= 0) ++childCount[etree[rank[j]] = rank[orderTree[j]]];
   if (progress.cancelled()) return false;
   const LowerPattern pattern = permutedLower(A, newIndex_);
   const std::vector<int> count = columnCounts(pattern, etree);

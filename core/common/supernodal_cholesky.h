@@ -25,10 +25,10 @@ namespace spheremorph::core {
 // How analyzePattern() orders the columns to limit the fill. Nested dissection (METIS) costs
 // more to compute and pays where one analysis serves many factorisations: on the 2 x 2-block
 // Newton systems of homer and man refined to 630k / 560k faces it cut L's entries 91M -> 65M and
-// 58M -> 50M and a factorisation 4.3–5.7 s -> 1.9–2.3 s and 1.0–1.8 s -> 1.0–1.4 s, for
-// 2.1–3.2 s more analysis (2026-12-22, 2 threads, the coupled block system bench_cholesky builds;
-// two runs each, the spread shown). For one factorisation of a path Laplacian of 4.5M vertices
-// minimum degree wins: 13 + 18 s against 55 + 7 s.
+// 58M -> 50M, a factorisation 5.8 s -> 1.9 s and 2.7 s -> 1.0 s, for 2.2 and 1.8 s more analysis
+// (2026-12-22, 2 threads, the coupled block system bench_cholesky builds; docs/benchmarks.md).
+// For one factorisation of a path Laplacian of 4.5M vertices minimum degree wins: 13 + 20 s
+// against 55 + 8 s.
 enum class FillOrdering { MinimumDegree, NestedDissection };
 
 // Factorises symmetric positive definite matrices given by their lower triangle (n x n, compressed
