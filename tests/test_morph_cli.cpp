@@ -242,6 +242,10 @@ private slots:
     QString err;
     QCOMPARE(runCli({"morph", open, hand, "--frames", "2", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
     QVERIFY2(err.contains("open") && err.contains("try --repair"), qPrintable(err));
+    // A closed surface with handles (CGAL's 3torus, genus 3): repair cannot help, and the hint says so.
+    const QString torus = QString::fromStdString(spheremorph::test::samplePath("3torus.off"));
+    QCOMPARE(runCli({"morph", hand, torus, "--frames", "2", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
+    QVERIFY2(err.contains("genus 3") && err.contains("cannot remove handles") && !err.contains("--repair"), qPrintable(err));
     QCOMPARE(runCli({"morph", open, hand, "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--repair",
                      "--features", "none", "--json", json}, &err), 0);
     QFile f(json);

@@ -1,5 +1,7 @@
 #include "ui/model_panel.h"
 
+#include "core/mesh/repair.h"
+
 #include "ui/pipeline_controller.h"
 
 #include <QCheckBox>
@@ -86,7 +88,7 @@ ModelPanel::ModelPanel(int slot, QWidget* parent) : QWidget(parent), slot_(slot)
 void ModelPanel::setModel(const std::shared_ptr<const ModelState>& state) {
   if (!state) return;
   report_->setText(reportHtml(*state));
-  const bool offer = repairMayHelp(state->report);
+  const bool offer = core::repairMayHelp(state->report);
   repair_->setVisible(offer);
   largestOnly_->setVisible(offer && state->report.components > 1);
   largestOnly_->setChecked(false);

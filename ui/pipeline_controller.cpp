@@ -72,14 +72,6 @@ void prepare(ModelState& state, int slot) {
 
 bool morphable(const core::ValidationReport& r) { return core::morphabilityProblem(r).empty(); }
 
-bool repairMayHelp(const core::ValidationReport& r) {
-  if (morphable(r) || r.invalidCoordinates > 0 || r.faces == 0) return false;
-  const bool closedManifoldOneComponent = r.closed && r.manifold && r.components == 1 && r.consistentlyOriented;
-  // A closed, manifold, oriented single surface with handles stays a torus whatever we do.
-  if (closedManifoldOneComponent && r.genus > 0) return false;
-  return true;
-}
-
 QString PipelineController::sphereCacheFolder() {
   const QString base = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
   return base.isEmpty() ? QString() : base + QStringLiteral("/sphere-maps");

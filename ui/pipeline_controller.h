@@ -43,10 +43,6 @@ struct ModelState {
   std::shared_ptr<const SurfaceData> surface;     // the shaded model in its slot's colour
 };
 
-// True when repairMesh() may turn this mesh into a morphable one (holes, orientation,
-// duplicates, degenerate faces, several components); false when only a different model helps
-// (genus > 0 of a closed surface, invalid numbers).
-bool repairMayHelp(const core::ValidationReport& report);
 // True when the pipeline can take this model: closed, genus 0 and facing outwards (the CLI's test).
 bool morphable(const core::ValidationReport& report);
 

@@ -71,7 +71,13 @@ void warnUncertainAlignment(core::Pipeline& pipeline) {
 }
 
 std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline) {
-  if (!request.repair) return " (try --repair)";
+  if (!request.repair) {
+    // A model only another model helps (a torus, invalid numbers) gets that advice, not --repair.
+    for (int i = 0; i < 2; ++i)
+      if (const auto v = pipeline.validation(i); v->status != core::Status::Ok && !core::repairMayHelp(v->report))
+        if (const core::RepairAdvice advice = core::repairAdvice(v->report, {}); !advice.text.empty()) return " (" + advice.text + ")";
+    return " (try --repair)";
+  }
   core::RepairOptions used;
   used.keepLargestComponent = request.keepLargest;
   for (int i = 0; i < 2; ++i)

@@ -559,4 +559,10 @@ RepairAdvice repairAdvice(const ValidationReport& r, const RepairOptions& used) 
   return {};
 }
 
+bool repairMayHelp(const ValidationReport& r) {
+  if (morphabilityProblem(r).empty() || r.invalidCoordinates > 0 || r.faces == 0) return false;
+  // A closed, manifold, oriented single surface with handles stays a torus whatever we do.
+  return !(r.closed && r.manifold && r.components == 1 && r.consistentlyOriented && r.genus > 0);
+}
+
 } // namespace spheremorph::core

@@ -63,4 +63,9 @@ struct RepairAdvice {
 // Advice for a mesh repaired with `used` whose validation is `report`.
 RepairAdvice repairAdvice(const ValidationReport& report, const RepairOptions& used);
 
+// Whether repair() may make a model with this validation morphable (holes, duplicates, degenerate
+// faces, several components); false when it already is, or when only a different model helps (a
+// closed, manifold, oriented single surface with handles; invalid numbers; no faces).
+bool repairMayHelp(const ValidationReport& report);
+
 } // namespace spheremorph::core
