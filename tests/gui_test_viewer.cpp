@@ -317,6 +317,22 @@ void GuiViewerTest::commandLineOptions() {
   QVERIFY(!ui::parseGuiOptions({QStringLiteral("spheremorph"), QStringLiteral("--screenshot"), QStringLiteral("x.png")}, bad, error, help));
 }
 
+namespace {
+
+// Runs --screenshot's runner with `o` in a fresh window: its finished() arguments (exit code,
+// message), or none when it did not finish within a minute.
+QVariantList runScreenshots(const ui::GuiOptions& o) {
+  ui::MainWindow w;
+  ui::ScreenshotRunner runner(w, o);
+  QSignalSpy done(&runner, &ui::ScreenshotRunner::finished);
+  w.show();
+  runner.start();
+  if (!QTest::qWaitFor([&] { return done.count() == 1; }, 60000)) return {};
+  return done.at(0);
+}
+
+} // namespace
+
 void GuiViewerTest::screenshotRunnerWritesPng() {
   QTemporaryDir dir;
   ui::GuiOptions o;
@@ -324,13 +340,9 @@ void GuiViewerTest::screenshotRunnerWritesPng() {
   o.screenshot = dir.filePath(QStringLiteral("shot-%v.png"));
   o.views = {QStringLiteral("side"), QStringLiteral("a")};
   o.size = QSize(640, 360);
-  ui::MainWindow w;
-  ui::ScreenshotRunner runner(w, o);
-  QSignalSpy done(&runner, &ui::ScreenshotRunner::finished);
-  w.show();
-  runner.start();
-  QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
-  QCOMPARE(done.at(0).at(0).toInt(), 0);
+  const QVariantList done = runScreenshots(o);
+  QCOMPARE(done.size(), 2);
+  QCOMPARE(done.at(0).toInt(), 0);
   QImage img(dir.filePath(QStringLiteral("shot-side.png"))), onlyA(dir.filePath(QStringLiteral("shot-a.png")));
   QCOMPARE(img.size(), QSize(640, 360));
   QCOMPARE(onlyA.size(), QSize(640, 360));
@@ -342,28 +354,20 @@ void GuiViewerTest::screenshotRunnerWritesPng() {
   // A model that fails to load gives exit code 2.
   ui::GuiOptions missing = o;
   missing.models = {dir.filePath(QStringLiteral("none.off"))};
-  ui::MainWindow w2;
-  ui::ScreenshotRunner runner2(w2, missing);
-  QSignalSpy done2(&runner2, &ui::ScreenshotRunner::finished);
-  w2.show();
-  runner2.start();
-  QTRY_COMPARE_WITH_TIMEOUT(done2.count(), 1, 60000);
-  QCOMPARE(done2.at(0).at(0).toInt(), 2);
-  QVERIFY(done2.at(0).at(1).toString().contains(QStringLiteral("none.off")));
+  const QVariantList failed = runScreenshots(missing);
+  QCOMPARE(failed.size(), 2);
+  QCOMPARE(failed.at(0).toInt(), 2);
+  QVERIFY(failed.at(1).toString().contains(QStringLiteral("none.off")));
 
   // A model that loads but has handles (CGAL's 3torus, genus 3): the morph view says which model
   // and why, exit code 3.
   ui::GuiOptions torus = o;
   torus.models = {sample("cow.off"), sample("3torus.off")};
   torus.views = {QStringLiteral("morph")};
-  ui::MainWindow w3;
-  ui::ScreenshotRunner runner3(w3, torus);
-  QSignalSpy done3(&runner3, &ui::ScreenshotRunner::finished);
-  w3.show();
-  runner3.start();
-  QTRY_COMPARE_WITH_TIMEOUT(done3.count(), 1, 60000);
-  QCOMPARE(done3.at(0).at(0).toInt(), 3);
-  const QString why = done3.at(0).at(1).toString();
+  const QVariantList refused = runScreenshots(torus);
+  QCOMPARE(refused.size(), 2);
+  QCOMPARE(refused.at(0).toInt(), 3);
+  const QString why = refused.at(1).toString();
   qInfo("%s", qPrintable(why));
   QVERIFY(why.contains(QStringLiteral("model B (3torus.off)")) && why.contains(QStringLiteral("genus 3")));
   QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("shot-morph.png"))));
