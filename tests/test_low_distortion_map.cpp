@@ -286,6 +286,24 @@ private slots:
     QVERIFY(certifySphereMap(cut.sphereA, hc.a.F).valid());
   }
 
+  // A pull that its free steps leave unfinished (a pair still over a step from its partner) is
+  // taken up again by coarse steps: with one free step per pull phase they run, and the pairs are
+  // still exact, the maps fold-free. With the default budget the free steps finish alone here.
+  void unfinishedPullsTakeCoarseSteps() {
+    const HandCactus hc;
+    LowDistortionMapOptions hurried;
+    hurried.pullIterations = 1;
+    const LowDistortionMapResult quick = hc.run(hc.pairs, hurried), full = hc.run(hc.pairs);
+    QCOMPARE(full.coarsePulls, 0);
+    QVERIFY(quick.coarsePulls > 0);
+    for (const LowDistortionMapResult* r : {&quick, &full}) {
+      QCOMPARE(r->status, Status::Ok);
+      QVERIFY(r->unmet.empty());
+      QVERIFY(certifySphereMap(r->sphere, hc.b.F).valid());
+      QVERIFY(certifySphereMap(r->sphereA, hc.a.F).valid());
+    }
+  }
+
   void badPairsAreRefusedByRow() {
     const HandCactus hc;
     FeaturePairs outOfRange = hc.pairs, twiceA = hc.pairs, twiceB = hc.pairs;

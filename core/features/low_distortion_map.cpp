@@ -349,12 +349,23 @@ void snapPairs(Problem& pb, State& s, std::vector<int>& var, const std::vector<s
     if (i >= 0) i = next++;
 }
 
+// The largest angle (radians) between a pulled vertex and its target.
+double worstPull(const Problem& pb, const State& s) {
+  double worst = 0;
+  for (const auto& [v, t] : pb.pull) {
+    const Vec3 x = s.X.row(v);
+    worst = std::max(worst, std::atan2(x.cross(t).norm(), x.dot(t)));
+  }
+  return worst;
+}
+
 // What one pass achieved: the moving side's map and its energy.
 struct SidePass {
   Status status = Status::Ok;
   MatX3d sphere;
   double energyStart = 0, energyEnd = 0;
   int iterations = 0;
+  int coarsePulls = 0;  // pull phases taken up again by coarse steps
 };
 
 // How a pass runs: whether B's own map is first relaxed by its own energy even without pairs to
@@ -412,26 +423,40 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
     pb.lambda = last ? options.sphereWeight : 1.0;
     evaluate(pb, s);
     NewtonPhase newton(pb, var, fine);
-    // The relaxation runs coarse to fine: Newton steps within each coarse basis, then free ones.
-    std::vector<int> levels;
-    // (Only there: coarse steps in the phases that pull the pairs measured worse, camel -> bear_bis
-    // mean distortion 4.93 -> 7.20.)
-    if (last && plan.relaxIterations > 0) levels = options.coarseLevels;
-    levels.push_back(0);
     std::vector<int> pinned;
     for (int v = 0; v < static_cast<int>(var.size()); ++v)
       if (var[v] < 0) pinned.push_back(v);
-    for (std::size_t level = 0; level < levels.size(); ++level) {
-      const bool fine = levels[level] == 0;
-      const CoarseSphereBasis basis = fine ? CoarseSphereBasis{} : makeCoarseSphereBasis(s.X, pinned, levels[level]);
-      const int maxIt = !fine ? options.coarseIterations : last ? plan.relaxIterations : options.pullIterations;
-      for (int it = 0; it < maxIt && !progress.cancelled() && Clock::now() < deadline; ++it) {
-        progress.report((phase + (level + static_cast<double>(it) / maxIt) / levels.size()) / phases, "low-distortion map");
-        const double before = s.energy;
-        ++r.iterations;
-        if (!newton.step(s, progress, options.maxStepRad, fine ? nullptr : &basis)) break;
-        if (before - s.energy < options.tolerance * std::abs(before)) break;
+    // Newton steps within each coarse basis of `levels` (0: free steps), over [from, to) of the phase's progress.
+    auto runLevels = [&](const std::vector<int>& levels, int maxFine, double from, double to) {
+      for (std::size_t level = 0; level < levels.size(); ++level) {
+        const bool fine = levels[level] == 0;
+        const CoarseSphereBasis basis = fine ? CoarseSphereBasis{} : makeCoarseSphereBasis(s.X, pinned, levels[level]);
+        const int maxIt = fine ? maxFine : options.coarseIterations;
+        for (int it = 0; it < maxIt && !progress.cancelled() && Clock::now() < deadline; ++it) {
+          const double within = from + (to - from) * (level + static_cast<double>(it) / maxIt) / levels.size();
+          progress.report((phase + within) / phases, "low-distortion map");
+          const double before = s.energy;
+          ++r.iterations;
+          if (!newton.step(s, progress, options.maxStepRad, fine ? nullptr : &basis)) break;
+          if (before - s.energy < options.tolerance * std::abs(before)) break;
+        }
       }
+    };
+    // The relaxation runs coarse to fine: Newton steps within each coarse basis, then free ones.
+    // (Only there by default: coarse steps in the phases that pull the pairs measured worse,
+    // camel -> bear_bis mean distortion 4.93 -> 7.20.)
+    std::vector<int> coarseThenFine = options.coarseLevels;
+    coarseThenFine.push_back(0);
+    const bool relaxing = last && plan.relaxIterations > 0;
+    const bool pullAgain = !last && !pb.pull.empty();
+    runLevels(relaxing ? coarseThenFine : std::vector<int>{0}, last ? plan.relaxIterations : options.pullIterations, 0,
+              pullAgain ? 0.5 : 1);
+    // A pull that free steps leave unfinished (a pair still over a step apart: on a fine mesh a
+    // vertex crosses few rings before its neighbours must move along, homer x16 -> man x4 left
+    // pairs 64 degrees apart) is taken up again from coarse moves of whole regions.
+    if (pullAgain && worstPull(pb, s) > options.maxStepRad) {
+      ++r.coarsePulls;
+      runLevels(coarseThenFine, options.pullIterations, 0.5, 1);
     }
     if (last && !pb.pull.empty()) snapPairs(pb, s, var, facesOf);
   }
@@ -479,6 +504,7 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
                           : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, plan, sub, deadline);
     r.status = side.status;
     r.iterations += side.iterations;
+    r.coarsePulls += side.coarsePulls;
     if (pass == 0) r.energyStart = side.energyStart;  // the inter-surface energy B's map starts from
     r.energyEnd = side.energyEnd;
     (moveB ? r.sphere : r.sphereA) = std::move(side.sphere);

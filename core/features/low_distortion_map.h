@@ -57,6 +57,7 @@ struct LowDistortionMapResult {
   double energyStart = 0;          // Σ_f w_f·SD_f over B's faces (w: area shares; 4 = isometric) at the start
   double energyEnd = 0;            // ... at the result
   int iterations = 0;              // Newton steps, all phases
+  int coarsePulls = 0;             // pull phases that free steps left over a step from a pair, taken up by coarse ones
   double seconds = 0;
   int flipped = 0, degenerate = 0; // exact certificate of both maps (both 0)
 };

@@ -91,6 +91,7 @@ Json lowDistortionJson(const LowDistortionMapResult& r, const FeaturePairs& pair
           {"energy_start", r.energyStart},
           {"energy_end", r.energyEnd},
           {"iterations", r.iterations},
+          {"coarse_pulls", r.coarsePulls},
           {"seconds", r.seconds},
           {"flipped", r.flipped},
           {"degenerate", r.degenerate},
