@@ -349,13 +349,13 @@ void snapPairs(Problem& pb, State& s, std::vector<int>& var, const std::vector<s
     if (i >= 0) i = next++;
 }
 
+// The angle (radians) between two directions, accurate near 0 and π.
+double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
 // The largest angle (radians) between a pulled vertex and its target.
 double worstPull(const Problem& pb, const State& s) {
   double worst = 0;
-  for (const auto& [v, t] : pb.pull) {
-    const Vec3 x = s.X.row(v);
-    worst = std::max(worst, std::atan2(x.cross(t).norm(), x.dot(t)));
-  }
+  for (const auto& [v, t] : pb.pull) worst = std::max(worst, angleBetween(s.X.row(v), t));
   return worst;
 }
 
@@ -443,8 +443,8 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
       }
     };
     // The relaxation runs coarse to fine: Newton steps within each coarse basis, then free ones.
-    // (Only there by default: coarse steps in the phases that pull the pairs measured worse,
-    // camel -> bear_bis mean distortion 4.93 -> 7.20.)
+    // A pull takes free steps only, unless they leave it unfinished (below): coarse steps in
+    // every pull measured worse, camel -> bear_bis mean distortion 4.93 -> 7.20.
     std::vector<int> coarseThenFine = options.coarseLevels;
     coarseThenFine.push_back(0);
     const bool relaxing = last && plan.relaxIterations > 0;
@@ -520,8 +520,7 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   }
   r.pairAngleRad.assign(pairs.pairs.size(), std::numeric_limits<double>::quiet_NaN());
   for (const auto& u : used) {
-    const Vec3 a = r.sphereA.row(u[1]), b = r.sphere.row(u[0]);
-    r.pairAngleRad[u[2]] = std::atan2(a.cross(b).norm(), a.dot(b));
+    r.pairAngleRad[u[2]] = angleBetween(r.sphereA.row(u[1]), r.sphere.row(u[0]));
     const bool held = !options.releaseAutomaticPairs || pairs.pairs[u[2]].origin == PairOrigin::Manual;
     if (held && r.pairAngleRad[u[2]] > 1e-9)
     r.unmet.push_back({u[2], r.pairAngleRad[u[2]] * 180 / M_PI,
