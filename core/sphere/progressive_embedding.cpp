@@ -1,6 +1,7 @@
 #include "core/sphere/progressive_embedding.h"
 
 #include "core/sphere/sphere_geometry.h"
+#include "core/sphere/star_placement.h"
 #include "core/sphere/vertex_barrier.h"
 
 #include <Eigen/Dense>
@@ -212,37 +213,6 @@ Eigen::Matrix3d bestRotation(const Eigen::Matrix<double, 4, 3>& A, const Eigen::
   return svd.matrixV() * D * svd.matrixU().transpose();
 }
 
-// The fallback placement of a re-inserted vertex, for a star too thin for the step along the
-// new faces' normals (cow refined to 1.5M faces: a neighbour 2.7e-8 away and an old face of
-// det 7e-13 left no admissible distance on that line). Searches 32 directions around xu and
-// distances from half the longest edge down, and keeps the point whose smallest triple product
-// over the star (normals n_k) is largest; false when none is above kMinSafeDet.
-bool placeInKernel(const Eigen::Vector3d& xu, const std::vector<Eigen::Vector3d>& normals, double maxEdge,
-                   MatX3d& X, int v) {
-  Eigen::Vector3d t1 = std::abs(xu.x()) < 0.9 ? Eigen::Vector3d::UnitX().cross(xu) : Eigen::Vector3d::UnitY().cross(xu);
-  t1.normalize();
-  const Eigen::Vector3d t2 = xu.cross(t1);
-  double best = kMinSafeDet;
-  Eigen::Vector3d bestX;
-  for (int j = 0; j < 32; ++j) {
-    const double theta = 2 * M_PI * j / 32;
-    const Eigen::Vector3d d = std::cos(theta) * t1 + std::sin(theta) * t2;
-    double delta = 0.5 * maxEdge;
-    for (int i = 0; i < 60; ++i, delta *= 0.5) {
-      const Eigen::Vector3d x = (xu + delta * d).normalized();
-      double worst = std::numeric_limits<double>::infinity();
-      for (const auto& nk : normals) worst = std::min(worst, nk.dot(x));
-      if (worst > best) {
-        best = worst;
-        bestX = x;
-      }
-    }
-  }
-  if (!(best > kMinSafeDet)) return false;
-  X.row(v) = bestX.transpose();
-  return true;
-}
-
 // A level's margins, as faceMargins() gives the fine mesh's but from the model area the level's
 // faces stand for: face f gets Σ_corners mass / valence, so that the coarse map already gives each
 // part of the model its share of the sphere and the fine level only refines it. With margins
@@ -329,7 +299,6 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
   auto levelMu = [&](int count) { return 0.05 * std::sqrt(8.0 * M_PI / std::max(4, 2 * count - 4)); };  // as bs.muStart
   auto levelEps = [&](int count) { return eps * nF / std::max(4.0, 2.0 * count - 4); };
   double nextLevel = 12;
-  std::vector<Eigen::Vector3d> ringNormals;
   const double totalRecords = static_cast<double>(s.records_.size());
   for (int r = static_cast<int>(s.records_.size()) - 1; r >= 0; --r) {
     if (r % 4096 == 0 && progress.cancelled()) {  // between levels, too (0.8 s of insertions at 1.2M faces)
@@ -353,43 +322,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
       s.faceAlive_[f] = 1;
       for (int k = 0; k < 3; ++k) vf[F(f, k)].push_back(f);
     }
-    // Place v just off u inside the cone where both new faces (those containing u) are positive;
-    // the others were u's faces, positive at u, so they stay positive nearby.
-    const Eigen::Vector3d xu = rowOf(X, u);
-    Eigen::Vector3d dir = Eigen::Vector3d::Zero();
-    double minEdge = 2.0, maxEdge = 0.0;
-    for (int f : vf[v]) {
-      int k = 0;
-      while (F(f, k) != v) ++k;
-      const int b = F(f, (k + 1) % 3), c = F(f, (k + 2) % 3);
-      for (int w : {b, c})
-        if (w != u) {
-          minEdge = std::min(minEdge, (rowOf(X, w) - xu).norm());
-          maxEdge = std::max(maxEdge, (rowOf(X, w) - xu).norm());
-        }
-      if (b == u || c == u) {
-        Eigen::Vector3d nrm = rowOf(X, b).cross(rowOf(X, c));
-        nrm -= nrm.dot(xu) * xu;
-        if (nrm.norm() > 0) dir += nrm.normalized();
-      }
-    }
-    gatherNormals(v);
-    bool placed = false;
-    if (dir.norm() > 0) {
-      dir.normalize();
-      double delta = 0.3 * minEdge;
-      for (int tries = 0; tries < 80 && !placed; ++tries, delta *= 0.5) {
-        const Eigen::Vector3d x = (xu + delta * dir).normalized();
-        placed = true;
-        for (const auto& nk : normals)
-          if (!(nk.dot(x) > kMinSafeDet)) {
-            placed = false;
-            break;
-          }
-        if (placed) X.row(v) = x.transpose();
-      }
-    }
-    if (!placed) placed = placeInKernel(xu, normals, maxEdge, X, v);
+    const bool placed = placeNearKept(v, u, F, vf, X);
     if (!placed) {
       out.message = "could not re-insert vertex " + std::to_string(v) + " inside its star";
       return out;
