@@ -1,8 +1,9 @@
 // core/features/low_distortion_map (issue 13): the symmetric Dirichlet terms' derivatives, and on
 // real meshes (hand -> cactus) every enabled pair exact to 1e-9 rad on maps certified fold-free,
 // a lower energy than the start, coarse steps that make progress, the coarse basis's
-// interpolation, the same result on 1 and 2 threads, bad pairs refused with the
-// pair named, and a cancel that returns promptly without a result.
+// interpolation, the coarse-to-fine map over simplified models, the same result on 1 and 2
+// threads, bad pairs refused with the pair named, and a cancel that returns promptly without a
+// result.
 #include "core/features/coarse_sphere_basis.h"
 #include "core/features/low_distortion_map.h"
 #include "core/features/symmetric_dirichlet.h"
@@ -302,6 +303,24 @@ private slots:
       QVERIFY(certifySphereMap(r->sphere, hc.b.F).valid());
       QVERIFY(certifySphereMap(r->sphereA, hc.a.F).valid());
     }
+  }
+
+  void coarseToFinePairsExactOnCertifiedMaps() {
+    const HandCactus hc;
+    LowDistortionMapOptions o;
+    o.coarseMeshVertices = 150;  // hand 1,197 and cactus 620 vertices: both over twice that
+    const LowDistortionMapResult r = hc.run(hc.pairs, o);
+    QCOMPARE(r.status, Status::Ok);
+    QCOMPARE(r.coarseMesh.verticesA, 150);
+    QCOMPARE(r.coarseMesh.verticesB, 150);
+    QVERIFY(r.coarseMesh.iterations > 0 && r.iterations > r.coarseMesh.iterations);
+    QVERIFY(r.unmet.empty());
+    for (int i = 0; i < 3; ++i) QVERIFY2(r.pairAngleRad[i] <= 1e-9, qPrintable(QString::number(r.pairAngleRad[i])));
+    QVERIFY(certifySphereMap(r.sphere, hc.b.F).valid());
+    QVERIFY(certifySphereMap(r.sphereA, hc.a.F).valid());
+    // Below the size, the single-level map runs.
+    o.coarseMeshVertices = 400;
+    QCOMPARE(hc.run(hc.pairs, o).coarseMesh.verticesA, 0);
   }
 
   void badPairsAreRefusedByRow() {

@@ -3,6 +3,7 @@
 #include "core/common/parallel_for.h"
 #include "core/common/supernodal_cholesky.h"
 #include "core/features/coarse_sphere_basis.h"
+#include "core/features/low_distortion_coarse_to_fine.h"
 #include "core/sphere/sphere_geometry.h"
 #include "core/features/symmetric_dirichlet.h"
 #include "core/merge/sphere_predicates.h"
@@ -75,8 +76,8 @@ double evaluate(const Problem& pb, State& s) {
       return;
     }
     const double between = pb.inter > 0 ? pb.inter * symmetricDirichlet(pb.rest[f], P[a], P[b], P[c]) : 0.0;
-    term[f] = pb.weight[f] * (between - pb.mu * std::log(det) +
-                              pb.lambda * sphereSymmetricDirichletTerm(pb.sphereRest[f], xa, xb, xc, false).value);
+    const double own = pb.lambda > 0 ? pb.lambda * sphereSymmetricDirichletTerm(pb.sphereRest[f], xa, xb, xc, false).value : 0.0;
+    term[f] = pb.weight[f] * (between - pb.mu * std::log(det) + own);
   });
   double e = 0;
   for (double t : term) e += t;
@@ -368,6 +369,36 @@ struct SidePass {
   int coarsePulls = 0;  // pull phases taken up again by coarse steps
 };
 
+// The energy's fixed parts for B's faces against A (whose map locA locates points), B scaled to A's area.
+Problem makeProblem(const MatX3d& VA, const MatX3i& FA, const SphereLocator& locA, const MatX3d& VB, const MatX3i& FB,
+                    const LowDistortionMapOptions& options) {
+  Problem pb{VA, locA, FB, {}, {}, {}, 0, options.barrierWeight, {}, options.sphereWeight, 1,
+             options.threads > 0 ? options.threads : parallelThreads()};
+  const double scale = std::sqrt(faceAreas(VA, FA).sum() / faceAreas(VB, FB).sum());
+  double total = 0;
+  for (Eigen::Index f = 0; f < FB.rows(); ++f) {
+    pb.rest.push_back(restTriangle(scale * VB.row(FB(f, 0)).transpose(), scale * VB.row(FB(f, 1)).transpose(),
+                                   scale * VB.row(FB(f, 2)).transpose()));
+    total += pb.rest.back().area;
+  }
+  for (const auto& rt : pb.rest) pb.weight.push_back(rt.area / total);
+  const double toSphere = std::sqrt(4 * M_PI / total) * scale;
+  for (Eigen::Index f = 0; f < FB.rows(); ++f)
+    pb.sphereRest.push_back(restTriangle(toSphere * VB.row(FB(f, 0)).transpose(), toSphere * VB.row(FB(f, 1)).transpose(),
+                                         toSphere * VB.row(FB(f, 2)).transpose()));
+  return pb;
+}
+
+// The iterate at sphere points X turned by R, each located on A.
+State startState(const MatX3d& X, const Mat3& R, const SphereLocator& locA) {
+  State s;
+  s.X = X * R.transpose();
+  s.hint.assign(s.X.rows(), 0);
+  // Rows of a model are usually in a spatially coherent order: each walk starts where the last ended.
+  for (Eigen::Index v = 0; v < s.X.rows(); ++v) s.hint[v] = locA.locate(s.X.row(v).transpose(), v ? s.hint[v - 1] : 0);
+  return s;
+}
+
 // How a pass runs: whether B's own map is first relaxed by its own energy even without pairs to
 // pull, and how many Newton steps the inter-surface relaxation gets (0: none).
 struct PassPlan {
@@ -383,25 +414,8 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
                       Clock::time_point deadline) {
   SidePass r;
   const SphereLocator locA(sphereA, FA);
-  Problem pb{VA, locA, FB, {}, {}, {}, 0, options.barrierWeight, {}, options.sphereWeight, 1,
-             options.threads > 0 ? options.threads : parallelThreads()};
-  const double scale = std::sqrt(faceAreas(VA, FA).sum() / faceAreas(VB, FB).sum());
-  double total = 0;
-  for (Eigen::Index f = 0; f < FB.rows(); ++f) {
-    pb.rest.push_back(restTriangle(scale * VB.row(FB(f, 0)).transpose(), scale * VB.row(FB(f, 1)).transpose(),
-                                   scale * VB.row(FB(f, 2)).transpose()));
-    total += pb.rest.back().area;
-  }
-  for (const auto& rt : pb.rest) pb.weight.push_back(rt.area / total);
-  const double toSphere = std::sqrt(4 * M_PI / total) * scale;
-  for (Eigen::Index f = 0; f < FB.rows(); ++f)
-    pb.sphereRest.push_back(restTriangle(toSphere * VB.row(FB(f, 0)).transpose(), toSphere * VB.row(FB(f, 1)).transpose(),
-                                         toSphere * VB.row(FB(f, 2)).transpose()));
-  State s;
-  s.X = startB * pairRotation(startB, sphereA, used).transpose();
-  s.hint.assign(VB.rows(), 0);
-  // Rows of a model are usually in a spatially coherent order: each walk starts where the last ended.
-  for (Eigen::Index v = 0; v < VB.rows(); ++v) s.hint[v] = locA.locate(s.X.row(v).transpose(), v ? s.hint[v - 1] : 0);
+  Problem pb = makeProblem(VA, FA, locA, VB, FB, options);
+  State s = startState(startB, pairRotation(startB, sphereA, used), locA);
   std::vector<std::vector<int>> facesOf(VB.rows());
   for (Eigen::Index f = 0; f < FB.rows(); ++f)
     for (int k = 0; k < 3; ++k) facesOf[FB(f, k)].push_back(static_cast<int>(f));
@@ -470,6 +484,20 @@ SidePass optimiseSide(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
 
 } // namespace
 
+double interSurfaceEnergy(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA, const MatX3d& VB,
+                          const MatX3i& FB, const MatX3d& sphereB) {
+  double e = 0;
+  for (int side = 0; side < 2; ++side) {
+    const bool bOnA = side == 0;
+    const SphereLocator loc(bOnA ? sphereA : sphereB, bOnA ? FA : FB);
+    Problem pb = bOnA ? makeProblem(VA, FA, loc, VB, FB, {}) : makeProblem(VB, FB, loc, VA, FA, {});
+    pb.mu = pb.lambda = 0;
+    State s = startState(bOnA ? sphereB : sphereA, Mat3::Identity(), loc);
+    e += evaluate(pb, s);
+  }
+  return e;
+}
+
 LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
                                                const MatX3d& VB, const MatX3i& FB, const MatX3d& startB,
                                                const FeaturePairs& pairs, const LowDistortionMapOptions& options,
@@ -484,6 +512,8 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
     return r;
   }
   r.pairsUsed = static_cast<int>(used.size());
+  if (options.coarseMeshVertices > 0 && std::min(VA.rows(), VB.rows()) > 2 * options.coarseMeshVertices)
+    return coarseToFineLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, options, progress);
   r.sphereA = sphereA;
   r.sphere = startB;
   // A's passes hold only the manual pairs: the automatic ones, placed by the features, are then

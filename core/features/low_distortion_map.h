@@ -30,6 +30,12 @@ struct LowDistortionMapOptions {
   std::vector<int> coarseLevels = {300, 3000};
   int coarseIterations = 10;
   int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
+  // Coarse-to-fine over the models (low_distortion_coarse_to_fine.h): when both have more than
+  // twice this many vertices (0: never), the map is solved on both simplified to about this many,
+  // carried back, and relaxed on the full models by their own energies and fineRelaxIterations
+  // steps of A's pass. Measured in docs/benchmarks.md ("The map solved on simplified models").
+  int coarseMeshVertices = 4000;
+  int fineRelaxIterations = 20;
   // Wall-clock limit (<= 0: none, the default); the last fold-free iterate is kept. The iteration
   // counts above bound the work; a time limit makes the map depend on the machine and its load
   // (the sanitizer build took 48 s for cow -> bull alone, 161 steps, and stopped at a different
@@ -55,11 +61,19 @@ struct LowDistortionMapResult {
   std::vector<UnmetPair> unmet;    // enabled pairs not exact (empty when all are)
   int pairsUsed = 0;               // enabled pairs
   double energyStart = 0;          // Σ_f w_f·SD_f over B's faces (w: area shares; 4 = isometric) at the start
+                                   // (coarse-to-fine: at the maps carried back from the coarse level)
   double energyEnd = 0;            // ... at the result
   int iterations = 0;              // Newton steps, all phases
   int coarsePulls = 0;             // pull phases that free steps left over a step from a pair, taken up by coarse ones
   double seconds = 0;
   int flipped = 0, degenerate = 0; // exact certificate of both maps (both 0)
+  // The coarse level of a coarse-to-fine map (all 0 for a single level).
+  struct CoarseMesh {
+    int verticesA = 0, verticesB = 0;  // the simplified models' vertices
+    int iterations = 0;                // Newton steps there (included in `iterations`)
+    int fallbacks = 0;                 // vertices left off where the coarse map put them (a triangle would fold)
+    bool fineRelaxed = false;          // whether the full models' relaxation was kept (it lowered the energy both ways)
+  } coarseMesh;
 };
 
 // Minimises the symmetric Dirichlet energy of the map from B's surface (scaled to A's area) to
@@ -77,5 +91,10 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
                                                const MatX3d& VB, const MatX3i& FB, const MatX3d& startB,
                                                const FeaturePairs& pairs, const LowDistortionMapOptions& options,
                                                Progress& progress);
+
+// The symmetric Dirichlet energies of the map both ways, B's faces against A plus A's against B
+// (each Σ_f w_f·SD_f as in energyStart, 8 for an isometry), without barrier or pull terms.
+double interSurfaceEnergy(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA, const MatX3d& VB,
+                          const MatX3i& FB, const MatX3d& sphereB);
 
 } // namespace spheremorph::core
