@@ -342,12 +342,20 @@ private slots:
 
   void cancelReturnsPromptly() {
     const HandCactus hc;
-    CancelAfter cancel(50);
-    const LowDistortionMapResult r = hc.run(hc.pairs, {}, cancel);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancel.at).count();
-    QCOMPARE(r.status, Status::Cancelled);
-    qInfo("returned %.3f s after the cancel", seconds);
-    if (test::kTimingBoundsAsserted) QVERIFY(seconds < 0.5);
+    // The single level, then the coarse-to-fine map cancelled in its simplification, early and
+    // late in its coarse level, and in its full level (it polls about 660 times in all).
+    LowDistortionMapOptions coarseToFine;
+    coarseToFine.coarseMeshVertices = 150;
+    for (const auto& [options, after] : {std::pair{LowDistortionMapOptions{}, 50}, std::pair{coarseToFine, 0},
+                                         std::pair{coarseToFine, 50}, std::pair{coarseToFine, 250},
+                                         std::pair{coarseToFine, 600}}) {
+      CancelAfter cancel(after);
+      const LowDistortionMapResult r = hc.run(hc.pairs, options, cancel);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancel.at).count();
+      QCOMPARE(r.status, Status::Cancelled);
+      qInfo("cancelled after %d polls: returned %.3f s after the cancel", after, seconds);
+      if (test::kTimingBoundsAsserted) QVERIFY(seconds < 0.5);
+    }
   }
 };
 

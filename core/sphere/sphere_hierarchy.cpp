@@ -74,7 +74,7 @@ void pullVertex(int v, const Eigen::Vector3d& t, double mu, const MatX3i& F, con
 // barrier lets them rather than next to the vertex they were collapsed into (the coarse vertices
 // stay where the coarse map put them: the pairs are among them).
 void relaxTowards(const std::vector<int>& off, const MatX3d& target, const std::vector<char>& coarse, const MatX3i& F,
-                  const std::vector<std::vector<int>>& vf, MatX3d& X) {
+                  const std::vector<std::vector<int>>& vf, MatX3d& X, const Progress& progress) {
   std::vector<char> in(coarse);
   std::vector<int> region;
   for (int v : off)
@@ -85,10 +85,11 @@ void relaxTowards(const std::vector<int>& off, const MatX3d& target, const std::
           region.push_back(F(f, k));
         }
   const double mu = 0.1 * 8 * M_PI / static_cast<double>(F.rows());  // a tenth of a face's area on the sphere
-  for (int sweep = 0; sweep < kTargetSweeps; ++sweep)
+  for (int sweep = 0; sweep < kTargetSweeps && !progress.cancelled(); ++sweep)
     for (int v : region) pullVertex(v, target.row(v).transpose(), mu, F, vf, X);
 }
 
+// The simplification: a queue of edges by surface length, collapses checked on the sphere.
 class Collapser {
 public:
   Collapser(const MatX3d& V, const MatX3i& F, const MatX3d& sphere, const std::vector<int>& keep)
@@ -104,6 +105,7 @@ public:
 
   SphereHierarchy run(int target, const Progress& progress) {
     for (int v = 0; v < static_cast<int>(vf_.size()); ++v) {
+      if (v % 4096 == 0 && progress.cancelled()) break;
       neighbours(v);
       for (int w : ring_)
         if (w > v) push(v, w);
@@ -295,15 +297,15 @@ ProlongedSphereMap prolongSphereMap(const SphereHierarchy& h, const MatX3d& move
   }
   // An intermediate level's long edges can fold where the full level does not: move the vertices
   // placed off their targets towards them, each as far as its star stays positive.
-  for (int sweep = 0; sweep < kTargetSweeps && !off.empty(); ++sweep) {
+  for (int sweep = 0; sweep < kTargetSweeps && !off.empty() && !progress.cancelled(); ++sweep) {
     std::vector<int> still;
     for (int v : off)
       if (!moveTowards(v, target.row(v).transpose(), F, vf, out.sphere)) still.push_back(v);
     off.swap(still);
   }
   out.fallbacks = static_cast<int>(off.size());
-  relaxTowards(off, target, coarse, F, vf, out.sphere);
-  out.ok = true;
+  relaxTowards(off, target, coarse, F, vf, out.sphere, progress);
+  out.ok = !progress.cancelled();
   return out;
 }
 
