@@ -53,6 +53,10 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
   const SphereHierarchy hb = simplifyOnSphere(VB, FB, startB, pairedVertices(pairs, false), options.coarseMeshVertices, simplifying);
   LowDistortionMapOptions coarseOptions = options;
   coarseOptions.coarseMeshVertices = 0;
+  // A model the collapses could not take down to half its size gains nothing from the coarse level.
+  if (2 * ha.coarseVertices.size() > static_cast<std::size_t>(VA.rows()) ||
+      2 * hb.coarseVertices.size() > static_cast<std::size_t>(VB.rows()))
+    return computeLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, coarseOptions, fine);
   const FeaturePairs cp = coarsePairs(pairs, ha, static_cast<int>(VA.rows()), hb, static_cast<int>(VB.rows()));
   if (!progress.cancelled())
     r = computeLowDistortionMap(coarseRows(ha, VA), ha.coarseF, coarseRows(ha, sphereA), coarseRows(hb, VB), hb.coarseF,
