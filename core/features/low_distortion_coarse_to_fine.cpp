@@ -53,31 +53,30 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
   const SphereHierarchy hb = simplifyOnSphere(VB, FB, startB, pairedVertices(pairs, false), options.coarseMeshVertices, simplifying);
   LowDistortionMapOptions coarseOptions = options;
   coarseOptions.coarseMeshVertices = 0;
+  auto singleLevel = [&] { return computeLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, coarseOptions, fine); };
+  auto cancelledResult = [&] {
+    r.status = Status::Cancelled;
+    r.message = "cancelled";
+    return r;
+  };
   // A model the collapses could not take down to half its size gains nothing from the coarse level.
   if (2 * ha.coarseVertices.size() > static_cast<std::size_t>(VA.rows()) ||
       2 * hb.coarseVertices.size() > static_cast<std::size_t>(VB.rows()))
-    return computeLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, coarseOptions, fine);
+    return singleLevel();
   const FeaturePairs cp = coarsePairs(pairs, ha, static_cast<int>(VA.rows()), hb, static_cast<int>(VB.rows()));
-  if (!progress.cancelled())
-    r = computeLowDistortionMap(coarseRows(ha, VA), ha.coarseF, coarseRows(ha, sphereA), coarseRows(hb, VB), hb.coarseF,
-                                coarseRows(hb, startB), cp, coarseOptions, coarse);
-  if (progress.cancelled()) {
-    r.status = Status::Cancelled;
-    r.message = "cancelled";
-    return r;
-  }
+  if (progress.cancelled()) return cancelledResult();
+  r = computeLowDistortionMap(coarseRows(ha, VA), ha.coarseF, coarseRows(ha, sphereA), coarseRows(hb, VB), hb.coarseF,
+                              coarseRows(hb, startB), cp, coarseOptions, coarse);
+  if (progress.cancelled()) return cancelledResult();
   if (r.status != Status::Ok) return r;
   const ProlongedSphereMap pa = prolongSphereMap(ha, r.sphereA, fine);
   const ProlongedSphereMap pb = prolongSphereMap(hb, r.sphere, fine);
-  if (progress.cancelled()) {
-    r.status = Status::Cancelled;
-    r.message = "cancelled";
-    return r;
-  }
-  if (!pa.ok || !pb.ok) return computeLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, coarseOptions, fine);
+  if (progress.cancelled()) return cancelledResult();
+  if (!pa.ok || !pb.ok) return singleLevel();
   // The full level: both maps relaxed by their own energies (the carried-back maps are crumpled
   // where a coarse triangle folded a fine one), then one pass that moves A's map against B's, kept
-  // only where it lowers the energy both ways. That is the single level's last pass, and the
+  // only where the whole lowers the energy both ways against the maps as carried back; otherwise
+  // the own energies' phases run alone. A's pass is the single level's last pass, and the
   // distortion is weighed by A's area. A pass of B's map first, as the single level runs them,
   // raised the energy both ways (camel -> bear_bis 131 -> 187; mean distortion 3.54 carried back,
   // 6.27 after both passes, 2.95 after A's alone, 2.63 with the own energies first).
@@ -99,7 +98,7 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
                                               interSurfaceEnergy(VA, FA, pa.sphere, VB, FB, pb.sphere);
   }
   if (!relaxed) {
-    fineOptions.relaxIterations = 0;  // the pairs set exactly and both maps certified, nothing moved
+    fineOptions.relaxIterations = 0;  // the own energies' phases only, the pairs set and both maps certified
     const int tried = out.iterations;
     out = fineLevel(settling);
     out.iterations += tried;

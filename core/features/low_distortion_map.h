@@ -72,7 +72,7 @@ struct LowDistortionMapResult {
     int verticesA = 0, verticesB = 0;  // the simplified models' vertices
     int iterations = 0;                // Newton steps there (included in `iterations`)
     int fallbacks = 0;                 // vertices left off where the coarse map put them (a triangle would fold)
-    bool fineRelaxed = false;          // whether the full models' relaxation was kept (it lowered the energy both ways)
+    bool fineRelaxed = false;          // whether A's pass on the full models was kept (it lowered the energy both ways)
   } coarseMesh;
 };
 

@@ -285,16 +285,6 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
   // Refinement: undo the collapses in reverse order.
   auto& F = s.F_;
   auto& vf = s.vf_;
-  std::vector<Eigen::Vector3d> normals;
-  std::vector<double> margins;
-  auto gatherNormals = [&](int v) {
-    normals.clear();
-    for (int f : vf[v]) {
-      int k = 0;
-      while (F(f, k) != v) ++k;
-      normals.push_back(rowOf(X, F(f, (k + 1) % 3)).cross(rowOf(X, F(f, (k + 2) % 3))));
-    }
-  };
   int alive = 4;
   auto levelMu = [&](int count) { return 0.05 * std::sqrt(8.0 * M_PI / std::max(4, 2 * count - 4)); };  // as bs.muStart
   auto levelEps = [&](int count) { return eps * nF / std::max(4.0, 2.0 * count - 4); };
@@ -330,13 +320,7 @@ ProgressiveEmbedding progressiveEmbedding(const MatX3i& F0, int nV, const MatX3d
     ++alive;
     // Local relaxation of the two vertices whose stars changed.
     const double mu = levelMu(alive);
-    for (int w : {v, u, v}) {
-      gatherNormals(w);
-      Eigen::Vector3d x = rowOf(X, w);
-      margins.assign(normals.size(), kMinSafeDet);
-      improveVertex(x, rowOf(P, w), normals.data(), margins.data(), static_cast<int>(normals.size()), mu, 4);
-      X.row(w) = x.transpose();
-    }
+    for (int w : {v, u, v}) relaxInStar(w, rowOf(P, w), mu, F, vf, X);
     // (No level at the full mesh: the fine optimisation follows with the same objective and its
     // own phase one; those sweeps were 30 % of the start on bunny00@2 and changed no quantile.)
     if (alive >= nextLevel && r > 0) {

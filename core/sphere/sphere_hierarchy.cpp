@@ -4,7 +4,6 @@
 #include "core/sphere/sphere_geometry.h"
 #include "core/sphere/star_placement.h"
 #include "core/sphere/surface_parameters.h"
-#include "core/sphere/vertex_barrier.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,21 +53,6 @@ bool moveTowards(int v, const Eigen::Vector3d& t, const MatX3i& F, const std::ve
   return false;
 }
 
-// A few barrier Newton steps (improveVertex) that pull v towards t within its star, barrier weight mu.
-void pullVertex(int v, const Eigen::Vector3d& t, double mu, const MatX3i& F, const std::vector<std::vector<int>>& vf,
-                MatX3d& X) {
-  std::vector<Eigen::Vector3d> normals;
-  for (int f : vf[v]) {
-    int k = 0;
-    while (F(f, k) != v) ++k;
-    normals.push_back(rowOf(X, F(f, (k + 1) % 3)).cross(rowOf(X, F(f, (k + 2) % 3))));
-  }
-  const std::vector<double> margins(normals.size(), kMinSafeDet);
-  Eigen::Vector3d x = rowOf(X, v);
-  improveVertex(x, t, normals.data(), margins.data(), static_cast<int>(normals.size()), mu, 4);
-  X.row(v) = x.transpose();
-}
-
 // Barrier sweeps (improveVertex) over the vertices left off their targets and their neighbours,
 // each pulled towards its target: where the targets fold, those vertices end as near as the
 // barrier lets them rather than next to the vertex they were collapsed into (the coarse vertices
@@ -86,7 +70,7 @@ void relaxTowards(const std::vector<int>& off, const MatX3d& target, const std::
         }
   const double mu = 0.1 * 8 * M_PI / static_cast<double>(F.rows());  // a tenth of a face's area on the sphere
   for (int sweep = 0; sweep < kTargetSweeps && !progress.cancelled(); ++sweep)
-    for (int v : region) pullVertex(v, target.row(v).transpose(), mu, F, vf, X);
+    for (int v : region) relaxInStar(v, target.row(v).transpose(), mu, F, vf, X);
 }
 
 // The simplification: a queue of edges by surface length, collapses checked on the sphere.
@@ -134,7 +118,7 @@ private:
   std::vector<char> kept_;
   unsigned stamp_ = 0;
   int alive_ = 0;
-  std::vector<int> ring_, ringU_;
+  std::vector<int> ring_, ringV_, ringU_;
   std::priority_queue<Candidate> queue_;
   SurfaceParameters params_;
 
@@ -158,12 +142,11 @@ private:
 
   // The link condition: v and u share exactly the two opposite vertices of their edge.
   bool linkCondition(int v, int u) {
-    std::vector<int> nv;
-    neighbours(v, nv);
+    neighbours(v, ringV_);
     neighbours(u, ringU_);
     ++stamp_;
     for (int w : ringU_) mark_[w] = stamp_;
-    return std::count_if(nv.begin(), nv.end(), [&](int w) { return mark_[w] == stamp_; }) == 2;
+    return std::count_if(ringV_.begin(), ringV_.end(), [&](int w) { return mark_[w] == stamp_; }) == 2;
   }
 
   // Removes v into u if that keeps every moved face positive on the sphere.
@@ -292,7 +275,7 @@ ProlongedSphereMap prolongSphereMap(const SphereHierarchy& h, const MatX3d& move
       // insertions nearby find only slivers (camel at 500 vertices: a star of det 2e-14).
       const double mu = 0.1 * 8 * M_PI / (2.0 * (nv - r) - 4);
       for (int w : {c.v, c.u, c.v})
-        if (!coarse[w]) pullVertex(w, target.row(w).transpose(), mu, F, vf, out.sphere);
+        if (!coarse[w]) relaxInStar(w, target.row(w).transpose(), mu, F, vf, out.sphere);
     }
   }
   // An intermediate level's long edges can fold where the full level does not: move the vertices

@@ -1,6 +1,7 @@
 #include "core/sphere/star_placement.h"
 
 #include "core/sphere/sphere_geometry.h"
+#include "core/sphere/vertex_barrier.h"
 
 #include <cmath>
 #include <limits>
@@ -48,7 +49,6 @@ bool placeNearKept(int v, int u, const MatX3i& F, const std::vector<std::vector<
   const Eigen::Vector3d xu = rowOf(X, u);
   Eigen::Vector3d dir = Eigen::Vector3d::Zero();
   double minEdge = 2.0, maxEdge = 0.0;
-  std::vector<Eigen::Vector3d> normals;
   for (int f : vf[v]) {
     int k = 0;
     while (F(f, k) != v) ++k;
@@ -63,8 +63,9 @@ bool placeNearKept(int v, int u, const MatX3i& F, const std::vector<std::vector<
       nrm -= nrm.dot(xu) * xu;
       if (nrm.norm() > 0) dir += nrm.normalized();
     }
-    normals.push_back(rowOf(X, b).cross(rowOf(X, c)));
   }
+  std::vector<Eigen::Vector3d> normals;
+  starNormals(v, F, vf, X, normals);
   if (dir.norm() > 0) {
     dir.normalize();
     double delta = 0.3 * minEdge;
@@ -83,6 +84,26 @@ bool placeNearKept(int v, int u, const MatX3i& F, const std::vector<std::vector<
     }
   }
   return placeInKernel(xu, normals, maxEdge, X, v);
+}
+
+void starNormals(int v, const MatX3i& F, const std::vector<std::vector<int>>& vf, const MatX3d& X,
+                 std::vector<Eigen::Vector3d>& out) {
+  out.clear();
+  for (int f : vf[v]) {
+    int k = 0;
+    while (F(f, k) != v) ++k;
+    out.push_back(rowOf(X, F(f, (k + 1) % 3)).cross(rowOf(X, F(f, (k + 2) % 3))));
+  }
+}
+
+void relaxInStar(int v, const Eigen::Vector3d& p, double mu, const MatX3i& F, const std::vector<std::vector<int>>& vf,
+                 MatX3d& X) {
+  std::vector<Eigen::Vector3d> normals;
+  starNormals(v, F, vf, X, normals);
+  const std::vector<double> margins(normals.size(), kMinSafeDet);
+  Eigen::Vector3d x = rowOf(X, v);
+  improveVertex(x, p, normals.data(), margins.data(), static_cast<int>(normals.size()), mu, 4);
+  X.row(v) = x.transpose();
 }
 
 } // namespace spheremorph::core
