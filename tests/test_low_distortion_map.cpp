@@ -308,7 +308,8 @@ private slots:
   void coarseToFinePairsExactOnCertifiedMaps() {
     const HandCactus hc;
     LowDistortionMapOptions o;
-    o.coarseMeshVertices = 150;  // hand 1,197 and cactus 620 vertices: both over twice that
+    o.coarseMeshVertices = {150};  // hand 1,197 and cactus 620 vertices: both over twice that
+    o.coarseToFineFrom = 0;
     const LowDistortionMapResult r = hc.run(hc.pairs, o);
     QCOMPARE(r.status, Status::Ok);
     QCOMPARE(r.coarseMesh.verticesA, 150);
@@ -318,9 +319,21 @@ private slots:
     for (int i = 0; i < 3; ++i) QVERIFY2(r.pairAngleRad[i] <= 1e-9, qPrintable(QString::number(r.pairAngleRad[i])));
     QVERIFY(certifySphereMap(r.sphere, hc.b.F).valid());
     QVERIFY(certifySphereMap(r.sphereA, hc.a.F).valid());
-    // Below the size, the single-level map runs.
-    o.coarseMeshVertices = 400;
+    QCOMPARE(r.coarseMesh.levels, 1);
+    // Two levels: the 300-vertex models solved through 75-vertex ones.
+    o.coarseMeshVertices = {300, 75};
+    const LowDistortionMapResult two = hc.run(hc.pairs, o);
+    QCOMPARE(two.status, Status::Ok);
+    QCOMPARE(two.coarseMesh.levels, 2);
+    QCOMPARE(two.coarseMesh.verticesB, 300);
+    QVERIFY(two.unmet.empty());
+    for (int i = 0; i < 3; ++i) QVERIFY2(two.pairAngleRad[i] <= 1e-9, qPrintable(QString::number(two.pairAngleRad[i])));
+    QVERIFY(certifySphereMap(two.sphere, hc.b.F).valid());
+    QVERIFY(certifySphereMap(two.sphereA, hc.a.F).valid());
+    // Below the size, and by default below coarseToFineFrom vertices, the single-level map runs.
+    o.coarseMeshVertices = {400};
     QCOMPARE(hc.run(hc.pairs, o).coarseMesh.verticesA, 0);
+    QCOMPARE(hc.run(hc.pairs).coarseMesh.levels, 0);
   }
 
   void badPairsAreRefusedByRow() {
@@ -345,7 +358,8 @@ private slots:
     // The single level, then the coarse-to-fine map cancelled in its simplification, early and
     // late in its coarse level, and in its full level (it polls about 660 times in all).
     LowDistortionMapOptions coarseToFine;
-    coarseToFine.coarseMeshVertices = 150;
+    coarseToFine.coarseMeshVertices = {150};
+    coarseToFine.coarseToFineFrom = 0;
     for (const auto& [options, after] : {std::pair{LowDistortionMapOptions{}, 50}, std::pair{coarseToFine, 0},
                                          std::pair{coarseToFine, 50}, std::pair{coarseToFine, 250},
                                          std::pair{coarseToFine, 600}}) {

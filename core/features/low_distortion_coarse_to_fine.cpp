@@ -2,6 +2,7 @@
 
 #include "core/sphere/sphere_hierarchy.h"
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -41,6 +42,13 @@ FeaturePairs swappedPairs(const FeaturePairs& pairs) {
 
 } // namespace
 
+int coarseMeshLevel(const LowDistortionMapOptions& options, Eigen::Index nva, Eigen::Index nvb) {
+  if (std::min(nva, nvb) < options.coarseToFineFrom) return 0;
+  for (int level : options.coarseMeshVertices)
+    if (level > 0 && std::min(nva, nvb) > 2 * static_cast<Eigen::Index>(level)) return level;
+  return 0;
+}
+
 LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
                                                     const MatX3d& VB, const MatX3i& FB, const MatX3d& startB,
                                                     const FeaturePairs& pairs, const LowDistortionMapOptions& options,
@@ -49,10 +57,14 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
   LowDistortionMapResult r;
   SubProgress simplifying(progress, 0, 0.05), coarse(progress, 0.05, 0.3), fine(progress, 0.3, 0.97),
       settling(progress, 0.97, 1);
-  const SphereHierarchy ha = simplifyOnSphere(VA, FA, sphereA, pairedVertices(pairs, true), options.coarseMeshVertices, simplifying);
-  const SphereHierarchy hb = simplifyOnSphere(VB, FB, startB, pairedVertices(pairs, false), options.coarseMeshVertices, simplifying);
-  LowDistortionMapOptions coarseOptions = options;
-  coarseOptions.coarseMeshVertices = 0;
+  const int level = coarseMeshLevel(options, VA.rows(), VB.rows());
+  const SphereHierarchy ha = simplifyOnSphere(VA, FA, sphereA, pairedVertices(pairs, true), level, simplifying);
+  const SphereHierarchy hb = simplifyOnSphere(VB, FB, startB, pairedVertices(pairs, false), level, simplifying);
+  // The coarse models are solved through the smaller levels; the full ones take a single level.
+  LowDistortionMapOptions smallerLevels = options, coarseOptions = options;
+  std::erase_if(smallerLevels.coarseMeshVertices, [&](int l) { return l >= level; });
+  smallerLevels.coarseToFineFrom = 0;
+  coarseOptions.coarseMeshVertices.clear();
   auto singleLevel = [&] { return computeLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, coarseOptions, fine); };
   auto cancelledResult = [&] {
     r.status = Status::Cancelled;
@@ -66,7 +78,7 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
   const FeaturePairs cp = coarsePairs(pairs, ha, static_cast<int>(VA.rows()), hb, static_cast<int>(VB.rows()));
   if (progress.cancelled()) return cancelledResult();
   r = computeLowDistortionMap(coarseRows(ha, VA), ha.coarseF, coarseRows(ha, sphereA), coarseRows(hb, VB), hb.coarseF,
-                              coarseRows(hb, startB), cp, coarseOptions, coarse);
+                              coarseRows(hb, startB), cp, smallerLevels, coarse);
   if (progress.cancelled()) return cancelledResult();
   if (r.status != Status::Ok) return r;
   const ProlongedSphereMap pa = prolongSphereMap(ha, r.sphereA, fine);
@@ -104,7 +116,7 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
     out.iterations += tried;
   }
   out.coarseMesh = {static_cast<int>(ha.coarseVertices.size()), static_cast<int>(hb.coarseVertices.size()),
-                    r.iterations, pa.fallbacks + pb.fallbacks, relaxed};
+                    r.iterations, pa.fallbacks + pb.fallbacks, relaxed, 1 + r.coarseMesh.levels};
   out.iterations += r.iterations;
   out.coarsePulls += r.coarsePulls;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

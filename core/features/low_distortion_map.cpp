@@ -512,7 +512,7 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
     return r;
   }
   r.pairsUsed = static_cast<int>(used.size());
-  if (options.coarseMeshVertices > 0 && std::min(VA.rows(), VB.rows()) > 2 * options.coarseMeshVertices)
+  if (coarseMeshLevel(options, VA.rows(), VB.rows()) > 0)
     return coarseToFineLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, options, progress);
   r.sphereA = sphereA;
   r.sphere = startB;

@@ -30,11 +30,15 @@ struct LowDistortionMapOptions {
   std::vector<int> coarseLevels = {300, 3000};
   int coarseIterations = 10;
   int passes = 2;                 // alternating passes: B's map against A's, then A's against B's, ...
-  // Coarse-to-fine over the models (low_distortion_coarse_to_fine.h): when both have more than
-  // twice this many vertices (0: never), the map is solved on both simplified to about this many,
-  // carried back, and relaxed on the full models by their own energies and fineRelaxIterations
-  // steps of A's pass. Measured in docs/benchmarks.md ("The map solved on simplified models").
-  int coarseMeshVertices = 4000;
+  // Coarse-to-fine over the models (low_distortion_coarse_to_fine.h), largest level first: the
+  // first level that both models exceed twice over is the one the map is solved on (simplified to
+  // about that many vertices), itself through the smaller levels, then carried back and relaxed
+  // on the full models by their own energies and fineRelaxIterations steps of A's pass (empty:
+  // a single level). Measured in docs/benchmarks.md ("The map solved on simplified models" and
+  // "Three levels of simplified models").
+  std::vector<int> coarseMeshVertices = {4000, 1000, 250};
+  int coarseToFineFrom = 2000;    // models with fewer vertices than this take a single level (the
+                                  // levels under a coarse model ignore it)
   int fineRelaxIterations = 20;
   // Wall-clock limit (<= 0: none, the default); the last fold-free iterate is kept. The iteration
   // counts above bound the work; a time limit makes the map depend on the machine and its load
@@ -73,6 +77,7 @@ struct LowDistortionMapResult {
     int iterations = 0;                // Newton steps there (included in `iterations`)
     int fallbacks = 0;                 // vertices left off where the coarse map put them (a triangle would fold)
     bool fineRelaxed = false;          // whether A's pass on the full models was kept (it lowered the energy both ways)
+    int levels = 0;                    // simplified levels under the full models (the coarse one solved through the rest)
   } coarseMesh;
 };
 
