@@ -320,7 +320,8 @@ private slots:
     QVERIFY(certifySphereMap(r.sphere, hc.b.F).valid());
     QVERIFY(certifySphereMap(r.sphereA, hc.a.F).valid());
     QCOMPARE(r.coarseMesh.levels, 1);
-    // Two levels: the 300-vertex models solved through 75-vertex ones.
+    // Two levels: the 300-vertex models solved through 75-vertex ones (and alone: here the way
+    // through the smaller level has the lower energy).
     o.coarseMeshVertices = {300, 75};
     const LowDistortionMapResult two = hc.run(hc.pairs, o);
     QCOMPARE(two.status, Status::Ok);
@@ -356,13 +357,18 @@ private slots:
   void cancelReturnsPromptly() {
     const HandCactus hc;
     // The single level, then the coarse-to-fine map cancelled in its simplification, early and
-    // late in its coarse level, and in its full level (it polls about 660 times in all).
+    // late in its coarse level, and in its full level (it polls about 660 times in all); with two
+    // levels (about 1,340 polls), in the coarse level's solve through the smaller one, in its solve
+    // alone, and in the full level.
     LowDistortionMapOptions coarseToFine;
     coarseToFine.coarseMeshVertices = {150};
     coarseToFine.coarseToFineFrom = 0;
+    LowDistortionMapOptions nested = coarseToFine;  // the 300-vertex level solved both ways, then the full one
+    nested.coarseMeshVertices = {300, 75};
     for (const auto& [options, after] : {std::pair{LowDistortionMapOptions{}, 50}, std::pair{coarseToFine, 0},
                                          std::pair{coarseToFine, 50}, std::pair{coarseToFine, 250},
-                                         std::pair{coarseToFine, 600}}) {
+                                         std::pair{coarseToFine, 600}, std::pair{nested, 300},
+                                         std::pair{nested, 850}, std::pair{nested, 1250}}) {
       CancelAfter cancel(after);
       const LowDistortionMapResult r = hc.run(hc.pairs, options, cancel);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancel.at).count();

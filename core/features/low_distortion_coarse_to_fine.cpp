@@ -55,8 +55,8 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
                                                     Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   LowDistortionMapResult r;
-  SubProgress simplifying(progress, 0, 0.05), coarse(progress, 0.05, 0.3), fine(progress, 0.3, 0.97),
-      settling(progress, 0.97, 1);
+  SubProgress simplifying(progress, 0, 0.05), throughSmaller(progress, 0.05, 0.2), alone(progress, 0.2, 0.3),
+      fine(progress, 0.3, 0.97), settling(progress, 0.97, 1);
   const int level = coarseMeshLevel(options, VA.rows(), VB.rows());
   const SphereHierarchy ha = simplifyOnSphere(VA, FA, sphereA, pairedVertices(pairs, true), level, simplifying);
   const SphereHierarchy hb = simplifyOnSphere(VB, FB, startB, pairedVertices(pairs, false), level, simplifying);
@@ -77,10 +77,21 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
     return singleLevel();
   const FeaturePairs cp = coarsePairs(pairs, ha, static_cast<int>(VA.rows()), hb, static_cast<int>(VB.rows()));
   if (progress.cancelled()) return cancelledResult();
-  r = computeLowDistortionMap(coarseRows(ha, VA), ha.coarseF, coarseRows(ha, sphereA), coarseRows(hb, VB), hb.coarseF,
-                              coarseRows(hb, startB), cp, smallerLevels, coarse);
+  const MatX3d cVA = coarseRows(ha, VA), cSA = coarseRows(ha, sphereA), cVB = coarseRows(hb, VB), cSB = coarseRows(hb, startB);
+  r = computeLowDistortionMap(cVA, ha.coarseF, cSA, cVB, hb.coarseF, cSB, cp, smallerLevels, throughSmaller);
   if (progress.cancelled()) return cancelledResult();
   if (r.status != Status::Ok) return r;
+  // Through the smaller levels the coarse models can settle where the level alone would not, for
+  // better (dino -> bull) or worse (bunny00 -> bear): both are solved, the lower energy both ways wins.
+  if (r.coarseMesh.levels > 0) {
+    LowDistortionMapResult direct = computeLowDistortionMap(cVA, ha.coarseF, cSA, cVB, hb.coarseF, cSB, cp, coarseOptions, alone);
+    if (progress.cancelled()) return cancelledResult();
+    const int both = r.iterations + direct.iterations;
+    if (direct.status == Status::Ok && interSurfaceEnergy(cVA, ha.coarseF, direct.sphereA, cVB, hb.coarseF, direct.sphere) <
+                                           interSurfaceEnergy(cVA, ha.coarseF, r.sphereA, cVB, hb.coarseF, r.sphere))
+      r = std::move(direct);
+    r.iterations = both;
+  }
   const ProlongedSphereMap pa = prolongSphereMap(ha, r.sphereA, fine);
   const ProlongedSphereMap pb = prolongSphereMap(hb, r.sphere, fine);
   if (progress.cancelled()) return cancelledResult();
