@@ -10,11 +10,12 @@ namespace spheremorph::core {
 int coarseMeshLevel(const LowDistortionMapOptions& options, Eigen::Index nva, Eigen::Index nvb);
 
 // Simplifies both models on their sphere maps to about coarseMeshLevel() vertices, keeping the
-// paired vertices (simplifyOnSphere), runs computeLowDistortionMap there with the smaller levels,
-// carries both moved maps back to the full models (prolongSphereMap), where the pairs are then
-// already exact, and relaxes them there with options.fineRelaxIterations steps a pass. The
-// arguments are those of computeLowDistortionMap(), whose pairs have been checked;
-// computeLowDistortionMap() calls this when coarseMeshLevel() is not 0.
+// paired vertices (simplifyOnSphere), runs computeLowDistortionMap there with the smaller levels
+// (and, if it went through one, without them: the lower energy both ways is kept), carries both
+// moved maps back to the full models (prolongSphereMap), where the pairs are then already exact,
+// and relaxes them there with options.fineRelaxIterations steps a pass. The arguments are those
+// of computeLowDistortionMap(), whose pairs have been checked; computeLowDistortionMap() calls
+// this when coarseMeshLevel() is not 0.
 LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX3i& FA, const MatX3d& sphereA,
                                                     const MatX3d& VB, const MatX3i& FB, const MatX3d& startB,
                                                     const FeaturePairs& pairs, const LowDistortionMapOptions& options,
