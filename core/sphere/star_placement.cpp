@@ -98,9 +98,11 @@ void starNormals(int v, const MatX3i& F, const std::vector<std::vector<int>>& vf
 
 void relaxInStar(int v, const Eigen::Vector3d& p, double mu, const MatX3i& F, const std::vector<std::vector<int>>& vf,
                  MatX3d& X) {
-  std::vector<Eigen::Vector3d> normals;
+  // Called once or more per vertex of a refinement: the buffers are kept between calls.
+  thread_local std::vector<Eigen::Vector3d> normals;
+  thread_local std::vector<double> margins;
   starNormals(v, F, vf, X, normals);
-  const std::vector<double> margins(normals.size(), kMinSafeDet);
+  margins.assign(normals.size(), kMinSafeDet);
   Eigen::Vector3d x = rowOf(X, v);
   improveVertex(x, p, normals.data(), margins.data(), static_cast<int>(normals.size()), mu, 4);
   X.row(v) = x.transpose();
