@@ -163,6 +163,35 @@ private slots:
     for (const FeaturePair& p : r.pairs.pairs) QVERIFY(p.name != "extremity");
   }
 
+  // bull -> triceratops: the surfaces fit best with the triceratops turned round, its tail at the
+  // bull's head, and the pose the right way round scores within 3 % of that. The extremity pairs,
+  // found without the alignment, choose between the two: the bull's tail tip (vertex 6193 of the
+  // sample) pairs with the triceratops' (2149), and the aligned triceratops' tail lies at the
+  // bull's tail, not at its horn (5926).
+  void extremityPairsChooseBetweenAmbiguousPoses() {
+    const Mesh a = test::loadSample("bull.off"), b = test::loadSample("triceratops.off");
+    std::vector<std::string> infos;
+    FeatureCorrespondenceOptions o;
+    o.log = [&](LogLevel level, const std::string& m) {
+      if (level == LogLevel::Info && m.find("alignment follows the extremity pairs") != std::string::npos) infos.push_back(m);
+    };
+    const FeatureCorrespondenceResult r = computeFeatureCorrespondence(a, b, o, nullProgress());
+    QVERIFY2(r.status == Status::Ok, r.message.c_str());
+    const Json& al = r.report.at("alignment");
+    qInfo("pose turned %.0f deg from the closest surface fit", al.at("pairs_turn_deg").get<double>());
+    QVERIFY(al.at("chosen_by_pairs").get<bool>());
+    QVERIFY(al.at("ambiguous").get<bool>());
+    QVERIFY(al.at("pairs_turn_deg").get<double>() > 90);
+    QCOMPARE(infos.size(), std::size_t(1));
+    QCOMPARE(r.report.at("pairs").at("method").get<std::string>(), std::string("extremities"));
+    QVERIFY(r.pairs.pairs.size() >= 6);
+    const auto tail = std::find_if(r.pairs.pairs.begin(), r.pairs.pairs.end(), [](const FeaturePair& p) { return p.a == 6193; });
+    QVERIFY(tail != r.pairs.pairs.end());
+    QCOMPARE(tail->b, 2149);
+    const Eigen::Vector3d bTail = (r.bTransform * b.V.row(2149).transpose().homogeneous()).head<3>();
+    QVERIFY((bTail - a.V.row(6193).transpose()).norm() < (bTail - a.V.row(5926).transpose()).norm());
+  }
+
   // A pose turned round that fits the surface almost as well makes the alignment uncertain, and
   // the report and the log say so: hand -> cactus (its runner-up turned ~173° scores within 1.5 %),
   // not cow -> triceratops (19 % apart).

@@ -43,6 +43,26 @@ Eigen::Matrix4d matrixOf(const QJsonArray& rows) {
 class TestMorphFeaturesCli : public QObject {
   Q_OBJECT
 private slots:
+  // bull -> triceratops: the surfaces alone fit best with the triceratops turned round; the
+  // extremity pairs choose the pose, and the command says so on stderr and in the report.
+  void pairsChooseTheAmbiguousPose() {
+    const std::string dir = test::makeTempDir("morph-guided");
+    const QString json = QString::fromStdString(dir + "/report.json");
+    QProcess p;
+    p.start(SPHEREMORPH_CLI, {"morph", QString::fromStdString(test::samplePath("bull.off")),
+                              QString::fromStdString(test::samplePath("triceratops.off")), "--frames", "2", "--out",
+                              QString::fromStdString(dir + "/frames"), "--json", json});
+    QVERIFY(p.waitForFinished(600000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitCode(), 0);
+    QVERIFY2(err.contains("B's pose follows the pairs") && !err.contains("alignment is uncertain"), qPrintable(err));
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject alignment = QJsonDocument::fromJson(f.readAll()).object()["features_report"].toObject()["alignment"].toObject();
+    QVERIFY(alignment["chosen_by_pairs"].toBool());
+    QVERIFY(alignment["pairs_turn_deg"].toDouble() > 90);
+  }
+
   void alignsATransformedCopy() {
     const std::string dir = test::makeTempDir("morph-features");
     const core::Mesh cow = test::loadSample("cow.off");

@@ -219,6 +219,10 @@
         <translation>%1 % του A αναποδογυρίζει στη διαδρομή (έως %2°): εκεί τα ενδιάμεσα καρέ κοιτούν αντίθετα από τα δύο άκρα.</translation>
     </message>
     <message>
+        <source>B's pose follows the pairs: the surfaces alone fit best with B turned %1°.</source>
+        <translation>Η στάση του B ακολουθεί τα ζεύγη: οι επιφάνειες μόνες ταιριάζουν καλύτερα με το B στραμμένο κατά %1°.</translation>
+    </message>
+    <message>
         <source>The alignment is uncertain: B turned %1° fits almost as well; if B looks turned round, add a few pairs.</source>
         <translation>Η ευθυγράμμιση είναι αβέβαιη: το B στραμμένο κατά %1° ταιριάζει σχεδόν εξίσου καλά· αν το B φαίνεται αναποδογυρισμένο, προσθέστε μερικά ζεύγη.</translation>
     </message>

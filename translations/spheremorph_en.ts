@@ -222,6 +222,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>B's pose follows the pairs: the surfaces alone fit best with B turned %1°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The alignment is uncertain: B turned %1° fits almost as well; if B looks turned round, add a few pairs.</source>
         <translation type="unfinished"></translation>
     </message>

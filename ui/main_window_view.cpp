@@ -128,7 +128,10 @@ void MainWindow::onResultsChanged(Stage stage) {
                                         .arg(100 * turnedArea, 0, 'f', 1)
                                         .arg(turnedDeg, 0, 'f', 0);
     const auto correspondence = controller_->correspondence();
-    if (correspondence && correspondence->alignment.ambiguous)
+    if (correspondence && correspondence->alignment.chosenByGuide)
+      message += QLatin1Char(' ') + tr("B's pose follows the pairs: the surfaces alone fit best with B turned %1°.")
+                                        .arg(correspondence->alignment.guideTurnDeg, 0, 'f', 0);
+    else if (correspondence && correspondence->alignment.ambiguous)
       message += QLatin1Char(' ') + tr("The alignment is uncertain: B turned %1° fits almost as well; if B looks turned "
                                        "round, add a few pairs.")
                                         .arg(correspondence->alignment.runnerUpTurnDeg, 0, 'f', 0);

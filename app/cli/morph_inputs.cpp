@@ -63,6 +63,11 @@ void warnUnreachable(core::Pipeline& pipeline) {
 void warnUncertainAlignment(core::Pipeline& pipeline) {
   const auto c = pipeline.store()->find<core::FeatureCorrespondenceResult>(core::StageId::Correspondence,
                                                                            pipeline.keys().correspondence);
+  if (c && c->alignment.chosenByGuide) {
+    std::fprintf(stderr, "%s: B's pose follows the pairs; the surfaces alone fit best with B turned %.0f degrees\n",
+                 pipeline.inputs().models[1].mesh->name.c_str(), c->alignment.guideTurnDeg);
+    return;
+  }
   if (!c || !c->alignment.ambiguous) return;
   std::fprintf(stderr, "%s: the alignment is uncertain: B turned %.0f degrees fits the surface almost as well "
                "(%.1f %% apart); if the morph turns B round, give a few pairs (--landmarks or PAIRS.csv)\n",

@@ -16,7 +16,8 @@ core::PipelineInputs readInputs(const MorphRequest& request, core::Json& report)
 // Tells the user (stderr) which given pairs the inter-surface map could not make meet.
 void warnUnreachable(core::Pipeline& pipeline);
 
-// Tells on stderr when the automatic alignment had a turned-round rival almost as good.
+// Tells on stderr when the automatic alignment had a turned-round rival almost as good, or when
+// the pairs chose the pose over the closest fit of the surfaces.
 void warnUncertainAlignment(core::Pipeline& pipeline);
 
 // What to try after a model failed validation: --repair, or the repair's own advice after it.

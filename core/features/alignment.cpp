@@ -171,6 +171,33 @@ double refine(const Surface& A, const Surface& B, const std::vector<int>& sa, co
   return mean / A.diagonal;
 }
 
+// The angle (degrees) of the rotation that best fits the guide's B points, moved by T, onto its A
+// points.
+double guideTurn(const Similarity& T, const AlignmentOptions& o) {
+  const Eigen::Index n = o.guideA.rows();
+  Eigen::Matrix3Xd from(3, n), to(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    from.col(i) = T.apply(o.guideB.row(i).transpose());
+    to.col(i) = o.guideA.row(i).transpose();
+  }
+  const Eigen::Matrix3d R = Eigen::umeyama(from, to, false).topLeftCorner<3, 3>();
+  return std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// The hypothesis to refine: `best` (the lowest score), unless the guide points fit it only turned
+// by more than guideMaxRotationDeg; then the lowest-scoring one within ambiguityRatio of it that
+// they fit, if any.
+int guidedChoice(const std::vector<double>& scores, const std::vector<Similarity>& poses, int best, const AlignmentOptions& o) {
+  if (best < 0 || o.guideA.rows() < 3 || o.guideA.rows() != o.guideB.rows()) return best;
+  if (guideTurn(poses[static_cast<std::size_t>(best)], o) <= o.guideMaxRotationDeg) return best;
+  int chosen = best;
+  for (std::size_t h = 0; h < scores.size(); ++h)
+    if (scores[h] <= o.ambiguityRatio * scores[static_cast<std::size_t>(best)] &&
+        (chosen == best || scores[h] < scores[static_cast<std::size_t>(chosen)]) && guideTurn(poses[h], o) <= o.guideMaxRotationDeg)
+      chosen = static_cast<int>(h);
+  return chosen;
+}
+
 } // namespace
 
 Eigen::Matrix4d fitSimilarity(const MatX3d& from, const MatX3d& to, const Eigen::VectorXd& w, double fixedScale) {
@@ -304,16 +331,26 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
       res.fromRegionCentroids = outcomes[h].fromRegions;
     }
   }
-  res.score = bestScore;
+  std::vector<double> scores;
+  std::vector<Similarity> poses;
+  for (const Outcome& o : outcomes) scores.push_back(o.score), poses.push_back(o.T);
+  if (const int h = guidedChoice(scores, poses, res.chosenHypothesis, options); h != res.chosenHypothesis) {
+    res.guideTurnDeg = Eigen::AngleAxisd(outcomes[h].T.R * best.R.transpose()).angle() * 180 / M_PI;
+    res.chosenByGuide = true;
+    res.chosenHypothesis = h;
+    res.fromRegionCentroids = outcomes[h].fromRegions;
+    best = outcomes[h].T;
+  }
+  res.score = res.chosenHypothesis >= 0 ? outcomes[static_cast<std::size_t>(res.chosenHypothesis)].score : bestScore;
   for (const Outcome& o : outcomes) {
     const double turn = Eigen::AngleAxisd(o.T.R * best.R.transpose()).angle() * 180 / M_PI;
     if (turn > 20 && o.score < 1e300 && (res.runnerUpScore == 0 || o.score < res.runnerUpScore))
       res.runnerUpScore = o.score, res.runnerUpTurnDeg = turn;
-    res.ambiguous = res.ambiguous || (turn >= 90 && o.score <= options.ambiguityRatio * bestScore);
+    res.ambiguous = res.ambiguous || (turn >= 90 && o.score <= options.ambiguityRatio * res.score);
   }
   logTo(options.log, LogLevel::Debug,
         "alignment: hypothesis " + std::to_string(res.chosenHypothesis) + " of " + std::to_string(res.hypotheses) +
-            " wins (mean distance " + std::to_string(bestScore) + " of A's diagonal)");
+            " wins (mean distance " + std::to_string(res.score) + " of A's diagonal)");
 
   progress.report(0.6, "alignment: ICP refinement");
   const std::vector<int> fa = A.samples(options.samples), fb = B.samples(options.samples);

@@ -25,6 +25,13 @@ struct AlignmentOptions {
   // The alignment is reported ambiguous when a pose turned at least 90° from the chosen one scores
   // within this factor of it (homer -> man: 1.029, the man upside down; cow -> triceratops: 1.19).
   double ambiguityRatio = 1.03;
+  // Points that should meet (row i of guideB on row i of guideA, #pairs x 3; at least three, or
+  // none): tips paired without the alignment. When the best-scoring pose fits them only turned by
+  // more than guideMaxRotationDeg, the best pose within ambiguityRatio of it that fits them within
+  // that is taken instead. The surface distance alone cannot tell a quadruped's front from its
+  // back (bull -> triceratops: the pose turned round scored 1.9 % better).
+  MatX3d guideA, guideB;
+  double guideMaxRotationDeg = 45;
   LogSink log;
 };
 
@@ -45,6 +52,8 @@ struct AlignmentResult {
   double runnerUpScore = 0;
   double runnerUpTurnDeg = 0;    // ... and how far that pose is turned from the chosen one
   bool ambiguous = false;        // a pose turned >= 90° scores within ambiguityRatio of the chosen one
+  bool chosenByGuide = false;    // the guide points chose a pose other than the best-scoring one ...
+  double guideTurnDeg = 0;       // ... turned this far from it
   bool fromRegionCentroids = false;  // the chosen start came from the matched-centroid fit
   int iterations = 0;            // ICP iterations of the final refinement
   double matchingSeconds = 0;    // time spent in region matching (every hypothesis and the final match), summed over threads

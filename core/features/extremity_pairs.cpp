@@ -26,18 +26,33 @@ public:
         na_(static_cast<int>(ea.vertices.size())), nb_(static_cast<int>(eb.vertices.size())),
         match_(static_cast<std::size_t>(na_), -1), used_(static_cast<std::size_t>(nb_), 0) {}
 
-  // The best assignment: for each A tip its B tip or -1.
+  // The best assignment: for each A tip its B tip or -1. Searched once per scale of B's distances
+  // (scaleRatio^k, |k| <= scaleSteps); the most pairs win, then the smallest mean squared
+  // mismatch, then the scale nearest 1.
   std::vector<int> run() {
-    visit(0, 0, 0.0);
-    return best_;
+    std::vector<int> best;
+    int bestCount = -1;
+    double bestMean = 0;
+    for (int step = 0; step <= 2 * o_.scaleSteps; ++step) {
+      const int k = (step + 1) / 2 * (step % 2 ? 1 : -1);  // 0, 1, −1, 2, −2, ...
+      scale_ = std::pow(o_.scaleRatio, k);
+      bestCount_ = -1;
+      bestError_ = 0;
+      best_.assign(static_cast<std::size_t>(na_), -1);
+      nodes_ = 0;
+      visit(0, 0, 0.0);
+      const double mean = bestCount_ > 1 ? bestError_ / (bestCount_ * (bestCount_ - 1) / 2) : 0.0;
+      if (bestCount_ > bestCount || (bestCount_ == bestCount && mean < bestMean)) bestCount = bestCount_, bestMean = mean, best = best_;
+    }
+    return best;
   }
 
 private:
   // How far the geodesic distance between A tips i and j disagrees with their partners' (relative;
-  // both in units of their model's √area).
+  // both in units of their model's √area, B's times the scale searched).
   [[nodiscard]] double mismatch(int i, int j) const {
     const double ga = ea_.geodesic[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-    const double gb = eb_.geodesic[static_cast<std::size_t>(match_[static_cast<std::size_t>(i)])][static_cast<std::size_t>(match_[static_cast<std::size_t>(j)])];
+    const double gb = scale_ * eb_.geodesic[static_cast<std::size_t>(match_[static_cast<std::size_t>(i)])][static_cast<std::size_t>(match_[static_cast<std::size_t>(j)])];
     return ga + gb > 0 ? 2.0 * (ga - gb) / (ga + gb) : 0.0;
   }
 
@@ -91,6 +106,7 @@ private:
   int bestCount_ = -1;
   double bestError_ = 0;
   long nodes_ = 0;
+  double scale_ = 1;
 };
 
 } // namespace

@@ -10,14 +10,24 @@ namespace spheremorph::core {
 
 // Options of pairExtremities().
 struct ExtremityPairingOptions {
-  double maxGeodesicMismatch = 0.5;  // |g_A − g_B| / mean(g_A, g_B) allowed between any two pairs (g / √area)
+  double maxGeodesicMismatch = 0.5;  // |g_A − s·g_B| / mean(g_A, s·g_B) allowed between any two pairs (g / √area)
+  // B's distances are compared scaled by s = scaleRatio^k, |k| <= scaleSteps, and the scale with
+  // the largest, then best-agreeing assignment is kept: limbs' proportions differ between species.
+  // At s = 1 the bull's horns (0.53 apart) and the triceratops' (0.31) could not pair, and the
+  // bull's head then paired with the triceratops' tail; the right assignment's mismatches all had
+  // one sign (mean 0.21).
+  double scaleRatio = 1.08;
+  int scaleSteps = 6;
   double minOrientation = 0.2;       // a triple's handedness counts when |sin| of its solid angle is at least this at both ends
-  long maxNodes = 5'000'000;         // bound of the search (the best assignment found so far is kept)
+  long maxNodes = 5'000'000;         // bound of the search per scale (the best assignment found so far is kept)
   // The pairs are trusted only when the rotation that best fits them, B aligned to A, turns by at
   // most this (degrees): a tip assignment that turns the model round contradicts the alignment
   // (camel -> bear_bis: 179°, the camel's head on the bear's paw; the ground-truth pairs: 4–13°).
   // Fewer than three pairs fix no rotation and are not trusted either.
   double maxRotationDeg = 45;
+  // With at least this many pairs (and fewer than three manual ones) the pairs guide the alignment
+  // (AlignmentOptions::guideA): among poses that fit the surfaces about as well, the one they fit.
+  int minGuidePairs = 4;
 };
 
 // The largest one-to-one assignment of A's extremities to B's such that every two pairs agree in

@@ -120,10 +120,10 @@ struct AutoPairs {
 // The extremity pairs, or the feature points' when asked for or when the extremity pairs turn B
 // against the alignment (r: the analyses and the alignment so far).
 AutoPairs automaticPairs(const Mesh& a, const Mesh& b, const FeatureCorrespondenceResult& r, const RegionMatching& matching,
-                         const FeatureCorrespondenceOptions& options) {
+                         const FeaturePairs& tips, const FeatureCorrespondenceOptions& options) {
   AutoPairs out;
   if (options.pairMethod == AutoPairMethod::Extremities) {
-    out.pairs = pairExtremities(a, r.analysisA.extremities, b, r.analysisB.extremities, options.extremityPairing);
+    out.pairs = tips;
     out.rotationDeg = pairRotationDeg(a, b, out.pairs, r.bTransform);
     out.fellBack = !(out.rotationDeg <= options.extremityPairing.maxRotationDeg);
     if (!out.fellBack) return out;
@@ -134,6 +134,31 @@ AutoPairs automaticPairs(const Mesh& a, const Mesh& b, const FeatureCorresponden
   out.pairs = computeFeaturePointPairs(a, r.analysisA.points, r.analysisA.graph.reducedRegions, b, r.analysisB.points,
                                        r.analysisB.graph.reducedRegions, matching, r.bTransform, options.pairing);
   return out;
+}
+
+// The points the alignment should bring together (AlignmentOptions::guideA, guideB): the enabled
+// manual pairs when there are three or more, else the extremity pairs when there are at least
+// minGuidePairs; none otherwise. Returns which ("manual", "extremity" or "").
+std::string setGuide(AlignmentOptions& ao, const Mesh& a, const Mesh& b, const FeaturePairs& manual, const FeaturePairs& tips,
+                     int minGuidePairs) {
+  std::vector<const FeaturePair*> use;
+  for (const FeaturePair& p : manual.pairs)
+    if (p.enabled) use.push_back(&p);
+  std::string which = "manual";
+  if (use.size() < 3) {
+    use.clear();
+    which = "extremity";
+    if (static_cast<int>(tips.pairs.size()) >= minGuidePairs)
+      for (const FeaturePair& p : tips.pairs) use.push_back(&p);
+  }
+  if (use.empty()) return "";
+  ao.guideA.resize(static_cast<Eigen::Index>(use.size()), 3);
+  ao.guideB.resize(static_cast<Eigen::Index>(use.size()), 3);
+  for (std::size_t i = 0; i < use.size(); ++i) {
+    ao.guideA.row(static_cast<Eigen::Index>(i)) = a.V.row(use[i]->a);
+    ao.guideB.row(static_cast<Eigen::Index>(i)) = b.V.row(use[i]->b);
+  }
+  return which;
 }
 
 } // namespace
@@ -173,18 +198,29 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
   const RegionGraph& gb = r.analysisB.graph.reduced;
   const FeatureRegions& ra = r.analysisA.graph.reducedRegions;
   const FeatureRegions& rb = r.analysisB.graph.reducedRegions;
+  // The extremity pairs do not depend on the alignment: found first, they can guide it.
   auto t = std::chrono::steady_clock::now();
+  FeaturePairs tips;
+  if (options.autoPairs && options.pairMethod == AutoPairMethod::Extremities)
+    tips = pairExtremities(a, r.analysisA.extremities, b, r.analysisB.extremities, options.extremityPairing);
+  const double tipSeconds = since(t);
+  t = std::chrono::steady_clock::now();
   RegionMatching matching;
   if (options.align) {
     AlignmentOptions ao = options.alignment;
     if (!ao.log) ao.log = options.log;
+    const std::string guide = setGuide(ao, a, b, options.manualPairs, tips, options.extremityPairing.minGuidePairs);
     SubProgress pal(progress, 0.0, 0.9);
     r.alignment = computeAlignment(a, ga, ra, b, gb, rb, ao, pal);
     if (r.alignment.status != Status::Ok) return stop(r.alignment.status, r.alignment.message);
     r.bTransform = r.alignment.transform;
     matching = r.alignment.matching;
     logTo(options.log, LogLevel::Info, "features: " + r.alignment.message);
-    if (r.alignment.ambiguous)
+    if (r.alignment.chosenByGuide)
+      logTo(options.log, LogLevel::Info,
+            "features: the alignment follows the " + guide + " pairs: the closest fit of the surfaces is turned " +
+                std::to_string(static_cast<int>(std::lround(r.alignment.guideTurnDeg))) + " degrees from them");
+    else if (r.alignment.ambiguous)
       logTo(options.log, LogLevel::Warning,
             "features: the alignment is uncertain: a pose of B turned " +
                 std::to_string(static_cast<int>(std::lround(r.alignment.runnerUpTurnDeg))) +
@@ -202,7 +238,7 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
   int autoCount = 0;
   AutoPairs autos;
   if (options.autoPairs) {
-    autos = automaticPairs(a, b, r, matching, options);
+    autos = automaticPairs(a, b, r, matching, tips, options);
     for (const FeaturePair& p : autos.pairs.pairs) {
       // A vertex already given a manual partner keeps it.
       bool taken = false;
@@ -212,7 +248,7 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
       ++autoCount;
     }
   }
-  const double pairSeconds = since(t);
+  const double pairSeconds = tipSeconds + since(t);
 
   int matched = 0;
   for (int m : matching.matchOfB) matched += m >= 0;
@@ -246,7 +282,9 @@ FeatureCorrespondenceResult computeFeatureCorrespondence(const Mesh& a, const Fe
                 {"runner_up_score", r.alignment.runnerUpScore},
                 {"runner_up_turn_deg", r.alignment.runnerUpTurnDeg},
                 {"ambiguous", r.alignment.ambiguous},
-                {"from_region_centroids", r.alignment.fromRegionCentroids}}},
+                {"from_region_centroids", r.alignment.fromRegionCentroids},
+                {"chosen_by_pairs", r.alignment.chosenByGuide},
+                {"pairs_turn_deg", r.alignment.guideTurnDeg}}},
               {"seconds",
                {{"concavity", r.analysisA.concavitySeconds + r.analysisB.concavitySeconds},
                 {"regions", r.analysisA.regionSeconds + r.analysisB.regionSeconds},

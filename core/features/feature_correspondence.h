@@ -76,7 +76,8 @@ struct FeatureCorrespondenceOptions {
 // pairs {method (the one used), extremity_rotation_deg, extremities_rejected (the extremity pairs
 // contradicted the alignment: the feature points were paired instead), auto, manual, enabled},
 // alignment {transform (row-major 4x4), scale, rms_distance, hypotheses, chosen_hypothesis, score,
-// runner_up_score, runner_up_turn_deg, ambiguous (see AlignmentResult), from_region_centroids},
+// runner_up_score, runner_up_turn_deg, ambiguous (see AlignmentResult), from_region_centroids,
+// chosen_by_pairs, pairs_turn_deg (the pose the pairs chose, see AlignmentOptions::guideA)},
 // seconds {concavity, regions, graph, points, extremities, alignment, pairing}.
 struct FeatureCorrespondenceResult {
   Status status = Status::Ok;
