@@ -171,34 +171,44 @@ double refine(const Surface& A, const Surface& B, const std::vector<int>& sa, co
   return mean / A.diagonal;
 }
 
+// One rotation hypothesis after its short ICP.
+struct Outcome {
+  double score = 1e300;
+  Similarity T;
+  bool fromRegions = false;
+  double matchingSeconds = 0;
+};
+
 // The angle (degrees) of the rotation that best fits the guide's B points, moved by T, onto its A
 // points.
 double guideTurn(const Similarity& T, const AlignmentOptions& o) {
-  const Eigen::Index n = o.guideA.rows();
-  Eigen::Matrix3Xd from(3, n), to(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    from.col(i) = T.apply(o.guideB.row(i).transpose());
-    to.col(i) = o.guideA.row(i).transpose();
-  }
-  const Eigen::Matrix3d R = Eigen::umeyama(from, to, false).topLeftCorner<3, 3>();
-  return std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+  MatX3d moved(o.guideB.rows(), 3);
+  for (Eigen::Index i = 0; i < o.guideB.rows(); ++i) moved.row(i) = T.apply(o.guideB.row(i).transpose()).transpose();
+  return bestFitTurnDeg(moved, o.guideA);
 }
 
 // The hypothesis to refine: `best` (the lowest score), unless the guide points fit it only turned
 // by more than guideMaxRotationDeg; then the lowest-scoring one within ambiguityRatio of it that
 // they fit, if any.
-int guidedChoice(const std::vector<double>& scores, const std::vector<Similarity>& poses, int best, const AlignmentOptions& o) {
+int guidedChoice(const std::vector<Outcome>& outcomes, int best, const AlignmentOptions& o) {
   if (best < 0 || o.guideA.rows() < 3 || o.guideA.rows() != o.guideB.rows()) return best;
-  if (guideTurn(poses[static_cast<std::size_t>(best)], o) <= o.guideMaxRotationDeg) return best;
+  const auto at = [&](int h) -> const Outcome& { return outcomes[static_cast<std::size_t>(h)]; };
+  if (guideTurn(at(best).T, o) <= o.guideMaxRotationDeg) return best;
   int chosen = best;
-  for (std::size_t h = 0; h < scores.size(); ++h)
-    if (scores[h] <= o.ambiguityRatio * scores[static_cast<std::size_t>(best)] &&
-        (chosen == best || scores[h] < scores[static_cast<std::size_t>(chosen)]) && guideTurn(poses[h], o) <= o.guideMaxRotationDeg)
-      chosen = static_cast<int>(h);
+  for (int h = 0; h < static_cast<int>(outcomes.size()); ++h)
+    if (at(h).score <= o.ambiguityRatio * at(best).score && (chosen == best || at(h).score < at(chosen).score) &&
+        guideTurn(at(h).T, o) <= o.guideMaxRotationDeg)
+      chosen = h;
   return chosen;
 }
 
 } // namespace
+
+double bestFitTurnDeg(const MatX3d& from, const MatX3d& to) {
+  const Eigen::Matrix3d R = Eigen::umeyama(Eigen::Matrix3Xd(from.transpose()), Eigen::Matrix3Xd(to.transpose()), false)
+                                .topLeftCorner<3, 3>();
+  return std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+}
 
 Eigen::Matrix4d fitSimilarity(const MatX3d& from, const MatX3d& to, const Eigen::VectorXd& w, double fixedScale) {
   const double W = std::max(w.sum(), 1e-300);
@@ -261,12 +271,6 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
 
   // Each hypothesis is refined independently (on every core); the best is then picked in order, so
   // the choice does not depend on the number of threads.
-  struct Outcome {
-    double score = 1e300;
-    Similarity T;
-    bool fromRegions = false;
-    double matchingSeconds = 0;
-  };
   std::vector<Outcome> outcomes(starts.size());
   std::atomic<bool> stop{false};
   std::atomic<int> done{0};
@@ -331,10 +335,7 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
       res.fromRegionCentroids = outcomes[h].fromRegions;
     }
   }
-  std::vector<double> scores;
-  std::vector<Similarity> poses;
-  for (const Outcome& o : outcomes) scores.push_back(o.score), poses.push_back(o.T);
-  if (const int h = guidedChoice(scores, poses, res.chosenHypothesis, options); h != res.chosenHypothesis) {
+  if (const int h = guidedChoice(outcomes, res.chosenHypothesis, options); h != res.chosenHypothesis) {
     res.guideTurnDeg = Eigen::AngleAxisd(outcomes[h].T.R * best.R.transpose()).angle() * 180 / M_PI;
     res.chosenByGuide = true;
     res.chosenHypothesis = h;

@@ -69,6 +69,10 @@ AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const
                                  const Mesh& b, const RegionGraph& graphB, const FeatureRegions& regionsB,
                                  const AlignmentOptions& options, Progress& progress);
 
+// The angle in degrees of the rotation that best moves the points `from` onto `to` (#points x 3
+// each, at least three; Umeyama 1991, no scale).
+double bestFitTurnDeg(const MatX3d& from, const MatX3d& to);
+
 // Least-squares similarity (Umeyama 1991) mapping points `from` onto `to` with weights w;
 // returns the 4x4 transform. With fixedScale > 0 the scale is not estimated.
 Eigen::Matrix4d fitSimilarity(const MatX3d& from, const MatX3d& to, const Eigen::VectorXd& w, double fixedScale = 0);

@@ -1,5 +1,7 @@
 #include "core/features/extremity_pairs.h"
 
+#include "core/features/alignment.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -124,14 +126,13 @@ FeaturePairs pairExtremities(const Mesh& a, const Extremities& ea, const Mesh& b
 double pairRotationDeg(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Eigen::Matrix4d& bToA) {
   const auto n = static_cast<Eigen::Index>(pairs.pairs.size());
   if (n < 3) return 180.0;
-  Eigen::Matrix3Xd from(3, n), to(3, n);
+  MatX3d from(n, 3), to(n, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
     const FeaturePair& p = pairs.pairs[static_cast<std::size_t>(i)];
-    from.col(i) = (bToA * b.V.row(p.b).transpose().homogeneous()).head<3>();
-    to.col(i) = a.V.row(p.a).transpose();
+    from.row(i) = (bToA * b.V.row(p.b).transpose().homogeneous()).head<3>().transpose();
+    to.row(i) = a.V.row(p.a);
   }
-  const Eigen::Matrix3d R = Eigen::umeyama(from, to, false).topLeftCorner<3, 3>();
-  return std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+  return bestFitTurnDeg(from, to);
 }
 
 } // namespace spheremorph::core
