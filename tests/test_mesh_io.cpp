@@ -316,6 +316,10 @@ private slots:
          "a list in the face data has an invalid length"},
         {message("huge_index.wrl", wrl + "1e300 -1 ] } }\n"), "a value in a coordIndex list is not an integer index"},
         {message("fractional_index.wrl", wrl + "2.5 -1 ] } }\n"), "a value in a coordIndex list is not an integer index"},
+        {message("nan_coordinate.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
+         "vertex 1 has a NaN or infinite coordinate"},
+        {message("huge_coordinate.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 -2.5e300 0\n3 0 1 2\n"),
+         "coordinates reach 2.5e+300; values beyond 1e12"},
     };
     for (const auto& [got, expected] : cases) QVERIFY2(got.find(expected) != std::string::npos, got.c_str());
 

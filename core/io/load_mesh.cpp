@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 namespace spheremorph::core {
@@ -68,9 +69,12 @@ Mesh triangulate(PolygonSoup& soup, const LoadOptions& options, std::vector<std:
       throw Error(Status::BadInput, "vertex " + std::to_string(i) + " has a NaN or infinite coordinate");
     maxAbs = std::max(maxAbs, p.cwiseAbs().maxCoeff());
   }
-  if (maxAbs > 1e12)
-    throw Error(Status::BadInput, "coordinates reach " + std::to_string(maxAbs).substr(0, 12) +
+  if (maxAbs > 1e12) {
+    std::ostringstream reach;  // (std::to_string cut to a width printed 1e300 as "100000000000")
+    reach << std::setprecision(3) << maxAbs;
+    throw Error(Status::BadInput, "coordinates reach " + reach.str() +
                                       "; values beyond 1e12 are too large to process reliably (rescale the model)");
+  }
 
   std::vector<std::array<int, 3>> tris;
   std::vector<int> triMaterial;
