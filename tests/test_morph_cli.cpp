@@ -246,6 +246,16 @@ private slots:
     const QString torus = QString::fromStdString(spheremorph::test::samplePath("3torus.off"));
     QCOMPARE(runCli({"morph", hand, torus, "--frames", "2", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
     QVERIFY2(err.contains("genus 3") && err.contains("cannot remove handles") && !err.contains("--repair"), qPrintable(err));
+    // Two separate surfaces: after --repair the hint names the flag that keeps the largest.
+    const QString two = QString::fromStdString(dir + "/two.off");
+    {
+      QFile f(two);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n5 0 1\n"
+              "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n3 4 6 5\n3 4 5 7\n3 5 6 7\n3 6 4 7\n");
+    }
+    QCOMPARE(runCli({"morph", two, hand, "--frames", "2", "--repair", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
+    QVERIFY2(err.contains("2 separate components") && err.contains("--keep-largest"), qPrintable(err));
     QCOMPARE(runCli({"morph", open, hand, "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--repair",
                      "--features", "none", "--json", json}, &err), 0);
     QFile f(json);

@@ -7,6 +7,7 @@
 #include "core/mesh/repair.h"
 #include "core/mesh/validate.h"
 
+#include <Eigen/Geometry>
 #include <QtTest>
 
 using namespace spheremorph;
@@ -104,6 +105,27 @@ private slots:
     const auto repaired = core::repairMesh(mesh, core::RepairOptions{});
     QVERIFY(core::validateMesh(repaired.mesh).outward);
     QCOMPARE(repaired.repairs.size(), std::size_t(1));
+  }
+  // A closed sheet folded flat (every vertex in one plane) has no inside: it is named as flat,
+  // not as inside out, and repair is not offered (it would only turn the faces round).
+  void flatSheetIsNamedNotInsideOut() {
+    core::Mesh sheet = core::makeOctahedron();
+    sheet.V.col(2).setZero();
+    sheet.V.col(0) *= 0.7;  // (off the axes, so that the volume is rounding noise, not exactly 0)
+    sheet.V = (sheet.V * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix()).eval();
+    const auto r = core::validateMesh(sheet);
+    QVERIFY(r.genus0);
+    QVERIFY(r.flat);
+    QVERIFY(!r.outward);
+    const std::string problem = core::morphabilityProblem(r);
+    QVERIFY2(problem.find("encloses no volume") != std::string::npos, problem.c_str());
+    QVERIFY(!core::repairMayHelp(r));
+    QVERIFY(core::repairAdvice(r, {}).text.find("thickness") != std::string::npos);
+    // A thin solid is not flat.
+    core::Mesh thin = core::makeOctahedron();
+    thin.V.col(2) *= 1e-3;
+    QVERIFY(!core::validateMesh(thin).flat);
+    QVERIFY(core::morphabilityProblem(core::validateMesh(thin)).empty());
   }
   void repairLeavesGoodMeshUntouched() {
     const auto mesh = test::loadSample("cow.off");

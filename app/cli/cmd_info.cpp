@@ -45,6 +45,7 @@ core::Json reportJson(const core::ValidationReport& r) {
           {"invalid_coordinates", r.invalidCoordinates},
           {"consistently_oriented", r.consistentlyOriented},
           {"outward", r.outward},
+          {"flat", r.flat},
           {"euler", r.euler},
           {"genus", r.genus >= 0 ? core::Json(r.genus) : core::Json()},
           {"closed", r.closed},

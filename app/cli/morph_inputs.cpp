@@ -87,7 +87,8 @@ std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline) {
   used.keepLargestComponent = request.keepLargest;
   for (int i = 0; i < 2; ++i)
     if (const auto v = pipeline.validation(i); v->status != core::Status::Ok)
-      if (const core::RepairAdvice advice = core::repairAdvice(v->report, used); !advice.text.empty()) return " (" + advice.text + ")";
+      if (const core::RepairAdvice advice = core::repairAdvice(v->report, used); !advice.text.empty())
+        return " (" + advice.text + (advice.keepLargest ? ": --keep-largest" : "") + ")";
   return "";
 }
 

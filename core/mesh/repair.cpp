@@ -551,6 +551,7 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
 RepairAdvice repairAdvice(const ValidationReport& r, const RepairOptions& used) {
   if (r.genus0 && r.outward) return {};
   if (r.invalidCoordinates) return {"fix the coordinates in the program that wrote the file"};
+  if (r.genus0 && r.flat) return {"give the model some thickness in a modelling program"};
   if (r.components > 1 && !used.keepLargestComponent) return {"repair again keeping only the largest component", true};
   if (r.genus > 0) return {"repair cannot remove handles: use a model without them, or close them in a modelling program"};
   if (!r.closed) return {"close the remaining holes in a modelling program"};
@@ -560,7 +561,7 @@ RepairAdvice repairAdvice(const ValidationReport& r, const RepairOptions& used) 
 }
 
 bool repairMayHelp(const ValidationReport& r) {
-  if (morphabilityProblem(r).empty() || r.invalidCoordinates > 0 || r.faces == 0) return false;
+  if (morphabilityProblem(r).empty() || r.invalidCoordinates > 0 || r.faces == 0 || r.flat) return false;
   // A closed, manifold, oriented single surface with handles stays a torus whatever we do.
   return !(r.closed && r.manifold && r.components == 1 && r.consistentlyOriented && r.genus > 0);
 }

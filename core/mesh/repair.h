@@ -65,7 +65,7 @@ RepairAdvice repairAdvice(const ValidationReport& report, const RepairOptions& u
 
 // Whether repair() may make a model with this validation morphable (holes, duplicates, degenerate
 // faces, several components); false when it already is, or when only a different model helps (a
-// closed, manifold, oriented single surface with handles; invalid numbers; no faces).
+// closed, manifold, oriented single surface with handles; a flat sheet; invalid numbers; no faces).
 bool repairMayHelp(const ValidationReport& report);
 
 } // namespace spheremorph::core

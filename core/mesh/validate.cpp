@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <unordered_map>
@@ -17,6 +18,8 @@ namespace spheremorph::core {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+const char* const kFlatProblem = "the surface encloses no volume (it is flat), so its inside and outside cannot be told apart";
 
 std::string plural(int n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -156,8 +159,13 @@ ValidationReport validateMesh(const Mesh& mesh) {
   r.manifold = r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0;
   if (r.closed && r.manifold && r.consistentlyOriented && r.components == 1 && r.euler % 2 == 0)
     r.genus = (2 - r.euler) / 2;
-  if (r.closed && r.manifold && r.consistentlyOriented && r.invalidCoordinates == 0)
-    r.outward = signedVolume(V, F) > 0;
+  if (r.closed && r.manifold && r.consistentlyOriented && r.invalidCoordinates == 0) {
+    const double volume = signedVolume(V, F);
+    const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+    // A planar sheet's volume is rounding noise: far below any solid's share of its box.
+    r.flat = std::abs(volume) <= 1e-10 * diagonal * diagonal * diagonal;
+    r.outward = !r.flat && volume > 0;
+  }
   r.genus0 = usedVertices >= 4 && r.closed && r.manifold && r.consistentlyOriented && r.components == 1 && r.genus == 0 &&
              r.invalidCoordinates == 0 && r.degenerateFaces == 0 && r.duplicateFaces == 0;
 
@@ -176,13 +184,15 @@ ValidationReport validateMesh(const Mesh& mesh) {
                 "); only genus-0 surfaces can be mapped to the sphere");
   if (r.degenerateFaces) p.push_back(plural(r.degenerateFaces, "face is", "faces are") + " degenerate (repeated vertex or zero area)");
   if (r.duplicateFaces) p.push_back(plural(r.duplicateFaces, "face duplicates", "faces duplicate") + " another face");
-  if (r.closed && r.manifold && r.consistentlyOriented && !r.outward) p.push_back("the faces point inward (the mesh is inside out)");
+  if (r.flat) p.push_back(kFlatProblem);
+  else if (r.closed && r.manifold && r.consistentlyOriented && !r.outward) p.push_back("the faces point inward (the mesh is inside out)");
   if (r.unreferencedVertices) p.push_back(plural(r.unreferencedVertices, "vertex is", "vertices are") + " not used by any face");
   return r;
 }
 
 std::string morphabilityProblem(const ValidationReport& report) {
   if (report.genus0 && report.outward) return {};
+  if (report.genus0 && report.flat) return kFlatProblem;
   if (report.genus0) return "the faces point inward (the mesh is inside out); repair orients them outward";
   return report.problems.empty() ? std::string("the mesh is not a closed genus-0 surface") : report.problems.front();
 }
