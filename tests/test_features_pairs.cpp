@@ -54,6 +54,10 @@ private slots:
     QCOMPARE(p.pairs[1].name, std::string("tail"));
     QCOMPARE(p.pairs[1].origin, PairOrigin::Manual);
     QVERIFY(p.pairs[1].enabled);
+    // Another program's header and Windows line ends.
+    const FeaturePairs q = parsePairsCsv("A , B,label\r\n3,4\r\n", "x.csv", 10, 10);
+    QCOMPARE(static_cast<int>(q.pairs.size()), 1);
+    QCOMPARE(q.pairs[0].b, 4);
   }
 
   void csvErrorsNameFileAndLine() {
@@ -70,6 +74,8 @@ private slots:
         {"1,2,n,auto,maybe\n", "x.csv:line 1: enabled 'maybe'"},
         {"1,2,3,4,5,6\n", "x.csv:line 1: expected"},
         {"1.5,2\n", "x.csv:line 1: a_vertex '1.5'"},
+        {"x,3\n1,2\n", "x.csv:line 1: a_vertex 'x' is not a non-negative integer"},
+        {"a,b\nc,d\n", "x.csv:line 2: a_vertex 'c'"},
     };
     for (const auto& c : cases) {
       const std::string m = badInputMessage([&] { parsePairsCsv(c.text, "x.csv", 10, 10); });

@@ -244,6 +244,25 @@ private slots:
               QString::fromStdString(dir + "/pairs.csv")},
              2);
   }
+  // A pairs file with a header and no pairs (as the window exports an empty table) is read, and
+  // the command says that it uses none.
+  void emptyPairsFileIsNamed() {
+    const std::string dir = test::makeTempDir("morph-emptypairs");
+    const QString csv = QString::fromStdString(dir + "/pairs.csv");
+    {
+      QFile f(csv);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("a_vertex,b_vertex,name,origin,enabled\n");
+    }
+    QProcess p;
+    p.start(SPHEREMORPH_CLI, {"morph", QString::fromStdString(test::samplePath("hand.off")),
+                              QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
+                              QString::fromStdString(dir + "/frames"), "--features", csv});
+    QVERIFY(p.waitForFinished(600000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitCode(), 0);
+    QVERIFY2(err.contains("pairs.csv: the file lists no pairs; the morph uses none"), qPrintable(err));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestMorphFeaturesCli)

@@ -37,7 +37,11 @@ core::PipelineInputs readInputs(const MorphRequest& request, core::Json& report)
   in.models[1] = core::loadPipelineModel(request.pathB);
   if (request.repair) repairModels(request, in, report);
   const core::Mesh &a = *in.models[0].mesh, &b = *in.models[1].mesh;
-  if (!request.pairsFile.empty()) in.givenPairs = core::readPairsCsv(request.pairsFile, a.vertexCount(), b.vertexCount());
+  if (!request.pairsFile.empty()) {
+    in.givenPairs = core::readPairsCsv(request.pairsFile, a.vertexCount(), b.vertexCount());
+    if (in.givenPairs.pairs.empty())
+      std::fprintf(stderr, "%s: the file lists no pairs; the morph uses none\n", request.pairsFile.c_str());
+  }
   if (!request.landmarks.empty()) {
     const core::FeaturePairs given = core::importLandmarks(request.landmarks[0], a, request.landmarks[1], b);
     in.givenPairs.pairs.insert(in.givenPairs.pairs.end(), given.pairs.begin(), given.pairs.end());

@@ -4,6 +4,7 @@
 #include "core/io/save_mesh.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -107,6 +108,17 @@ void checkRange(const std::string& file, int line, const char* which, int index,
                          " does not exist (the model has " + std::to_string(count) + " vertices)");
 }
 
+// A header names its columns: its first two fields begin with a letter (so "a,b" or "A, B" are
+// headers, while a mistyped first pair such as "x,3" is still reported).
+bool looksLikeHeader(const std::vector<std::string>& fields) {
+  if (fields.size() < 2) return false;
+  for (int k = 0; k < 2; ++k) {
+    const std::string v = trim(fields[static_cast<std::size_t>(k)]);
+    if (v.empty() || !std::isalpha(static_cast<unsigned char>(v[0]))) return false;
+  }
+  return true;
+}
+
 } // namespace
 
 const char* autoPairMethodName(AutoPairMethod method) {
@@ -148,7 +160,7 @@ FeaturePairs parsePairsCsv(const std::string& text, const std::string& fileName,
     const std::string line = trim(lines[i]);
     if (line.empty() || line[0] == '#') continue;
     if (!splitCsv(line, f)) fail(fileName, ln, "unterminated quote");
-    if (!sawData && trim(f[0]) == "a_vertex") {  // the header line
+    if (!sawData && looksLikeHeader(f)) {  // the header line, ours (a_vertex,b_vertex,...) or another's
       sawData = true;
       continue;
     }
