@@ -249,14 +249,18 @@ private slots:
     QVERIFY(coarse.energyEnd < fine.energyEnd);
   }
 
+  // By default the automatic pairs are let go in the first pass only and end exact
+  // (pairsExactOnCertifiedMaps); let go in the last pass as well (as the simplified models of the
+  // coarse-to-fine map are), the automatic pair moves off its partner and the manual ones do not.
   void automaticPairsLetGoWhenAsked() {
     const HandCactus hc;
     LowDistortionMapOptions o;
-    o.releaseAutomaticPairs = true;
+    QVERIFY(o.releaseAutomaticPairs && !o.releaseInLastPass);
+    o.releaseInLastPass = true;
     const LowDistortionMapResult r = hc.run(hc.pairs, o);
     QCOMPARE(r.status, Status::Ok);
     for (int i = 0; i < 2; ++i) QVERIFY(r.pairAngleRad[i] <= 1e-9);  // manual pairs are never let go
-    QVERIFY(std::isfinite(r.pairAngleRad[2]));
+    QVERIFY(std::isfinite(r.pairAngleRad[2]) && r.pairAngleRad[2] > 1e-3);
     qInfo("automatic pair let go: %.3g rad", r.pairAngleRad[2]);
     QVERIFY(r.unmet.empty());  // a pair let go is reported with its angle, not as unmet
   }
@@ -289,14 +293,13 @@ private slots:
 
   // A pull that its free steps leave unfinished (a pair still over a step from its partner) is
   // taken up again by coarse steps: with one free step per pull phase they run, and the pairs are
-  // still exact, the maps fold-free. With the default budget the free steps finish alone here.
+  // still exact, the maps fold-free. With the default budget fewer of them are needed.
   void unfinishedPullsTakeCoarseSteps() {
     const HandCactus hc;
     LowDistortionMapOptions hurried;
     hurried.pullIterations = 1;
     const LowDistortionMapResult quick = hc.run(hc.pairs, hurried), full = hc.run(hc.pairs);
-    QCOMPARE(full.coarsePulls, 0);
-    QVERIFY(quick.coarsePulls > 0);
+    QVERIFY(quick.coarsePulls > full.coarsePulls);
     for (const LowDistortionMapResult* r : {&quick, &full}) {
       QCOMPARE(r->status, Status::Ok);
       QVERIFY(r->unmet.empty());

@@ -65,6 +65,9 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
   std::erase_if(smallerLevels.coarseMeshVertices, [&](int l) { return l >= level; });
   smallerLevels.coarseToFineFrom = 0;
   coarseOptions.coarseMeshVertices.clear();
+  // The full level pulls every pair again, so the simplified models may let the automatic ones go.
+  LowDistortionMapOptions simplified = coarseOptions;
+  smallerLevels.releaseInLastPass = simplified.releaseInLastPass = true;
   auto singleLevel = [&] { return computeLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, coarseOptions, fine); };
   auto cancelledResult = [&] {
     r.status = Status::Cancelled;
@@ -84,7 +87,7 @@ LowDistortionMapResult coarseToFineLowDistortionMap(const MatX3d& VA, const MatX
   // Through the smaller levels the coarse models can settle where the level alone would not, for
   // better (dino -> bull) or worse (bunny00 -> bear): both are solved, the lower energy both ways wins.
   if (r.coarseMesh.levels > 0) {
-    LowDistortionMapResult direct = computeLowDistortionMap(cVA, ha.coarseF, cSA, cVB, hb.coarseF, cSB, cp, coarseOptions, alone);
+    LowDistortionMapResult direct = computeLowDistortionMap(cVA, ha.coarseF, cSA, cVB, hb.coarseF, cSB, cp, simplified, alone);
     if (progress.cancelled()) return cancelledResult();
     const int both = r.iterations + direct.iterations;
     if (direct.status == Status::Ok && interSurfaceEnergy(cVA, ha.coarseF, direct.sphereA, cVB, hb.coarseF, direct.sphere) <

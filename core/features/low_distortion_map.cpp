@@ -516,11 +516,15 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
     return coarseToFineLowDistortionMap(VA, FA, sphereA, VB, FB, startB, pairs, options, progress);
   r.sphereA = sphereA;
   r.sphere = startB;
-  // A's passes hold only the manual pairs: the automatic ones, placed by the features, are then
-  // released so that the distortion decides their fine placement.
-  std::vector<std::array<int, 3>> swapped;
-  for (const auto& u : used)
-    if (!options.releaseAutomaticPairs || pairs.pairs[u[2]].origin == PairOrigin::Manual) swapped.push_back({u[1], u[0], u[2]});
+  // A's first pass holds only the manual pairs (releaseAutomaticPairs), and its last one as well
+  // with releaseInLastPass; its other passes hold them all.
+  std::vector<std::array<int, 3>> swapped, swappedManual;
+  for (const auto& u : used) {
+    swapped.push_back({u[1], u[0], u[2]});
+    if (pairs.pairs[u[2]].origin == PairOrigin::Manual) swappedManual.push_back(swapped.back());
+  }
+  const bool letGoFirst = options.releaseAutomaticPairs;
+  const bool letGoLast = options.releaseAutomaticPairs && options.releaseInLastPass;
   // First A's map is relaxed by its own energy (B's is in its first pass): two maps that each
   // spread their surface evenly are far closer to each other than two maps made independently.
   // Then passes alternate: B's faces measured against A (B's map moves), then A's against B (A's
@@ -531,7 +535,9 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
     const bool moveB = pass >= 0 && pass % 2 == 0;
     const PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations};
     SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, plan, sub, deadline)
-                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, swapped, options, plan, sub, deadline);
+                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA,
+                                         (pass < 0 ? letGoFirst : letGoLast && pass == options.passes - 1) ? swappedManual : swapped,
+                                         options, plan, sub, deadline);
     r.status = side.status;
     r.iterations += side.iterations;
     r.coarsePulls += side.coarsePulls;
@@ -551,7 +557,7 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
   r.pairAngleRad.assign(pairs.pairs.size(), std::numeric_limits<double>::quiet_NaN());
   for (const auto& u : used) {
     r.pairAngleRad[u[2]] = angleBetween(r.sphereA.row(u[1]), r.sphere.row(u[0]));
-    const bool held = !options.releaseAutomaticPairs || pairs.pairs[u[2]].origin == PairOrigin::Manual;
+    const bool held = !letGoLast || pairs.pairs[u[2]].origin == PairOrigin::Manual;
     if (held && r.pairAngleRad[u[2]] > 1e-9)
     r.unmet.push_back({u[2], r.pairAngleRad[u[2]] * 180 / M_PI,
                          "its B vertex cannot reach its partner without folding B's triangles around it"});

@@ -21,8 +21,15 @@ struct LowDistortionMapOptions {
                                   // spherical triangle degenerates, so Newton steps see the fold coming
   double maxStepRad = 0.1;        // no vertex moves farther than this along the sphere in one step
   std::vector<double> pullWeights = {10, 1e3, 1e5};  // penalty weights that pull the pairs in turn
-  bool releaseAutomaticPairs = false; // true: automatic pairs are exact after B's pass, then let go for A's
-                                      // (measured worse on camel -> bear_bis, 4.2 -> 7.1 mean distortion)
+  // Automatic pairs are let go in A's own relaxation (the first pass), so that the distortion
+  // rather than the features places the map around them; the passes that follow pull them again
+  // and the last one holds every pair, so they end exact. Manual pairs are always held. Measured
+  // on 12 pairs in docs/benchmarks.md ("Automatic pairs let go in the first pass"). On the single
+  // level of 2026-12-17, letting them go in the last pass was worse (camel -> bear_bis 4.2 -> 7.1).
+  bool releaseAutomaticPairs = true;
+  // With releaseAutomaticPairs, the last pass (A's) lets them go too: for the simplified models
+  // of the coarse-to-fine map, whose full level then pulls every pair again.
+  bool releaseInLastPass = false;
   // Coarse-to-fine relaxation: before its free Newton steps, the relaxation takes up to
   // coarseIterations steps within the hat functions of each of these coarse triangulations of the
   // sphere (about that many vertices each, coarsest first; empty: free steps only). Measured
