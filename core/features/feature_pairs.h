@@ -50,8 +50,9 @@ std::string pairsToCsv(const FeaturePairs& pairs);
 // Writes pairsToCsv() to `path` (atomically). Throws Error(Failed) when it cannot be written.
 void writePairsCsv(const FeaturePairs& pairs, const std::string& path);
 // Parses CSV pairs: per line `a_vertex,b_vertex[,name[,origin[,enabled]]]`; '#' comments, blank
-// lines and a header line (a first line whose first two fields begin with a letter) are skipped; pairs default to manual and enabled. Vertex indices are
-// checked against vertexCountA / vertexCountB (pass -1 to skip). Throws
+// lines and a header line (a first line whose first two fields begin with a letter) are skipped;
+// pairs default to manual and enabled. Vertex indices are checked against vertexCountA /
+// vertexCountB (pass -1 to skip). Throws
 // Error(BadInput, "<file>:line N: ...") for anything malformed.
 FeaturePairs parsePairsCsv(const std::string& text, const std::string& fileName, int vertexCountA = -1,
                            int vertexCountB = -1);

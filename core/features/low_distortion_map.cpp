@@ -523,8 +523,11 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
     swapped.push_back({u[1], u[0], u[2]});
     if (pairs.pairs[u[2]].origin == PairOrigin::Manual) swappedManual.push_back(swapped.back());
   }
-  const bool letGoFirst = options.releaseAutomaticPairs;
   const bool letGoLast = options.releaseAutomaticPairs && options.releaseInLastPass;
+  auto heldByA = [&](int pass) -> const std::vector<std::array<int, 3>>& {
+    const bool letGo = pass < 0 ? options.releaseAutomaticPairs : letGoLast && pass == options.passes - 1;
+    return letGo ? swappedManual : swapped;
+  };
   // First A's map is relaxed by its own energy (B's is in its first pass): two maps that each
   // spread their surface evenly are far closer to each other than two maps made independently.
   // Then passes alternate: B's faces measured against A (B's map moves), then A's against B (A's
@@ -535,9 +538,7 @@ LowDistortionMapResult computeLowDistortionMap(const MatX3d& VA, const MatX3i& F
     const bool moveB = pass >= 0 && pass % 2 == 0;
     const PassPlan plan{pass <= 0, pass < 0 ? 0 : options.relaxIterations};
     SidePass side = moveB ? optimiseSide(VA, FA, r.sphereA, VB, FB, r.sphere, used, options, plan, sub, deadline)
-                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA,
-                                         (pass < 0 ? letGoFirst : letGoLast && pass == options.passes - 1) ? swappedManual : swapped,
-                                         options, plan, sub, deadline);
+                          : optimiseSide(VB, FB, r.sphere, VA, FA, r.sphereA, heldByA(pass), options, plan, sub, deadline);
     r.status = side.status;
     r.iterations += side.iterations;
     r.coarsePulls += side.coarsePulls;

@@ -35,7 +35,7 @@ struct ValidationReport {
 // Checks the mesh and fills the report (never throws on bad geometry).
 ValidationReport validateMesh(const Mesh& mesh);
 
-// One-line reason why the mesh cannot be mapped to a sphere (not genus 0, or inside out), or ""
+// One-line reason why the mesh cannot be mapped to a sphere (not genus 0, inside out, or flat), or ""
 // when it can.
 std::string morphabilityProblem(const ValidationReport& report);
 
