@@ -17,11 +17,14 @@ using namespace spheremorph;
 
 namespace {
 
-QJsonObject runMorph(const QStringList& args, int expectedExit) {
+// Runs `morph args`, checks its exit code, and returns the --json report (empty without one);
+// its stderr goes to *stderrOut when given.
+QJsonObject runMorph(const QStringList& args, int expectedExit, QString* stderrOut = nullptr) {
   QProcess p;
   p.start(SPHEREMORPH_CLI, QStringList{"morph"} + args);
   if (!p.waitForFinished(600000)) qFatal("morph did not finish");
   const QString err = QString::fromUtf8(p.readAllStandardError());
+  if (stderrOut) *stderrOut = err;
   if (p.exitCode() != expectedExit) qWarning("%s", qPrintable(err));
   [&] { QCOMPARE(p.exitCode(), expectedExit); }();
   const int json = static_cast<int>(args.indexOf("--json"));
@@ -48,17 +51,13 @@ private slots:
   void pairsChooseTheAmbiguousPose() {
     const std::string dir = test::makeTempDir("morph-guided");
     const QString json = QString::fromStdString(dir + "/report.json");
-    QProcess p;
-    p.start(SPHEREMORPH_CLI, {"morph", QString::fromStdString(test::samplePath("bull.off")),
-                              QString::fromStdString(test::samplePath("triceratops.off")), "--frames", "2", "--out",
-                              QString::fromStdString(dir + "/frames"), "--json", json});
-    QVERIFY(p.waitForFinished(600000));
-    const QString err = QString::fromUtf8(p.readAllStandardError());
-    QCOMPARE(p.exitCode(), 0);
+    QString err;
+    const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("bull.off")),
+                                         QString::fromStdString(test::samplePath("triceratops.off")), "--frames", "2",
+                                         "--out", QString::fromStdString(dir + "/frames"), "--json", json},
+                                        0, &err);
     QVERIFY2(err.contains("B's pose follows the pairs") && !err.contains("alignment is uncertain"), qPrintable(err));
-    QFile f(json);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    const QJsonObject alignment = QJsonDocument::fromJson(f.readAll()).object()["features_report"].toObject()["alignment"].toObject();
+    const QJsonObject alignment = report["features_report"].toObject()["alignment"].toObject();
     QVERIFY(alignment["chosen_by_pairs"].toBool());
     QVERIFY(alignment["pairs_turn_deg"].toDouble() > 90);
   }
@@ -254,13 +253,10 @@ private slots:
       QVERIFY(f.open(QIODevice::WriteOnly));
       f.write("a_vertex,b_vertex,name,origin,enabled\n");
     }
-    QProcess p;
-    p.start(SPHEREMORPH_CLI, {"morph", QString::fromStdString(test::samplePath("hand.off")),
-                              QString::fromStdString(test::samplePath("cactus.off")), "--frames", "2", "--out",
-                              QString::fromStdString(dir + "/frames"), "--features", csv});
-    QVERIFY(p.waitForFinished(600000));
-    const QString err = QString::fromUtf8(p.readAllStandardError());
-    QCOMPARE(p.exitCode(), 0);
+    QString err;
+    runMorph({QString::fromStdString(test::samplePath("hand.off")), QString::fromStdString(test::samplePath("cactus.off")),
+              "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--features", csv},
+             0, &err);
     QVERIFY2(err.contains("pairs.csv: the file lists no pairs; the morph uses none"), qPrintable(err));
   }
 };
