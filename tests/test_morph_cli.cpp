@@ -246,6 +246,18 @@ private slots:
     const QString torus = QString::fromStdString(spheremorph::test::samplePath("3torus.off"));
     QCOMPARE(runCli({"morph", hand, torus, "--frames", "2", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
     QVERIFY2(err.contains("genus 3") && err.contains("cannot remove handles") && !err.contains("--repair"), qPrintable(err));
+    // Both models invalid: each is named with its own problem and its own hint (the open cube's
+    // line used to end with the torus's advice).
+    QCOMPARE(runCli({"morph", open, torus, "--frames", "2", "--out", QString::fromStdString(dir + "/frames")}, &err), 2);
+    const QStringList lines = err.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    const auto line = [&](const char* model) {
+      for (const QString& l : lines)
+        if (l.startsWith(QLatin1String(model))) return l;
+      return QString();
+    };
+    QVERIFY2(line("cube-ouvert.off").contains("open") && line("cube-ouvert.off").contains("try --repair") &&
+                 !line("cube-ouvert.off").contains("handles"), qPrintable(err));
+    QVERIFY2(line("3torus.off").contains("genus 3") && line("3torus.off").contains("cannot remove handles"), qPrintable(err));
     // Two separate surfaces: after --repair the hint names the flag that keeps the largest.
     const QString two = QString::fromStdString(dir + "/two.off");
     {

@@ -87,7 +87,7 @@ int runMorph(const std::vector<std::string>& argv) {
   if (outcome.outOfMemory) markOutOfMemory();
   if (outcome.status != core::Status::Ok) {
     const bool invalid = outcome.stage == core::StageId::Validate && outcome.status == core::Status::BadInput;
-    return finish(outcome.status, outcome.message + (invalid ? repairHint(*request, pipeline) : std::string()));
+    return finish(outcome.status, invalid ? invalidModelsMessage(*request, pipeline) : outcome.message);
   }
 
   const core::MergedMesh& merged = pipeline.merge(progress)->merged;

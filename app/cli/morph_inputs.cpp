@@ -28,6 +28,21 @@ void repairModels(const MorphRequest& request, core::PipelineInputs& in, core::J
   report["repairs"] = repairs;
 }
 
+// What to try for one model that failed validation (with its report): --repair, or the repair's
+// own advice ("" when there is none after --repair).
+std::string repairHint(const MorphRequest& request, const core::ValidationReport& report) {
+  core::RepairOptions used;
+  used.keepLargestComponent = request.keepLargest;
+  if (!request.repair) {
+    // A model only another model helps (a torus, invalid numbers) gets that advice, not --repair.
+    if (!core::repairMayHelp(report))
+      if (const core::RepairAdvice advice = core::repairAdvice(report, {}); !advice.text.empty()) return " (" + advice.text + ")";
+    return " (try --repair)";
+  }
+  const core::RepairAdvice advice = core::repairAdvice(report, used);
+  return advice.text.empty() ? "" : " (" + advice.text + (advice.keepLargest ? ": --keep-largest" : "") + ")";
+}
+
 } // namespace
 
 core::PipelineInputs readInputs(const MorphRequest& request, core::Json& report) {
@@ -79,21 +94,12 @@ void warnUncertainAlignment(core::Pipeline& pipeline) {
                100 * (c->alignment.runnerUpScore / c->alignment.score - 1));
 }
 
-std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline) {
-  if (!request.repair) {
-    // A model only another model helps (a torus, invalid numbers) gets that advice, not --repair.
-    for (int i = 0; i < 2; ++i)
-      if (const auto v = pipeline.validation(i); v->status != core::Status::Ok && !core::repairMayHelp(v->report))
-        if (const core::RepairAdvice advice = core::repairAdvice(v->report, {}); !advice.text.empty()) return " (" + advice.text + ")";
-    return " (try --repair)";
-  }
-  core::RepairOptions used;
-  used.keepLargestComponent = request.keepLargest;
+std::string invalidModelsMessage(const MorphRequest& request, core::Pipeline& pipeline) {
+  std::string message;
   for (int i = 0; i < 2; ++i)
     if (const auto v = pipeline.validation(i); v->status != core::Status::Ok)
-      if (const core::RepairAdvice advice = core::repairAdvice(v->report, used); !advice.text.empty())
-        return " (" + advice.text + (advice.keepLargest ? ": --keep-largest" : "") + ")";
-  return "";
+      message += (message.empty() ? "" : "\n") + v->message + repairHint(request, v->report);
+  return message;
 }
 
 } // namespace spheremorph::cli

@@ -20,7 +20,8 @@ void warnUnreachable(core::Pipeline& pipeline);
 // the pairs chose the pose over the closest fit of the surfaces.
 void warnUncertainAlignment(core::Pipeline& pipeline);
 
-// What to try after a model failed validation: --repair, or the repair's own advice after it.
-std::string repairHint(const MorphRequest& request, core::Pipeline& pipeline);
+// Why the models cannot be morphed: one line per model that failed validation, each with what to
+// try for that model (--repair, or the repair's own advice after it).
+std::string invalidModelsMessage(const MorphRequest& request, core::Pipeline& pipeline);
 
 } // namespace spheremorph::cli
