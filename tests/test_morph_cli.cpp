@@ -121,6 +121,28 @@ private slots:
     QCOMPARE(runCli({"morph", a, torus, "--frames", "2", "--out", out}, &err), 2);
     QVERIFY(err.contains("genus"));
     QCOMPARE(runCli({"morph", a, a + ".missing", "--frames", "2", "--out", out}), 2);
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", out, "--same-mesh", "maybe"}, &err), 1);
+    QVERIFY2(err.contains("--same-mesh"), qPrintable(err));
+  }
+
+  // A model morphed into itself pairs its vertices by index (the report says "by-index" and the
+  // merged mesh is the model); --same-mesh map maps it like any two models.
+  void sameMeshIsPairedByIndex() {
+    const QString a = QString::fromStdString(spheremorph::test::samplePath("hand.off"));
+    const std::string dir = spheremorph::test::makeTempDir("morph-cli-same");
+    const QString json = QString::fromStdString(dir + "/report.json");
+    const auto report = [&] {
+      QFile f(json);
+      return f.open(QIODevice::ReadOnly) ? Json::parse(f.readAll().toStdString()) : Json();
+    };
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--json", json}), 0);
+    const int faces = spheremorph::test::loadSample("hand.off").faceCount();
+    QCOMPARE(report().at("map").get<std::string>(), std::string("by-index"));
+    QCOMPARE(report().at("merged_faces").get<int>(), faces);
+    QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--json", json,
+                     "--same-mesh", "map"}), 0);
+    QCOMPARE(report().at("map").get<std::string>(), std::string("low-distortion"));
+    QVERIFY(report().at("merged_faces").get<int>() > faces);
   }
 
   // Contradictory or repeated flags are usage errors (exit 1) that say what is wrong.

@@ -62,6 +62,8 @@ private slots:
     QVERIFY(alignment["pairs_turn_deg"].toDouble() > 90);
   }
 
+  // A moved copy of the cow is aligned back and mapped (--same-mesh map: by default a copy, having
+  // the same faces, is paired by index).
   void alignsATransformedCopy() {
     const std::string dir = test::makeTempDir("morph-features");
     const core::Mesh cow = test::loadSample("cow.off");
@@ -71,7 +73,7 @@ private slots:
     const QString json = QString::fromStdString(dir + "/report.json");
     const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("cow.off")),
                                          QString::fromStdString(dir + "/cow_moved.off"), "--frames", "2", "--out",
-                                         QString::fromStdString(dir + "/frames"), "--features", "auto", "--json", json},
+                                         QString::fromStdString(dir + "/frames"), "--features", "auto", "--json", json, "--same-mesh", "map"},
                                         0);
     const Eigen::Matrix4d recovered = matrixOf(report["b_transform"].toArray());
     // b_transform maps B back onto A: it must be the inverse of the transform applied.
@@ -103,7 +105,7 @@ private slots:
     const QString json = QString::fromStdString(dir + "/report.json");
     const QJsonObject report = runMorph({QString::fromStdString(test::samplePath("cow.off")),
                                          QString::fromStdString(dir + "/cow_moved.off"), "--frames", "2", "--out",
-                                         QString::fromStdString(dir + "/frames"), "--json", json},
+                                         QString::fromStdString(dir + "/frames"), "--json", json, "--same-mesh", "map"},
                                         0);
     QCOMPARE(report["features"].toString(), QString("auto"));
     QVERIFY(report.contains("features_report"));

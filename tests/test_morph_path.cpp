@@ -67,6 +67,7 @@ MergedMesh pipelineMerged(const Mesh& a, const Mesh& b) {
   PipelineInputs in;
   in.models[0] = pipelineModel(std::make_shared<const Mesh>(a));
   in.models[1] = pipelineModel(std::make_shared<const Mesh>(b));
+  in.options.sameMeshByIndex = false;  // a model into itself too goes through the two sphere maps
   Pipeline p(in, std::make_shared<PipelineStore>());
   const PipelineOutcome o = p.run(StageId::Merge, nullProgress());
   if (o.status != Status::Ok) qFatal("pipeline of %s / %s failed: %s", a.name.c_str(), b.name.c_str(), o.message.c_str());
@@ -296,16 +297,16 @@ private slots:
     }
   }
 
-  // A model morphed into itself by the pipeline: the two maps differ by rounding, so most of the
-  // overlay's faces are tiny slivers between nearly coincident vertices (the median edge is 1e-7
-  // of the longest: edge weights relative to the median made the system singular, and the
-  // slivers' rotations, rounding noise, folded half the faces), and the in-betweens stay between
-  // the ends. No face folds whose height at both ends exceeds how far its corners move between
-  // them. Thinner needles can (their corners move more than their size, and any path near the
-  // linear one may fold them): after the low-distortion map's steps went to a nested-dissection
-  // order (2026-12-22) the maps ended 7.1e-8 of the diagonal apart instead of 4.2e-8, and one
-  // sliver of 10,582 (2.9e-9 long, 2.6e-11 high) folded at t = 0.25, with the departure from the
-  // linear path 1e-14; with a block minimum-degree order the same face folded.
+  // A model morphed into itself by the pipeline through its two sphere maps (--same-mesh map): the
+  // two maps differ by rounding, so most of the overlay's faces are tiny slivers between nearly
+  // coincident vertices (the median edge is 1e-7 of the longest: edge weights relative to the median
+  // made the system singular, and the slivers' rotations, rounding noise, folded half the faces),
+  // and the in-betweens stay between the ends. No face folds whose height at both ends exceeds how
+  // far its corners move between them. Thinner needles can (their corners move more than their size,
+  // and any path near the linear one may fold them): after the low-distortion map's steps went to a
+  // nested-dissection order (2026-12-22) the maps ended 7.1e-8 of the diagonal apart instead of
+  // 4.2e-8, and one sliver of 10,582 (2.9e-9 long, 2.6e-11 high) folded at t = 0.25, with the
+  // departure from the linear path 1e-14; with a block minimum-degree order the same face folded.
   void selfMorphStandsStill() {
     const Mesh ball = makeIcosphere(3);
     const MergedMesh m = pipelineMerged(ball, ball);

@@ -156,6 +156,51 @@ private slots:
     QVERIFY(low->lowDistortion.energyEnd < low->lowDistortion.energyStart);
   }
 
+  // Two poses of one mesh (the hand bent, the same faces) morph vertex by vertex: the merged mesh
+  // is the mesh itself and every vertex of A goes to the same vertex of B. --same-mesh map, or a
+  // given pair of two different vertices, takes the map instead.
+  void sameFacesMorphVertexByVertex() {
+    const Mesh hand = loadSample("hand.off");
+    Mesh bent = hand;
+    const double length = bent.V.col(0).maxCoeff() - bent.V.col(0).minCoeff();
+    for (Eigen::Index i = 0; i < bent.V.rows(); ++i) {
+      const double angle = 0.6 * bent.V(i, 0) / length, r = bent.V(i, 1) - length;
+      bent.V(i, 0) = -r * std::sin(angle);
+      bent.V(i, 1) = length + r * std::cos(angle);
+    }
+    PipelineInputs in;
+    in.models[0] = pipelineModel(std::make_shared<const Mesh>(hand));
+    in.models[1] = pipelineModel(std::make_shared<const Mesh>(bent));
+    auto store = std::make_shared<PipelineStore>();
+    Pipeline p = runThroughMerge(in, store);
+    QVERIFY(p.interSurfaceMap(nullProgress())->byIndex);
+    const MergedMesh& m = p.merge(nullProgress())->merged;
+    QCOMPARE(m.faceCount(), hand.faceCount());
+    QCOMPARE(m.vertexCount(), hand.vertexCount());
+    QCOMPARE(m.intersections, 0);
+    const auto b = p.alignedB(nullProgress());
+    for (int v = 0; v < hand.vertexCount(); ++v) {
+      const int merged = m.aVertexToMerged[static_cast<std::size_t>(v)];
+      QCOMPARE(m.bVertexToMerged[static_cast<std::size_t>(v)], merged);
+      QCOMPARE((m.VA.row(merged) - hand.V.row(v)).norm(), 0.0);
+      QCOMPARE((m.VB.row(merged) - b->V.row(v)).norm(), 0.0);
+    }
+
+    PipelineInputs mapped = in;
+    mapped.options.sameMeshByIndex = false;
+    QVERIFY(stageKeys(mapped).merge != p.keys().merge);
+    Pipeline pm = runThroughMerge(mapped, store);
+    QVERIFY(!pm.interSurfaceMap(nullProgress())->byIndex);
+    QVERIFY(pm.merge(nullProgress())->merged.faceCount() > hand.faceCount());
+
+    PipelineInputs paired = in;
+    paired.givenPairs.pairs = {FeaturePair{10, 40, PairOrigin::Manual, true, "other"}};
+    Pipeline pp = runThroughMerge(paired, store);
+    QVERIFY(!pp.interSurfaceMap(nullProgress())->byIndex);
+    paired.givenPairs.pairs[0].b = 10;  // a pair of a vertex with itself agrees with the index
+    QVERIFY(runThroughMerge(paired, store).interSurfaceMap(nullProgress())->byIndex);
+  }
+
   void failureStopsAtItsStage() {
     PipelineInputs in = handCactus(false);
     in.models[1] = pipelineModel(std::make_shared<const Mesh>(loadSample("elk.off")));

@@ -92,6 +92,20 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(Error, decodeProject(bad));
   }
 
+  // Files without "same_mesh" (all before it) pair same meshes by index; "map" round-trips; an
+  // unknown one is refused.
+  void sameMeshRoundTrips() {
+    ProjectFile p = fullProject();
+    QVERIFY(decodeProject(firstWriterFile()).options.sameMeshByIndex);
+    p.options.sameMeshByIndex = false;
+    const std::string text = encodeProject(p);
+    QVERIFY(text.find("\"same_mesh\": \"map\"") != std::string::npos);
+    QVERIFY(decodeProject(text) == p);
+    std::string bad = text;
+    bad.replace(bad.find("\"map\","), 6, "\"nope\",");
+    QVERIFY_THROWS_EXCEPTION(Error, decodeProject(bad));
+  }
+
   void bytesThatAreNotUtf8AreReplacedNotFatal() {
     ProjectFile p = fullProject();
     p.modelA = "caf\xe9.off";  // Latin-1

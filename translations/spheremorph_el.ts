@@ -199,6 +199,10 @@
 <context>
     <name>spheremorph::ui::MainWindow</name>
     <message>
+        <source>A and B have the same faces: vertex i of A morphs into vertex i of B.</source>
+        <translation>Τα A και B έχουν τις ίδιες έδρες: η κορυφή i του A μεταμορφώνεται στην κορυφή i του B.</translation>
+    </message>
+    <message>
         <source>Meshes (%1)</source>
         <translation>Πλέγματα (%1)</translation>
     </message>
@@ -615,6 +619,14 @@
 </context>
 <context>
     <name>spheremorph::ui::OptionsPanel</name>
+    <message>
+        <source>Two models with the same faces (poses or edits of one mesh): vertex i of A morphs into vertex i of B; off: they are mapped like any two models</source>
+        <translation>Δύο μοντέλα με τις ίδιες έδρες (στάσεις ή επεξεργασίες ενός πλέγματος): η κορυφή i του A μεταμορφώνεται στην κορυφή i του B· ανενεργό: απεικονίζονται όπως οποιαδήποτε δύο μοντέλα</translation>
+    </message>
+    <message>
+        <source>Same mesh: pair vertices by index</source>
+        <translation>Ίδιο πλέγμα: ζεύγη κορυφών κατά δείκτη</translation>
+    </message>
     <message>
         <source>Relax the overlay</source>
         <translation>Χαλάρωση της επικάλυψης</translation>

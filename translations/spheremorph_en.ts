@@ -202,6 +202,10 @@
 <context>
     <name>spheremorph::ui::MainWindow</name>
     <message>
+        <source>A and B have the same faces: vertex i of A morphs into vertex i of B.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Meshes (%1)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -620,6 +624,14 @@
 </context>
 <context>
     <name>spheremorph::ui::OptionsPanel</name>
+    <message>
+        <source>Two models with the same faces (poses or edits of one mesh): vertex i of A morphs into vertex i of B; off: they are mapped like any two models</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Same mesh: pair vertices by index</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message>
         <source>Relax the overlay</source>
         <translation type="unfinished"></translation>

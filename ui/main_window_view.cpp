@@ -127,6 +127,8 @@ void MainWindow::onResultsChanged(Stage stage) {
                                        "from both ends.")
                                         .arg(100 * turnedArea, 0, 'f', 1)
                                         .arg(turnedDeg, 0, 'f', 0);
+    if (controller_->morph()->byIndex)
+      message += QLatin1Char(' ') + tr("A and B have the same faces: vertex i of A morphs into vertex i of B.");
     const auto correspondence = controller_->correspondence();
     if (correspondence && correspondence->alignment.chosenByGuide)
       message += QLatin1Char(' ') + tr("B's pose follows the pairs: the surfaces alone fit best with B turned %1°.")

@@ -35,6 +35,7 @@ PipelineOptions loadOptions(const QSettings& settings) {
   const double maxError = settings.value(QStringLiteral("options/maxError")).toDouble(&ok);
   if (ok && maxError >= 0 && maxError < 0.1) o.maxError = maxError;
   o.relaxOverlay = settings.value(QStringLiteral("options/relaxOverlay"), o.relaxOverlay).toBool();
+  o.sameMeshByIndex = settings.value(QStringLiteral("options/sameMeshByIndex"), o.sameMeshByIndex).toBool();
   const int frames = settings.value(QStringLiteral("options/frameCount")).toInt(&ok);
   if (ok && frames >= 2) o.frameCount = frames;
   return o;
@@ -51,6 +52,7 @@ void saveOptions(QSettings& settings, const PipelineOptions& o) {
   settings.setValue(QStringLiteral("options/map"), QString::fromLatin1(core::interSurfaceMethodName(o.map)));
   settings.setValue(QStringLiteral("options/maxError"), o.maxError);
   settings.setValue(QStringLiteral("options/relaxOverlay"), o.relaxOverlay);
+  settings.setValue(QStringLiteral("options/sameMeshByIndex"), o.sameMeshByIndex);
   settings.setValue(QStringLiteral("options/frameCount"), o.frameCount);
 }
 
@@ -117,6 +119,10 @@ void OptionsPanel::createWidgets() {
   relaxOverlay_->setObjectName(QStringLiteral("relaxOverlay"));
   relaxOverlay_->setToolTip(tr("Move the merged vertices within their triangles and edges on the other model so that the "
                                "map between the two surfaces stretches less; off: where the two sphere maps put them"));
+  sameMeshByIndex_ = new QCheckBox(tr("Same mesh: pair vertices by index"), this);
+  sameMeshByIndex_->setObjectName(QStringLiteral("sameMeshByIndex"));
+  sameMeshByIndex_->setToolTip(tr("Two models with the same faces (poses or edits of one mesh): vertex i of A morphs into "
+                                  "vertex i of B; off: they are mapped like any two models"));
   frames_ = new QSpinBox(this);
   frames_->setObjectName(QStringLiteral("frameCount"));
   frames_->setRange(2, 10000);
@@ -145,6 +151,7 @@ void OptionsPanel::layOut() {
   form->addRow(tr("In-betweens"), path_);
   form->addRow(tr("Merged mesh"), maxError_);
   form->addRow(relaxOverlay_);
+  form->addRow(sameMeshByIndex_);
   form->addRow(tr("Frames"), frames_);
   form->addRow(tr("Language"), language_);
   auto* note = new QLabel(tr("The language applies at the next start."), this);
@@ -165,6 +172,7 @@ void OptionsPanel::connectWidgets() {
     emitChanged();
   });
   connect(relaxOverlay_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
+  connect(sameMeshByIndex_, &QCheckBox::toggled, this, &OptionsPanel::emitChanged);
   for (QCheckBox* box : {features_, autoPairs_})
     connect(box, &QCheckBox::toggled, this, [this] {
       enablePairWidgets();
@@ -201,6 +209,7 @@ void OptionsPanel::setOptions(const PipelineOptions& o) {
   path_->setCurrentIndex(o.path == core::PathMethod::Rigid ? 0 : 1);
   maxError_->setValue(o.maxError * 100.0);
   relaxOverlay_->setChecked(o.relaxOverlay);
+  sameMeshByIndex_->setChecked(o.sameMeshByIndex);
   frames_->setValue(o.frameCount);
   updating_ = false;
 }
@@ -217,6 +226,7 @@ PipelineOptions OptionsPanel::options() const {
   o.path = path_->currentIndex() == 1 ? core::PathMethod::Linear : core::PathMethod::Rigid;
   o.maxError = maxError_->value() / 100.0;
   o.relaxOverlay = relaxOverlay_->isChecked();
+  o.sameMeshByIndex = sameMeshByIndex_->isChecked();
   o.frameCount = frames_->value();
   return o;
 }

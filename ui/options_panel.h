@@ -51,6 +51,7 @@ private:
   QComboBox* path_;
   QComboBox* map_;  // low-distortion or thesis
   QCheckBox* relaxOverlay_;  // relax the overlay's vertices within their hosts
+  QCheckBox* sameMeshByIndex_;  // two models with the same faces: vertex i to vertex i
   QDoubleSpinBox* maxError_;  // the compact merged mesh's bound, in % of the diagonal (0: exact)
   QSpinBox* frames_;
   QComboBox* language_;

@@ -41,6 +41,7 @@ struct MorphState {
   std::shared_ptr<const MorphData> gpu;
   std::shared_ptr<const core::MorphPath> path;  // the rigid path (null: linear)
   bool featureMapUsed = false;  // the maps were made to agree (low-distortion or thesis feature map)
+  bool byIndex = false;         // the models share their faces: vertex i of A morphs into vertex i of B
   core::MapDistortion mapDistortion;  // of the merged mesh's map A -> B (METRICS.md)
   std::vector<core::TurnedPatch> turnedParts;  // parts of A the rigid path turns over half a turn
 };

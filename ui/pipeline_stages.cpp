@@ -297,6 +297,7 @@ void PipelineController::runMerge(const Plan& plan) {
     state->merge = *merged;
     const auto inter = pipeline.interSurfaceMap(progress);
     state->featureMapUsed = inter->featureMapUsed || inter->lowDistortionUsed;
+    state->byIndex = inter->byIndex;
     state->mapDistortion = core::measureMapDistortion(state->merge.merged.VA, state->merge.merged.VB, state->merge.merged.F);
     core::PathKeyFrames keys;
     if (const auto path = pipeline.morphPath(pathProgress)) {

@@ -112,6 +112,9 @@ int runMorph(const std::vector<std::string>& argv) {
               pipeline.inputs().models[1].mesh->name.c_str(), merged.vertexCount(), merged.faceCount(),
               merged.intersections, report.at("map_distortion").at("mean").get<double>(),
               core::pathMethodName(pipeline.inputs().options.path), written.files.size(), request->output.dir.c_str());
+  if (pipeline.interSurfaceMap(progress)->byIndex)
+    std::printf("note: A and B have the same faces: vertex i of A morphs into vertex i of B "
+                "(--same-mesh map maps them as two different models)\n");
   if (path) printTurnedParts(path->stats);
   return finish(core::Status::Ok, "ok");
 }

@@ -14,7 +14,8 @@ const char* kHelp =
     "                             [--landmarks A_FILE B_FILE]\n"
     "                             [--epsilon-deg E] [--feature-solver barrier|ipopt] [--cache DIR]\n"
     "                             [--map low-distortion|thesis] [--path rigid|linear] [--json FILE]\n"
-    "                             [--max-error E] [--overlay relaxed|exact] [--repair [--keep-largest]]\n"
+    "                             [--max-error E] [--overlay relaxed|exact] [--same-mesh index|map]\n"
+    "                             [--repair [--keep-largest]]\n"
     "\n"
     "Morphs model A into model B: maps both onto the sphere, merges the two topologies into one\n"
     "mesh that is both A and B, and writes the morph to DIR.\n"
@@ -49,6 +50,10 @@ const char* kHelp =
     "              the other model so that the map between the two surfaces stretches less (frame 0\n"
     "              stays A, the last frame B); exact: every merged vertex where the two sphere maps\n"
     "              put it (the thesis)\n"
+    "  --same-mesh two models with the same faces (poses or edits of one mesh): index (default)\n"
+    "              morphs vertex i of A into vertex i of B, the merged mesh is the mesh itself;\n"
+    "              map: mapped like any two models. A given pair of two different vertices, or\n"
+    "              models with different faces, take the map\n"
     "  --cache     reuse / store sphere maps in DIR\n"
     "  --repair    repair both models first, as 'info --repair' does (the changes go in the report's\n"
     "              \"repairs\"); --keep-largest also drops all but each model's largest component\n"
@@ -117,6 +122,8 @@ std::string readFlags(const Args& args, MorphRequest& r) {
   if (!(r.options.maxError >= 0 && r.options.maxError < 0.1)) return "--max-error must be in [0, 0.1)";
   if (auto v = args.value("--overlay"); v && !core::parseOverlay(*v, r.options.relaxOverlay))
     return "unknown --overlay '" + *v + "' (relaxed or exact)";
+  if (auto v = args.value("--same-mesh"); v && !core::parseSameMesh(*v, r.options.sameMeshByIndex))
+    return "unknown --same-mesh '" + *v + "' (index or map)";
   r.repair = args.flag("--repair");
   r.keepLargest = args.flag("--keep-largest");
   if (r.keepLargest && !r.repair) return "--keep-largest needs --repair";
@@ -138,7 +145,7 @@ std::optional<MorphRequest> parseMorphRequest(const std::vector<std::string>& ar
   const std::optional<Args> args =
       parseCommand("morph", kHelp, argv, {"--repair", "--keep-largest"},
                    {"--frames", "--out", "--format", "--features", "--json", "--cache", "--epsilon-deg", "--feature-solver",
-                    "--path", "--map", "--max-error", "--auto-pairs", "--overlay"},
+                    "--path", "--map", "--max-error", "--auto-pairs", "--overlay", "--same-mesh"},
                    exitCode);
   if (!args) return std::nullopt;
   try {

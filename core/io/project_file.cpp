@@ -99,6 +99,7 @@ std::string encodeProject(const ProjectFile& p) {
                         {"map", interSurfaceMethodName(p.options.map)},
                         {"max_error", p.options.maxError},
                         {"overlay", overlayName(p.options.relaxOverlay)},
+                        {"same_mesh", sameMeshName(p.options.sameMeshByIndex)},
                         {"frame_count", p.options.frameCount}};
   Json pairs = Json::array();
   for (const auto& pair : p.pairs.pairs) pairs.push_back(encodePair(pair));
@@ -147,6 +148,8 @@ ProjectFile decodeProject(const std::string& text, const std::string& fileName) 
     if (!(p.options.maxError >= 0 && p.options.maxError < 0.1)) opt.fail("'max_error' must lie in [0, 0.1)");
     const std::string overlay = opt.string("overlay", overlayName(p.options.relaxOverlay));
     if (!parseOverlay(overlay, p.options.relaxOverlay)) opt.fail("unknown 'overlay' \"" + overlay + "\" (relaxed or exact)");
+    const std::string sameMesh = opt.string("same_mesh", sameMeshName(p.options.sameMeshByIndex));
+    if (!parseSameMesh(sameMesh, p.options.sameMeshByIndex)) opt.fail("unknown 'same_mesh' \"" + sameMesh + "\" (index or map)");
     p.options.frameCount = opt.integer("frame_count", p.options.frameCount, 2, 100000);
   }
   p.pairsEdited = r.boolean("pairs_edited", false);

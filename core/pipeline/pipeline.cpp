@@ -8,6 +8,7 @@
 #include "core/io/load_mesh.h"
 #include "core/merge/overlay_relaxation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <new>
@@ -33,6 +34,17 @@ template <class T>
 const std::shared_ptr<const T>& require(const std::shared_ptr<const T>& result) {
   if (result->status != Status::Ok) throw Error(result->status, result->message);
   return result;
+}
+
+// True when a and b list the same faces over the same number of vertices: one mesh in two poses.
+bool sameFaces(const Mesh& a, const Mesh& b) {
+  return a.V.rows() == b.V.rows() && a.F.rows() == b.F.rows() && a.F == b.F;
+}
+
+// True when every enabled pair given by the user joins a vertex to the vertex of the same index.
+bool givenPairsByIndex(const FeaturePairs& pairs) {
+  return std::all_of(pairs.pairs.begin(), pairs.pairs.end(),
+                     [](const FeaturePair& p) { return !p.enabled || p.origin == PairOrigin::Auto || p.a == p.b; });
 }
 
 } // namespace
@@ -78,7 +90,7 @@ StageKeys stageKeys(const PipelineInputs& in) {
   }
   k.pairs = pairs.key();
   Hasher inter;
-  inter.add("inter-surface").add(kAlgorithmVersion).add(k.sphere[0]).add(k.sphere[1]).add(k.pairs).add(o.map);
+  inter.add("inter-surface").add(kAlgorithmVersion).add(k.sphere[0]).add(k.sphere[1]).add(k.pairs).add(o.map).add(o.sameMeshByIndex);
   if (o.map == InterSurfaceMethod::Thesis) inter.add(o.featureEpsilonDeg).add(o.featureSolver);  // they tune only it
   k.interSurface = inter.key();
   k.merge = Hasher().add("merge").add(kAlgorithmVersion).add(k.model[0]).add(k.alignedB).add(k.sphere[0]).add(k.interSurface).add(o.maxError).add(o.relaxOverlay).key();
@@ -188,7 +200,11 @@ std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress&
   r->pairs = *used;
   r->sphereA = sa->sphere;
   r->sphereB = sb->sphere;
-  if (inputs_.options.map == InterSurfaceMethod::LowDistortion) {
+  if (inputs_.options.sameMeshByIndex && sameFaces(*inputs_.models[0].mesh, *inputs_.models[1].mesh) &&
+      givenPairsByIndex(*used)) {
+    r->byIndex = true;
+    r->sphereB = sa->sphere;
+  } else if (inputs_.options.map == InterSurfaceMethod::LowDistortion) {
     const Mesh& a = *inputs_.models[0].mesh;
     const auto b = alignedB(progress);
     r->lowDistortionUsed = true;

@@ -32,4 +32,12 @@ bool parseOverlay(const std::string& text, bool& relaxed) {
   return true;
 }
 
+const char* sameMeshName(bool byIndex) { return byIndex ? "index" : "map"; }
+
+bool parseSameMesh(const std::string& text, bool& byIndex) {
+  if (text != "index" && text != "map") return false;
+  byIndex = text == "index";
+  return true;
+}
+
 } // namespace spheremorph::core

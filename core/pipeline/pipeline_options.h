@@ -26,6 +26,11 @@ const char* overlayName(bool relaxed);
 // Parses "relaxed" or "exact"; false for anything else (relaxed unchanged).
 bool parseOverlay(const std::string& text, bool& relaxed);
 
+// "index" / "map": two models with the same faces paired vertex by vertex, or mapped (--same-mesh).
+const char* sameMeshName(bool byIndex);
+// Parses "index" or "map"; false for anything else (byIndex unchanged).
+bool parseSameMesh(const std::string& text, bool& byIndex);
+
 // How the inter-surface map stage makes B's map agree with A's (--map).
 enum class InterSurfaceMethod {
   LowDistortion,  // distortion between the two surfaces minimised, every pair exact (low_distortion_map.h)
@@ -50,6 +55,9 @@ struct PipelineOptions {
   PathMethod path = PathMethod::Rigid;  // how the in-betweens move (--path)
   double maxError = 0;             // compact merged mesh within this fraction of the diagonals; 0: exact (--max-error)
   bool relaxOverlay = true;        // relax the merged vertices within their hosts (--overlay relaxed)
+  // Two models with the same faces (poses or edits of one mesh) morph vertex i of A into vertex i
+  // of B, unless a given pair says otherwise (--same-mesh index; map: mapped as any two models).
+  bool sameMeshByIndex = true;
   int frameCount = 30;             // frames for export and playback
   bool operator==(const PipelineOptions&) const = default;
 };

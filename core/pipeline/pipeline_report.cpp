@@ -142,7 +142,7 @@ void addPipelineReport(Json& report, Pipeline& pipeline) {
     if (const auto m = store.find<SphereMapResult>(StageId::SphereMap, k.sphere[i]); m && mapped[i])
       report[sphereKeys[i]] = sphereMapReportJson(*m, *mapped[i]);
   const auto inter = store.find<InterSurfaceMapResult>(StageId::InterSurfaceMap, k.interSurface);
-  report["map"] = interSurfaceMethodName(pipeline.inputs().options.map);
+  report["map"] = inter && inter->byIndex ? "by-index" : interSurfaceMethodName(pipeline.inputs().options.map);
   if (inter && inter->lowDistortionUsed) report["low_distortion_map"] = lowDistortionJson(inter->lowDistortion, inter->pairs);
   if (inter && inter->featureMapUsed)
     report["feature_map"] = featureMapReportJson(inter->featureMap, inter->pairs, pipeline.inputs().options.featureEpsilonDeg);
