@@ -87,8 +87,8 @@ struct InterSurfaceMapResult {
   bool featureMapUsed = false; // the thesis's feature map ran (--map thesis with enabled pairs)
   FeatureMapResult featureMap; // the feature-constrained map (thesis §3.2.4) when used
   bool lowDistortionUsed = false;        // the low-distortion map ran (--map low-distortion)
-  bool byIndex = false;        // the models share their faces: B's map is A's, vertex by vertex (--same-mesh index)
   LowDistortionMapResult lowDistortion;  // ... and what it achieved
+  bool byIndex = false;  // the models share their faces: B's map is A's, vertex by vertex (--same-mesh index)
 };
 
 // How a run of the pipeline ended: the first stage that failed or was cancelled, or Ok.
