@@ -155,7 +155,7 @@ private slots:
     QVERIFY(before.consistentlyOriented);
     const auto r = core::repairMesh(broken, {});
     COMPARE_LOG(r.repairs, (Log{"filled 1 hole with 1 face and 0 new vertices (refined and faired)",
-                                "turned the surface outside in (its faces pointed inward)"}));
+                                "turned the faces outward (they pointed inward)"}));
     QVERIFY2(morphable(r), core::morphabilityProblem(r.report).c_str());
     QVERIFY(r.report.outward);
     QVERIFY(r.mesh.V == broken.V);    // same vertices, same order

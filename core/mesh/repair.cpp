@@ -395,9 +395,9 @@ private:
     }
     sm_.remove_property_map(componentOf);
     if (!turned.empty())
-      log_.push_back(components == 1 ? std::string("turned the surface outside in (its faces pointed inward)")
-                                     : "turned " + counted(turned.size(), "component", "components") + " of " +
-                                           std::to_string(components) + " outside in (their faces pointed inward)");
+      log_.push_back(components == 1 ? std::string("turned the faces outward (they pointed inward)")
+                                     : "turned the faces of " + counted(turned.size(), "component", "components") + " of " +
+                                           std::to_string(components) + " outward (they pointed inward)");
     revalidateMesh();
   }
 

@@ -145,7 +145,7 @@ std::vector<BadInputCase> writeBadInputCorpus(const std::string& dir) {
       0, "triangulated 6 polygons");
   add("repair_open", "off", tetWith(kTetV, {"3 0 1 2", "3 0 3 1", "3 0 2 3"}), 0, "filled 1 hole", {"--repair"});
   add("repair_inside_out", "off", tetWith(kTetV, {"3 0 2 1", "3 0 1 3", "3 0 3 2", "3 1 2 3"}), 0,
-      "turned the surface outside in", {"--repair"});
+      "turned the faces outward", {"--repair"});
   add("repair_mixed_orientation", "off", tetWith(kTetV, {"3 0 1 2", "3 0 3 1", "3 0 2 3", "3 1 2 3"}), 0,
       "to orient the surface consistently", {"--repair"});
   add("repair_duplicate_face", "off", tetWith(kTetV, {"3 0 1 2", "3 0 3 1", "3 0 2 3", "3 1 3 2", "3 1 3 2"}), 0,
