@@ -139,10 +139,14 @@ private slots:
     const int faces = spheremorph::test::loadSample("hand.off").faceCount();
     QCOMPARE(report().at("map").get<std::string>(), std::string("by-index"));
     QCOMPARE(report().at("merged_faces").get<int>(), faces);
+    // One sphere map (A's) and no features stage: the report has neither B's map nor the features.
+    QVERIFY(report().contains("spheremap_a") && !report().contains("spheremap_b"));
+    QVERIFY(!report().contains("features_report"));
     QCOMPARE(runCli({"morph", a, a, "--frames", "2", "--out", QString::fromStdString(dir + "/frames"), "--json", json,
                      "--same-mesh", "map"}), 0);
     QCOMPARE(report().at("map").get<std::string>(), std::string("low-distortion"));
     QVERIFY(report().at("merged_faces").get<int>() > faces);
+    QVERIFY(report().contains("spheremap_b") && report().contains("features_report"));
   }
 
   // Contradictory or repeated flags are usage errors (exit 1) that say what is wrong.

@@ -4,6 +4,9 @@
 #include "core/pipeline/pipeline.h"
 #include "support/test_support.h"
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 #include <QtTest>
 
 using namespace spheremorph::core;
@@ -173,7 +176,11 @@ private slots:
     in.models[1] = pipelineModel(std::make_shared<const Mesh>(bent));
     auto store = std::make_shared<PipelineStore>();
     Pipeline p = runThroughMerge(in, store);
+    QVERIFY(p.byIndex());
     QVERIFY(p.interSurfaceMap(nullProgress())->byIndex);
+    // B's sphere map is A's, and the features' correspondence is not needed for the morph.
+    QVERIFY(!store->has(StageId::SphereMap, p.keys().sphere[1]));
+    QVERIFY(!store->has(StageId::Correspondence, p.keys().correspondence));
     const MergedMesh& m = p.merge(nullProgress())->merged;
     QCOMPARE(m.faceCount(), hand.faceCount());
     QCOMPARE(m.vertexCount(), hand.vertexCount());
@@ -199,6 +206,32 @@ private slots:
     QVERIFY(!pp.interSurfaceMap(nullProgress())->byIndex);
     paired.givenPairs.pairs[0].b = 10;  // a pair of a vertex with itself agrees with the index
     QVERIFY(runThroughMerge(paired, store).interSurfaceMap(nullProgress())->byIndex);
+  }
+
+  // By index, B is aligned to A by a least-squares fit of its vertices onto A's: a turned, scaled
+  // and moved copy lands back on A exactly. With features off B stays where it is.
+  void aMovedCopyIsAlignedByIndex() {
+    const Mesh hand = loadSample("hand.off");
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+    Mesh moved = hand;
+    for (Eigen::Index i = 0; i < moved.V.rows(); ++i)
+      moved.V.row(i) = (2.0 * R * hand.V.row(i).transpose() + Eigen::Vector3d(3, -1, 2)).transpose();
+    PipelineInputs in;
+    in.models[0] = pipelineModel(std::make_shared<const Mesh>(hand));
+    in.models[1] = pipelineModel(std::make_shared<const Mesh>(moved));
+    auto store = std::make_shared<PipelineStore>();
+    Pipeline p = runThroughMerge(in, store);
+    QVERIFY(p.byIndex());
+    const double diagonal = (hand.V.colwise().maxCoeff() - hand.V.colwise().minCoeff()).norm();
+    const double error = (p.alignedB(nullProgress())->V - hand.V).cwiseAbs().maxCoeff();
+    QVERIFY2(error <= 1e-9 * diagonal, qPrintable(QString::number(error / diagonal)));
+    const MergedMesh& m = p.merge(nullProgress())->merged;
+    QVERIFY((m.VB - m.VA).cwiseAbs().maxCoeff() <= 1e-9 * diagonal);
+
+    in.options.features = false;
+    Pipeline fixed = runThroughMerge(in, store);
+    QVERIFY(fixed.byIndex());
+    QCOMPARE((fixed.alignedB(nullProgress())->V - moved.V).norm(), 0.0);
   }
 
   void failureStopsAtItsStage() {

@@ -47,12 +47,6 @@ std::shared_ptr<SphereState> sphereState(const core::SphereMapResult& map, const
   return state;
 }
 
-// The transform B is mapped and morphed in: the alignment when the plan has one, else identity.
-Eigen::Matrix4d transformOfB(core::Pipeline& pipeline) {
-  if (!pipeline.featuresOn()) return Eigen::Matrix4d::Identity();
-  return pipeline.correspondence(core::nullProgress())->bTransform;
-}
-
 // True when `e` holds a cancellation (a core::Error with status Cancelled).
 bool isCancel(const std::exception_ptr& e) {
   try {
@@ -206,7 +200,7 @@ void PipelineController::runSphere(const Plan& plan, int slot) {
     const auto map = pipeline.sphereMap(slot, progress);
     if (progress.cancelled()) throwCancelled();
     const core::Mesh& mesh = slot == 0 ? *pipeline.inputs().models[0].mesh : *pipeline.alignedB(progress);
-    auto state = sphereState(*map, mesh, slot, slot == 0 ? Eigen::Matrix4d::Identity() : transformOfB(pipeline));
+    auto state = sphereState(*map, mesh, slot, slot == 0 ? Eigen::Matrix4d::Identity() : pipeline.bTransform(core::nullProgress()));
     return [this, slot, stage, key, state] {
       if (!hold(stage, key)) return;
       spheres_[slot] = state;
@@ -219,7 +213,7 @@ void PipelineController::runSpheres(const Plan& plan) {
   const core::StageKey keys[2] = {plan.keys.sphere[0], plan.keys.sphere[1]};
   enqueuePipeline(plan, {{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, Stage::SphereMaps, [this, keys](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     const core::Mesh* meshes[2] = {pipeline.inputs().models[0].mesh.get(), pipeline.alignedB(progress).get()};
-    const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), transformOfB(pipeline)};
+    const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), pipeline.bTransform(core::nullProgress())};
     // The two maps run at once, here and on a second thread (which inherits this worker's lower
     // priority); the parent sees the mean of their fractions and cancels both.
     core::ParallelProgress both(progress, 2);

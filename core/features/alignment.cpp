@@ -233,6 +233,14 @@ Eigen::Matrix4d fitSimilarity(const MatX3d& from, const MatX3d& to, const Eigen:
   return m;
 }
 
+Eigen::Matrix4d alignByIndex(const Mesh& a, const Mesh& b) {
+  const Eigen::VectorXd w = vertexAreas(a.V, a.F);
+  const double areaB = vertexAreas(b.V, b.F).sum();
+  if (a.V.rows() != b.V.rows() || w.sum() <= 0 || areaB <= 0)
+    throw Error(Status::BadInput, "alignByIndex needs two meshes of the same vertices with non-zero area");
+  return fitSimilarity(b.V, a.V, w, std::sqrt(w.sum() / areaB));
+}
+
 AlignmentResult computeAlignment(const Mesh& a, const RegionGraph& graphA, const FeatureRegions& regionsA,
                                  const Mesh& b, const RegionGraph& graphB, const FeatureRegions& regionsB,
                                  const AlignmentOptions& options, Progress& progress) {

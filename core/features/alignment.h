@@ -77,4 +77,9 @@ double bestFitTurnDeg(const MatX3d& from, const MatX3d& to);
 // returns the 4x4 transform. With fixedScale > 0 the scale is not estimated.
 Eigen::Matrix4d fitSimilarity(const MatX3d& from, const MatX3d& to, const Eigen::VectorXd& w, double fixedScale = 0);
 
+// Aligns B to A when vertex i of B is vertex i of A (one mesh in two poses): the rotation and
+// translation that best fit B's vertices onto A's, weighted by A's vertex areas, with the scale
+// fixed by the area ratio as in computeAlignment(). Returns the 4x4 transform of B's vertices.
+Eigen::Matrix4d alignByIndex(const Mesh& a, const Mesh& b);
+
 } // namespace spheremorph::core

@@ -5,6 +5,7 @@
 #include "core/common/parallel_for.h"
 #include "core/common/parallel_progress.h"
 #include "core/export/morph_export.h"
+#include "core/features/alignment.h"
 #include "core/io/load_mesh.h"
 #include "core/merge/overlay_relaxation.h"
 
@@ -47,6 +48,14 @@ bool givenPairsByIndex(const FeaturePairs& pairs) {
                      [](const FeaturePair& p) { return !p.enabled || p.origin == PairOrigin::Auto || p.a == p.b; });
 }
 
+// True when `in` morphs vertex i of A into vertex i of B (see Pipeline::byIndex()).
+bool morphsByIndex(const PipelineInputs& in) {
+  const auto& a = in.models[0].mesh;
+  const auto& b = in.models[1].mesh;
+  return in.options.sameMeshByIndex && a && b && sameFaces(*a, *b) &&
+         givenPairsByIndex(in.editedPairs ? *in.editedPairs : in.givenPairs);
+}
+
 } // namespace
 
 PipelineModel pipelineModel(std::shared_ptr<const Mesh> mesh) {
@@ -64,6 +73,7 @@ PipelineModel loadPipelineModel(const std::string& path) {
 StageKeys stageKeys(const PipelineInputs& in) {
   StageKeys k;
   const PipelineOptions& o = in.options;
+  const bool byIndex = morphsByIndex(in);
   for (int i = 0; i < 2; ++i) k.model[i] = in.models[i].key;
   if (o.features) {
     for (int i = 0; i < 2; ++i) k.analysis[i] = Hasher().add("analysis").add(kAlgorithmVersion).add(k.model[i]).key();
@@ -72,7 +82,8 @@ StageKeys stageKeys(const PipelineInputs& in) {
     h.add(o.autoPairs).add(o.pairMethod);
     addPairs(h, in.givenPairs);
     k.correspondence = h.key();
-    k.alignedB = Hasher().add("aligned").add(k.model[1]).add(k.correspondence).key();
+    k.alignedB = byIndex ? Hasher().add("aligned by index").add(k.model[0]).add(k.model[1]).key()
+                         : Hasher().add("aligned").add(k.model[1]).add(k.correspondence).key();
   } else {
     k.alignedB = k.model[1];
   }
@@ -83,7 +94,7 @@ StageKeys stageKeys(const PipelineInputs& in) {
   Hasher pairs;
   if (in.editedPairs) {
     addPairs(pairs.add("edited pairs"), *in.editedPairs);
-  } else if (o.features) {
+  } else if (o.features && !byIndex) {
     pairs.add("pairs of").add(k.correspondence);
   } else {
     addPairs(pairs.add("given pairs"), in.givenPairs);
@@ -117,7 +128,7 @@ FeatureCorrespondenceOptions featureOptions(const PipelineOptions& options, cons
 }
 
 Pipeline::Pipeline(PipelineInputs inputs, std::shared_ptr<PipelineStore> store)
-    : inputs_(std::move(inputs)), keys_(stageKeys(inputs_)), store_(std::move(store)) {
+    : inputs_(std::move(inputs)), keys_(stageKeys(inputs_)), store_(std::move(store)), byIndex_(morphsByIndex(inputs_)) {
   if (!store_) store_ = std::make_shared<PipelineStore>();
 }
 
@@ -159,18 +170,23 @@ std::shared_ptr<const FeatureCorrespondenceResult> Pipeline::correspondence(Prog
   return r;
 }
 
+Eigen::Matrix4d Pipeline::bTransform(Progress& progress) {
+  if (!featuresOn()) return Eigen::Matrix4d::Identity();
+  if (byIndex_) return alignByIndex(*inputs_.models[0].mesh, *inputs_.models[1].mesh);
+  return require(correspondence(progress))->bTransform;
+}
+
 std::shared_ptr<const Mesh> Pipeline::alignedB(Progress& progress) {
   if (!featuresOn()) return inputs_.models[1].mesh;
   if (auto found = store_->find<Mesh>(StageId::Correspondence, keys_.alignedB)) return found;
-  const auto c = require(correspondence(progress));
-  auto moved = std::make_shared<const Mesh>(transformedMesh(*inputs_.models[1].mesh, c->bTransform));
+  auto moved = std::make_shared<const Mesh>(transformedMesh(*inputs_.models[1].mesh, bTransform(progress)));
   store_->put(StageId::Correspondence, keys_.alignedB, moved);
   return moved;
 }
 
 std::shared_ptr<const FeaturePairs> Pipeline::pairs(Progress& progress) {
   if (inputs_.editedPairs) return std::make_shared<const FeaturePairs>(*inputs_.editedPairs);
-  if (featuresOn()) return std::make_shared<const FeaturePairs>(require(correspondence(progress))->pairs);
+  if (featuresOn() && !byIndex_) return std::make_shared<const FeaturePairs>(require(correspondence(progress))->pairs);
   return std::make_shared<const FeaturePairs>(inputs_.givenPairs);
 }
 
@@ -185,6 +201,10 @@ std::shared_ptr<const SphereMapResult> Pipeline::sphereMap(int slot, Progress& p
 }
 
 void Pipeline::sphereMaps(Progress& progress) {
+  if (byIndex_) {  // B's map is A's
+    sphereMap(0, progress);
+    return;
+  }
   alignedB(progress);  // before the threads: both maps then only read the store
   ParallelProgress both(progress, 2);
   // An exception in either map reaches the caller after both have stopped.
@@ -194,17 +214,15 @@ void Pipeline::sphereMaps(Progress& progress) {
 std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress& progress) {
   if (auto found = store_->find<InterSurfaceMapResult>(StageId::InterSurfaceMap, keys_.interSurface)) return found;
   const auto sa = require(sphereMap(0, progress));
-  const auto sb = require(sphereMap(1, progress));
   const auto used = pairs(progress);
   auto r = std::make_shared<InterSurfaceMapResult>();
   r->pairs = *used;
   r->sphereA = sa->sphere;
+  r->byIndex = byIndex_;
+  // By index, vertex i of B sits where vertex i of A does on the sphere: nothing more to solve.
+  const auto sb = byIndex_ ? sa : require(sphereMap(1, progress));
   r->sphereB = sb->sphere;
-  if (inputs_.options.sameMeshByIndex && sameFaces(*inputs_.models[0].mesh, *inputs_.models[1].mesh) &&
-      givenPairsByIndex(*used)) {
-    r->byIndex = true;
-    r->sphereB = sa->sphere;
-  } else if (inputs_.options.map == InterSurfaceMethod::LowDistortion) {
+  if (!byIndex_ && inputs_.options.map == InterSurfaceMethod::LowDistortion) {
     const Mesh& a = *inputs_.models[0].mesh;
     const auto b = alignedB(progress);
     r->lowDistortionUsed = true;
@@ -215,7 +233,7 @@ std::shared_ptr<const InterSurfaceMapResult> Pipeline::interSurfaceMap(Progress&
       r->sphereA = r->lowDistortion.sphereA;
       r->sphereB = r->lowDistortion.sphere;
     }
-  } else if (used->enabledCount() > 0) {
+  } else if (!byIndex_ && used->enabledCount() > 0) {
     r->featureMapUsed = true;
     r->featureMap = computeFeatureCorrespondenceMap(alignedB(progress)->F, sa->sphere, sb->sphere, *used,
                                                     featureOptions(inputs_.options), progress);
@@ -270,6 +288,7 @@ std::shared_ptr<const MorphPathResult> Pipeline::morphPath(Progress& progress) {
 PipelineOutcome Pipeline::runStep(StageId stage, Progress& progress) {
   auto fail = [&](Status s, const std::string& message) { return PipelineOutcome{s, message, stage}; };
   const auto t = Clock::now();
+  const int mapCount = byIndex_ ? 1 : 2;  // by index, B's sphere map is A's
   switch (stage) {
   case StageId::Validate:
     for (int i = 0; i < 2; ++i)
@@ -283,10 +302,10 @@ PipelineOutcome Pipeline::runStep(StageId stage, Progress& progress) {
   {
     const bool stored[2] = {store_->has(StageId::SphereMap, keys_.sphere[0]), store_->has(StageId::SphereMap, keys_.sphere[1])};
     sphereMaps(progress);
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < mapCount; ++i)
       timings_.emplace_back(i ? "spheremap_b" : "spheremap_a", stored[i] ? 0.0 : sphereMap(i, progress)->totalSeconds);
   }
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < mapCount; ++i)
       if (const auto m = sphereMap(i, progress); m->status != Status::Ok)
         return fail(m->status, (i ? alignedB(progress)->name : inputs_.models[0].mesh->name) + ": " + m->message);
     break;
@@ -316,7 +335,7 @@ PipelineOutcome Pipeline::runStep(StageId stage, Progress& progress) {
 PipelineOutcome Pipeline::run(StageId last, Progress& progress) {
   // Shares of the progress bar, measured on camel -> bear_bis (features 3.3 s, maps 2.2 s, feature map 7 s).
   std::vector<std::pair<StageId, double>> steps = {{StageId::Validate, 0.02}};
-  if (featuresOn()) steps.emplace_back(StageId::Correspondence, 0.25);
+  if (featuresOn() && !byIndex_) steps.emplace_back(StageId::Correspondence, 0.25);
   steps.insert(steps.end(), {{StageId::SphereMap, 0.3}, {StageId::InterSurfaceMap, 0.3}, {StageId::Merge, 0.13},
                              {StageId::MorphPath, 0.05}});
   double total = 0;

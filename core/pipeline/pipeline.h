@@ -123,7 +123,14 @@ public:
   std::shared_ptr<const FeatureAnalysis> analysis(int slot, Progress& progress);
   // Alignment of B to A and the pairs found plus the given ones (features on only).
   std::shared_ptr<const FeatureCorrespondenceResult> correspondence(Progress& progress);
-  // B moved into A's frame by the alignment (B itself when features are off).
+  // True when vertex i of A morphs into vertex i of B: the models share their faces, the option
+  // asks for it (--same-mesh index) and every enabled manual pair joins a vertex to itself. Then
+  // B's sphere map is A's and the correspondence stage does not run for the morph.
+  [[nodiscard]] bool byIndex() const { return byIndex_; }
+  // The transform that moves B into A's frame: the alignment (by index, alignByIndex()); the
+  // identity when features are off.
+  Eigen::Matrix4d bTransform(Progress& progress);
+  // B moved into A's frame by bTransform() (B itself when features are off).
   std::shared_ptr<const Mesh> alignedB(Progress& progress);
   // The pairs the inter-surface map honours: the edited ones, else the correspondence's, else the given.
   std::shared_ptr<const FeaturePairs> pairs(Progress& progress);
@@ -155,6 +162,7 @@ private:
   PipelineInputs inputs_;
   StageKeys keys_;
   std::shared_ptr<PipelineStore> store_;
+  bool byIndex_ = false;  // see byIndex()
   std::vector<std::pair<std::string, double>> timings_;
   std::vector<std::pair<std::string, double>> peakMemory_;
 };

@@ -127,7 +127,9 @@ void addPipelineReport(Json& report, Pipeline& pipeline) {
   const PipelineStore& store = *pipeline.store();
   const StageKeys& k = pipeline.keys();
   Eigen::Matrix4d bTransform = Eigen::Matrix4d::Identity();
-  if (pipeline.featuresOn()) {
+  if (pipeline.byIndex()) {
+    bTransform = pipeline.bTransform(nullProgress());  // a fit by index: cheap
+  } else if (pipeline.featuresOn()) {
     const auto c = store.find<FeatureCorrespondenceResult>(StageId::Correspondence, k.correspondence);
     if (c && c->status == Status::Ok) {
       report["features_report"] = c->report;
