@@ -127,6 +127,27 @@ private slots:
     QVERIFY(!core::validateMesh(thin).flat);
     QVERIFY(core::morphabilityProblem(core::validateMesh(thin)).empty());
   }
+  // An open surface whose vertices all lie in one plane (exact predicates) is flat too: filling
+  // its holes could only close it flat, so repair is not offered. One out of the plane is not.
+  void openFlatSheetIsNotOfferedRepair() {
+    core::Mesh quad;
+    quad.V = (core::MatX3d(4, 3) << 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, -1).finished();  // all in x + y + z = 1
+    quad.F = (core::MatX3i(2, 3) << 0, 1, 2, 1, 0, 3).finished();
+    auto r = core::validateMesh(quad);
+    QVERIFY(!r.closed);
+    QVERIFY(r.flat);
+    QVERIFY(!core::repairMayHelp(r));
+    QVERIFY(core::repairAdvice(r, {}).text.find("thickness") != std::string::npos);
+    core::Mesh triangle = quad;
+    triangle.F.conservativeResize(1, 3);
+    QVERIFY(!core::repairMayHelp(core::validateMesh(triangle)));
+
+    core::Mesh tent = quad;
+    tent.V(3, 2) += 0.25;
+    r = core::validateMesh(tent);
+    QVERIFY(!r.flat);
+    QVERIFY(core::repairMayHelp(r));
+  }
   void repairLeavesGoodMeshUntouched() {
     const auto mesh = test::loadSample("cow.off");
     const auto repaired = core::repairMesh(mesh, core::RepairOptions{});

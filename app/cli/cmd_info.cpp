@@ -122,7 +122,7 @@ int runInfo(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "%s: %s\n", name.c_str(), problem.c_str());
     for (const auto& p : report.problems)
       if (p != problem) std::fprintf(stderr, "%s: also: %s\n", name.c_str(), p.c_str());
-    if (!args.flag("--repair")) {
+    if (!args.flag("--repair") && core::repairMayHelp(report)) {
       std::fprintf(stderr, "%s: 'info --repair' fixes what can be fixed\n", name.c_str());
     } else {
       const core::RepairAdvice advice = core::repairAdvice(report, options);

@@ -551,7 +551,7 @@ RepairResult repairMesh(const Mesh& input, const RepairOptions& options, Progres
 RepairAdvice repairAdvice(const ValidationReport& r, const RepairOptions& used) {
   if (r.genus0 && r.outward) return {};
   if (r.invalidCoordinates) return {"fix the coordinates in the program that wrote the file"};
-  if (r.genus0 && r.flat) return {"give the model some thickness in a modelling program"};
+  if (r.flat) return {"give the model some thickness in a modelling program"};
   if (r.components > 1 && !used.keepLargestComponent) return {"repair again keeping only the largest component", true};
   if (r.genus > 0) return {"repair cannot remove handles: use a model without them, or close them in a modelling program"};
   if (!r.closed) return {"close the remaining holes in a modelling program"};

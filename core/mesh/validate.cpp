@@ -25,6 +25,22 @@ std::string plural(int n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+// True when every referenced vertex lies in one plane (exact predicates): no closing of its holes
+// can give such a surface a volume.
+bool coplanar(const MatX3d& V, const std::vector<char>& referenced) {
+  std::vector<Kernel::Point_3> p;
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    if (referenced[static_cast<std::size_t>(i)]) p.emplace_back(V(i, 0), V(i, 1), V(i, 2));
+  std::size_t second = 1, third = 0;
+  while (second < p.size() && p[second] == p[0]) ++second;
+  for (std::size_t i = second + 1; i < p.size() && third == 0; ++i)
+    if (!CGAL::collinear(p[0], p[second], p[i])) third = i;
+  if (third == 0) return true;  // all on one line (or fewer than three distinct points)
+  return std::all_of(p.begin(), p.end(), [&](const Kernel::Point_3& q) {
+    return CGAL::orientation(p[0], p[second], p[third], q) == CGAL::COPLANAR;
+  });
+}
+
 } // namespace
 
 ValidationReport validateMesh(const Mesh& mesh) {
@@ -165,6 +181,8 @@ ValidationReport validateMesh(const Mesh& mesh) {
     // A planar sheet's volume is rounding noise: far below any solid's share of its box.
     r.flat = std::abs(volume) <= 1e-10 * diagonal * diagonal * diagonal;
     r.outward = !r.flat && volume > 0;
+  } else if (r.invalidCoordinates == 0) {
+    r.flat = coplanar(V, referenced);
   }
   r.genus0 = usedVertices >= 4 && r.closed && r.manifold && r.consistentlyOriented && r.components == 1 && r.genus == 0 &&
              r.invalidCoordinates == 0 && r.degenerateFaces == 0 && r.duplicateFaces == 0;

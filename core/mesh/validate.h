@@ -23,7 +23,7 @@ struct ValidationReport {
   int invalidCoordinates = 0;    // vertices with NaN or infinite coordinates
   bool consistentlyOriented = true;  // every interior edge is used once in each direction
   bool outward = true;           // enclosed signed volume is positive (closed meshes only)
-  bool flat = false;             // closed, but encloses no volume (a two-sided sheet): no outside
+  bool flat = false;             // encloses no volume (closed), or every vertex in one plane (open): no outside
   int euler = 0;                 // V - E + F over referenced vertices
   int genus = -1;                // for a closed orientable manifold with one component, else -1
   bool closed = false;

@@ -137,6 +137,8 @@ std::vector<BadInputCase> writeBadInputCorpus(const std::string& dir) {
   }
   add("three_vertices", "off", off({"0 0 0", "1 0 0", "0 1 0"}, {"3 0 1 2", "3 0 2 1"}), 2, "only 3 vertices");
   add("one_triangle", "off", off({"0 0 0", "1 0 0", "0 1 0"}, {"3 0 1 2"}), 2, "only 3 vertices");
+  // An open sheet in one plane: repair would close it flat, so thickness is advised instead.
+  add("open_flat_sheet", "off", off({"0 0 0", "1 0 0", "0 1 0", "1 1 0"}, {"3 0 1 2", "3 1 3 2"}), 2, "encloses no volume");
 
   // --- accepted, with an announced repair or note: exit 0 ---
   add("quad_mesh", "off",
