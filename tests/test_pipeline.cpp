@@ -179,7 +179,9 @@ private slots:
     QVERIFY(p.byIndex());
     QVERIFY(p.interSurfaceMap(nullProgress())->byIndex);
     // B's sphere map is A's, and the features' correspondence is not needed for the morph.
-    QVERIFY(!store->has(StageId::SphereMap, p.keys().sphere[1]));
+    QCOMPARE(p.sphereMap(1, nullProgress()).get(), p.sphereMap(0, nullProgress()).get());
+    QCOMPARE(p.keys().sphere[1], p.keys().sphere[0]);
+    for (const auto& [stage, seconds] : p.timings()) QVERIFY2(stage != "spheremap_b" && stage != "features", stage.c_str());
     QVERIFY(!store->has(StageId::Correspondence, p.keys().correspondence));
     const MergedMesh& m = p.merge(nullProgress())->merged;
     QCOMPARE(m.faceCount(), hand.faceCount());

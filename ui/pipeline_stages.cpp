@@ -216,6 +216,8 @@ void PipelineController::runSpheres(const Plan& plan) {
     const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), pipeline.bTransform(core::nullProgress())};
     // The two maps run at once, here and on a second thread (which inherits this worker's lower
     // priority); the parent sees the mean of their fractions and cancels both.
+    // By index B's map is A's: computed once, here, and then found by both threads.
+    if (pipeline.byIndex() && pipeline.sphereMap(0, progress)->status == core::Status::Cancelled) throwCancelled();
     core::ParallelProgress both(progress, 2);
     std::shared_ptr<const SphereState> states[2];
     std::exception_ptr thrown[2];  // looked at here, after the join

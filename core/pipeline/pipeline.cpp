@@ -91,6 +91,7 @@ StageKeys stageKeys(const PipelineInputs& in) {
   const StageKey mapped[2] = {k.model[0], k.alignedB};
   for (int i = 0; i < 2; ++i)
     k.sphere[i] = Hasher().add("sphere").add(kAlgorithmVersion).add(mapped[i]).add(so.init).add(so.solver).add(so.epsilon).key();
+  if (byIndex) k.sphere[1] = k.sphere[0];  // B's map is A's
   Hasher pairs;
   if (in.editedPairs) {
     addPairs(pairs.add("edited pairs"), *in.editedPairs);
@@ -192,6 +193,7 @@ std::shared_ptr<const FeaturePairs> Pipeline::pairs(Progress& progress) {
 
 std::shared_ptr<const SphereMapResult> Pipeline::sphereMap(int slot, Progress& progress) {
   slot &= 1;
+  if (slot == 1 && byIndex_) return sphereMap(0, progress);
   if (auto found = store_->find<SphereMapResult>(StageId::SphereMap, keys_.sphere[slot])) return found;
   const auto mesh = slot == 0 ? inputs_.models[0].mesh : alignedB(progress);
   auto r = std::make_shared<const SphereMapResult>(

@@ -54,7 +54,7 @@ struct StageKeys {
   StageKey analysis[2] = {0, 0};  // 0 when features are off
   StageKey correspondence = 0;    // 0 when features are off
   StageKey alignedB = 0;          // B in A's frame (B's own key when features are off)
-  StageKey sphere[2] = {0, 0};    // A's map; the map of aligned B
+  StageKey sphere[2] = {0, 0};    // A's map; the map of aligned B (A's key when B morphs by index)
   StageKey pairs = 0;             // the pairs the inter-surface map honours
   StageKey interSurface = 0;
   StageKey merge = 0;
@@ -134,7 +134,7 @@ public:
   std::shared_ptr<const Mesh> alignedB(Progress& progress);
   // The pairs the inter-surface map honours: the edited ones, else the correspondence's, else the given.
   std::shared_ptr<const FeaturePairs> pairs(Progress& progress);
-  // The sphere map of A (slot 0) or of aligned B (slot 1); persisted in the store's folder.
+  // The sphere map of A (slot 0) or of aligned B (slot 1; by index, A's); persisted in the store's folder.
   std::shared_ptr<const SphereMapResult> sphereMap(int slot, Progress& progress);
   // Both sphere maps, the missing ones at once on two threads (core::parallelFor).
   void sphereMaps(Progress& progress);

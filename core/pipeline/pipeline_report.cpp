@@ -140,7 +140,7 @@ void addPipelineReport(Json& report, Pipeline& pipeline) {
   const auto aligned = store.find<Mesh>(StageId::Correspondence, k.alignedB);
   mapped[1] = pipeline.featuresOn() ? aligned.get() : pipeline.inputs().models[1].mesh.get();
   const char* sphereKeys[2] = {"spheremap_a", "spheremap_b"};
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < (pipeline.byIndex() ? 1 : 2); ++i)  // (by index, B's map is A's)
     if (const auto m = store.find<SphereMapResult>(StageId::SphereMap, k.sphere[i]); m && mapped[i])
       report[sphereKeys[i]] = sphereMapReportJson(*m, *mapped[i]);
   const auto inter = store.find<InterSurfaceMapResult>(StageId::InterSurfaceMap, k.interSurface);
