@@ -12,6 +12,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 
@@ -42,7 +43,28 @@ class GuiFreshnessTest : public QObject {
   Q_OBJECT
 private slots:
   void editsWhileStagesRunNeverShowStaleResults();
+  void sameFacesMorphBeforeTheCorrespondence();
 };
+
+// Two models with the same faces morph by index: the window maps A once (B's sphere view shows the
+// same map) and runs the feature correspondence only after the morph, for its feature views.
+void GuiFreshnessTest::sameFacesMorphBeforeTheCorrespondence() {
+  ui::PipelineController c;
+  std::vector<QString> started;
+  connect(&c, &ui::PipelineController::stageStarted, this, [&](const QString& title) { started.push_back(title); });
+  c.loadModel(0, sample("hand.off"));
+  c.loadModel(1, sample("hand.off"));
+  QTRY_VERIFY_WITH_TIMEOUT(!c.isBusy() && c.morph() && c.isCurrent(ui::Stage::Morph) && c.correspondence(), 120000);
+  QVERIFY2(c.lastError().isEmpty(), qPrintable(c.lastError()));
+  QVERIFY(c.morph()->byIndex);
+  QVERIFY(c.sphere(0) && c.sphere(1) && c.sphere(1)->map.sphere == c.sphere(0)->map.sphere);
+  const auto at = [&](const QString& title) {
+    return std::find(started.begin(), started.end(), title) - started.begin();
+  };
+  const auto merging = at(QStringLiteral("Merging the two maps")), correspondence = at(QStringLiteral("Feature correspondence"));
+  QVERIFY2(merging < correspondence && correspondence < static_cast<long>(started.size()),
+           qPrintable(QStringList(started.begin(), started.end()).join(", ")));
+}
 
 void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
   ui::PipelineController c;
@@ -106,8 +128,10 @@ void GuiFreshnessTest::editsWhileStagesRunNeverShowStaleResults() {
 
   c.loadModel(0, sample("cactus.off"));
   c.loadModel(1, sample("hand.off"));
+  // (A wait, not a speed check: under the sanitizer on a slower 2-core machine the whole test took
+  // 242 s; ctest's 900 s still bounds it.)
   QTRY_VERIFY_WITH_TIMEOUT(next == edits.size() && !c.isBusy() && c.morph() && c.isCurrent(ui::Stage::Morph),
-                           300000);
+                           600000);
   for (const QString& line : log) qInfo("%s", qPrintable(line));
   QVERIFY2(c.lastError().isEmpty(), qPrintable(c.lastError()));
   QCOMPARE(c.model(1)->mesh.vertexCount(), test::loadSample("cow.off").vertexCount());

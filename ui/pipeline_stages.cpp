@@ -176,8 +176,10 @@ void PipelineController::schedule() {
   if (!autoRun_ || paused_ || running_ || !queue_.empty()) return;
   const Plan p = plan();
   // With features on, B is mapped after the correspondence has aligned it to A (Algorithm 4). A's
-  // map waits for it too, so that both maps run together once B's frame is known.
-  if (p.features && pending(p, Stage::Correspondence)) return runCorrespondence(p);
+  // map waits for it too, so that both maps run together once B's frame is known. A morph by index
+  // needs no correspondence: it then runs after the morph, for the feature views.
+  const bool byIndex = core::morphsByIndex(p.inputs);
+  if (p.features && !byIndex && pending(p, Stage::Correspondence)) return runCorrespondence(p);
   const bool both = ready(0) && ready(1);
   // Both maps at once when both are due; else the one that is (B missing, mapped or failed).
   if (both && pending(p, Stage::SphereA) && pending(p, Stage::SphereB)) return runSpheres(p);
@@ -189,6 +191,7 @@ void PipelineController::schedule() {
   if (featureDue && pending(p, Stage::FeatureMap)) return runFeatureMap(p);
   if (featureDue && !isCurrent(Stage::FeatureMap)) return;
   if (pending(p, Stage::Merge)) return runMerge(p);
+  if (p.features && byIndex && pending(p, Stage::Correspondence)) runCorrespondence(p);
 }
 
 void PipelineController::runSphere(const Plan& plan, int slot) {

@@ -48,15 +48,14 @@ bool givenPairsByIndex(const FeaturePairs& pairs) {
                      [](const FeaturePair& p) { return !p.enabled || p.origin == PairOrigin::Auto || p.a == p.b; });
 }
 
-// True when `in` morphs vertex i of A into vertex i of B (see Pipeline::byIndex()).
+} // namespace
+
 bool morphsByIndex(const PipelineInputs& in) {
   const auto& a = in.models[0].mesh;
   const auto& b = in.models[1].mesh;
   return in.options.sameMeshByIndex && a && b && sameFaces(*a, *b) &&
          givenPairsByIndex(in.editedPairs ? *in.editedPairs : in.givenPairs);
 }
-
-} // namespace
 
 PipelineModel pipelineModel(std::shared_ptr<const Mesh> mesh) {
   Hasher h;

@@ -65,6 +65,10 @@ struct StageKeys {
 // The keys of `inputs`; cheap (the model keys are computed once, in pipelineModel()).
 StageKeys stageKeys(const PipelineInputs& inputs);
 
+// True when `inputs` morph vertex i of A into vertex i of B: the models share their faces, the
+// option asks for it (--same-mesh index) and every enabled manual pair joins a vertex to itself.
+bool morphsByIndex(const PipelineInputs& inputs);
+
 // The sphere-map options both drivers use for `options` (`cacheDir`: the persistent store).
 SphereMapOptions sphereMapOptions(const PipelineOptions& options, const std::string& cacheDir = {});
 // The feature options both drivers use for `options` and the given manual pairs.
@@ -123,9 +127,7 @@ public:
   std::shared_ptr<const FeatureAnalysis> analysis(int slot, Progress& progress);
   // Alignment of B to A and the pairs found plus the given ones (features on only).
   std::shared_ptr<const FeatureCorrespondenceResult> correspondence(Progress& progress);
-  // True when vertex i of A morphs into vertex i of B: the models share their faces, the option
-  // asks for it (--same-mesh index) and every enabled manual pair joins a vertex to itself. Then
-  // B's sphere map is A's and the correspondence stage does not run for the morph.
+  // morphsByIndex(inputs()): then B's sphere map is A's and the morph needs no correspondence.
   [[nodiscard]] bool byIndex() const { return byIndex_; }
   // The transform that moves B into A's frame: the alignment (by index, alignByIndex()); the
   // identity when features are off.
