@@ -217,10 +217,10 @@ void PipelineController::runSpheres(const Plan& plan) {
   enqueuePipeline(plan, {{Stage::SphereA, keys[0]}, {Stage::SphereB, keys[1]}}, Stage::SphereMaps, [this, keys](core::Pipeline& pipeline, core::Progress& progress) -> Commit {
     const core::Mesh* meshes[2] = {pipeline.inputs().models[0].mesh.get(), pipeline.alignedB(progress).get()};
     const Eigen::Matrix4d transforms[2] = {Eigen::Matrix4d::Identity(), pipeline.bTransform(core::nullProgress())};
-    // The two maps run at once, here and on a second thread (which inherits this worker's lower
-    // priority); the parent sees the mean of their fractions and cancels both.
     // By index B's map is A's: computed once, here, and then found by both threads.
     if (pipeline.byIndex() && pipeline.sphereMap(0, progress)->status == core::Status::Cancelled) throwCancelled();
+    // The two maps run at once, here and on a second thread (which inherits this worker's lower
+    // priority); the parent sees the mean of their fractions and cancels both.
     core::ParallelProgress both(progress, 2);
     std::shared_ptr<const SphereState> states[2];
     std::exception_ptr thrown[2];  // looked at here, after the join
