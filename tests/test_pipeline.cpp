@@ -24,6 +24,14 @@ PipelineInputs handCactus(bool features) {
   return in;
 }
 
+// Inputs with the default options that morph `a` into `b`.
+PipelineInputs inputsOf(const Mesh& a, const Mesh& b) {
+  PipelineInputs in;
+  in.models[0] = pipelineModel(std::make_shared<const Mesh>(a));
+  in.models[1] = pipelineModel(std::make_shared<const Mesh>(b));
+  return in;
+}
+
 // Runs `in` on `store` through the merge and requires success.
 Pipeline runThroughMerge(const PipelineInputs& in, const std::shared_ptr<PipelineStore>& store) {
   Pipeline p(in, store);
@@ -171,9 +179,7 @@ private slots:
       bent.V(i, 0) = -r * std::sin(angle);
       bent.V(i, 1) = length + r * std::cos(angle);
     }
-    PipelineInputs in;
-    in.models[0] = pipelineModel(std::make_shared<const Mesh>(hand));
-    in.models[1] = pipelineModel(std::make_shared<const Mesh>(bent));
+    PipelineInputs in = inputsOf(hand, bent);
     auto store = std::make_shared<PipelineStore>();
     Pipeline p = runThroughMerge(in, store);
     QVERIFY(p.byIndex());
@@ -218,9 +224,7 @@ private slots:
     Mesh moved = hand;
     for (Eigen::Index i = 0; i < moved.V.rows(); ++i)
       moved.V.row(i) = (2.0 * R * hand.V.row(i).transpose() + Eigen::Vector3d(3, -1, 2)).transpose();
-    PipelineInputs in;
-    in.models[0] = pipelineModel(std::make_shared<const Mesh>(hand));
-    in.models[1] = pipelineModel(std::make_shared<const Mesh>(moved));
+    PipelineInputs in = inputsOf(hand, moved);
     auto store = std::make_shared<PipelineStore>();
     Pipeline p = runThroughMerge(in, store);
     QVERIFY(p.byIndex());
